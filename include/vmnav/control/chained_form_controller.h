@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// The chained-form path-following law of the paper (eq. 4), DESIGN §2.4.
+
+#include <string>
+
+#include "vmnav/geometry/planar_state.h"
+
+namespace vmnav {
+
+/// A velocity command for a differential-drive robot.
+struct VelocityCommand {
+  double v = 0.0;      ///< longitudinal speed (m/s)
+  double omega = 0.0;  ///< rotation speed about z_r (rad/s)
+};
+
+/// Options of ChainedFormController.
+struct ChainedFormControllerOptions {
+  double convergence_distance = 1.0;  ///< L (m): Kp = 1/L^2, Kd = 2/L (critical damping)
+  double speed = 0.2;                 ///< nominal longitudinal speed V (m/s)
+  double max_omega = 0.6;             ///< |omega| saturation (rad/s)
+  double max_accel = 0.5;             ///< speed change limit (m/s^2)
+  double decel_distance = 0.6;        ///< start slowing this far before the final key image (m)
+  double min_speed = 0.02;            ///< slowest approach speed before stopping (m/s)
+  double stop_tolerance = 0.005;      ///< stop when the final key image is within this along s (m)
+  /// Throws InputError naming every bad field.
+  void validate() const;
+};
+
+/// Result of ChainedFormController::compute().
+struct ControlOutput {
+  VelocityCommand command;  ///< always finite and within the limits
+  bool stopped = false;     ///< the command is a stop (V = 0, omega = 0)
+  bool goal_reached = false;///< the final key image has been reached
+  bool saturated = false;   ///< |omega| was clipped
+  std::string reason;       ///< why stopped (e.g. "non-finite state")
+};
+
+/// Law (4): `omega = -V cos^3(theta) Kp y - |V cos^3(theta)| Kd tan(theta)`, with
+/// the state measured relative to the target key image. With `final_target`, the
+/// speed follows a profile that slows into the key image and stops on it.
+class ChainedFormController {
+ public:
+  explicit ChainedFormController(const ChainedFormControllerOptions& options = {});
+  /// @param state        robot state in the target key frame (s < 0 before it)
+  /// @param final_target the target is the last key image of the route
+  /// @param dt           time since the previous call (s), for the acceleration limit
+  ControlOutput compute(const PlanarState& state, bool final_target, double dt);
+  /// Resets the speed memory (after a stop).
+  void reset();
+  const ChainedFormControllerOptions& options() const { return options_; }
+  double kp() const { return kp_; }  ///< (1/m^2)
+  double kd() const { return kd_; }  ///< (1/m)
+
+ private:
+  ChainedFormControllerOptions options_;
+  double kp_ = 1.0, kd_ = 2.0;
+  double last_v_ = 0.0;
+};
+
+}  // namespace vmnav

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages vmnav needs (only those missing), then
+# configures and builds the project into build/. Idempotent; run as root or
+# with sudo available.
+#   scripts/setup.sh            install + configure + build
+#   VMNAV_BUILD_DIR=dir ...     build somewhere else
+#   VMNAV_CMAKE_ARGS="..."      extra CMake arguments
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${VMNAV_BUILD_DIR:-$here/build}"
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libvisp-dev visp-images-data
+  libopencv-dev libopencv-contrib-dev
+  libeigen3-dev libboost-graph-dev
+  libode-dev libosmesa6-dev libgl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  gnuplot-nox graphviz ffmpeg
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all packages present" >&2
+fi
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+# shellcheck disable=SC2086
+cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release ${VMNAV_CMAKE_ARGS:-}
+cmake --build "$build_dir" -j "$jobs"
+echo "setup: built into $build_dir" >&2
