@@ -1,0 +1,1 @@
+vmnav_add_app(vmnav-navigate SOURCES main.cpp SIM)

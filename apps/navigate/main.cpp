@@ -1,0 +1,200 @@
+// vmnav-navigate: follow a visual route to a goal key image, in the simulator or
+// on a recorded image sequence (DESIGN §6). Exit codes: 0 goal reached,
+// 1 mission failed, 2 bad input.
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "common/app_util.h"
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/core/data_dir.h"
+#include "vmnav/core/image_sequence.h"
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/mission_evaluation.h"
+#include "vmnav/eval/mission_log.h"
+#include "vmnav/core/output_dir.h"
+#include "vmnav/eval/sim_mission.h"
+#include "vmnav/memory/memory_storage.h"
+#include "vmnav/navigate/goal.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/sim/world.h"
+
+namespace fs = std::filesystem;
+using namespace vmnav;
+
+namespace {
+
+struct Args {
+  std::string world = "default";
+  std::string memory = "out/memory";
+  std::string start;  // empty: the mission default
+  std::string goal = "P1:mid";
+  std::string out = "out/run";
+  std::string camera;  // empty: the memory's camera
+  std::string tracker = "features";
+  std::string controller = "chained";
+  std::string images;
+  std::string groundtruth;  // empty: <memory>_groundtruth when it exists
+  std::uint64_t seed = 1;
+  bool video = false;
+  bool no_groundtruth = false;
+  double timeout = 600.0;
+  double speed = 0.2;
+  double convergence = 0.6;
+  double rate = 30.0;
+  double noise = 0.0;
+};
+
+void printSummary(const MissionSummary& s, const std::string& out) {
+  std::cout << std::fixed << std::setprecision(4);
+  std::cout << "mission: " << (s.success ? "goal reached" : "FAILED (" + s.stop_reason + ")") << "\n"
+            << "  route: " << s.route_keyimages.size() << " key images over " << s.route_paths << " visual paths, "
+            << s.distance_m << " m travelled in " << std::setprecision(1) << s.mission_time_s << " s, "
+            << s.relocalizations << " relocalizations\n"
+            << std::setprecision(4);
+  if (s.has_ground_truth)
+    std::cout << "  final error: " << s.final_position_error_m * 100 << " cm, " << s.final_heading_error_deg
+              << " deg; lateral error along the route: max " << s.max_lateral_error_m * 100 << " cm, rms "
+              << s.rms_lateral_error_m * 100 << " cm\n";
+  std::cout << std::setprecision(2) << "  frame time: mean " << s.mean_frame_ms << " ms, max " << s.max_frame_ms
+            << " ms; real-time factor " << (s.wall_time_s > 0 ? s.mission_time_s / s.wall_time_s : 0.0) << "x\n";
+  if (!out.empty()) std::cout << "  outputs: " << out << "/{summary.json,log.csv,errors.png,trajectory.png}\n";
+}
+
+int runOffline(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
+               int goal) {
+  ImageSequenceOptions sopt;
+  sopt.rate = a.rate;
+  sopt.expected_width = nav_rig.camera.width();
+  sopt.expected_height = nav_rig.camera.height();
+  ImageSequenceSource source(a.images, sopt);
+  RecordingDrive drive;
+  Navigator navigator(memory, nav_rig, nopt);
+  navigator.setGoal(goal);
+  OutputDir out(a.out);
+  MissionLogWriter log(out.file("log.csv"));
+  std::ofstream cmds(out.file("commands.csv"));
+  cmds << "time_s,frame,v_mps,omega_radps\n" << std::setprecision(9);
+  MissionEvaluator eval(memory, nullptr);
+  app::Progress progress(app::stderrIsTerminal());
+  const auto t0 = std::chrono::steady_clock::now();
+  runMission(source, drive, navigator, [&](const Frame& f, const NavigationStepReport& r) {
+    log.write(r, {});
+    cmds << r.timestamp << ',' << r.frame_index << ',' << r.command.v << ',' << r.command.omega << '\n';
+    eval.add(r, std::nullopt, drive.odometry());
+    progress.show("frame " + std::to_string(f.index) + "/" + std::to_string(source.files().size()) + "  " +
+                  toString(r.phase) + "  target " + std::to_string(r.target_key));
+  });
+  progress.done();
+  log.close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  MissionSummary s = eval.summarize(navigator, goal, wall);
+  s.camera = nav_rig.name;
+  std::ofstream(out.file("summary.json")) << s.toJson() << "\n";
+  out.commit();
+  printSummary(s, a.out);
+  std::cout << "  commands it would have sent: " << a.out << "/commands.csv\n";
+  return s.success ? 0 : 1;
+}
+
+int run(int argc, char** argv) {
+  Args a;
+  CLI::App cli{"vmnav-navigate: follow a visual route through a visual memory to a goal key image.\n"
+               "Runs in the simulator by default; --images replays a recorded sequence instead.",
+               "vmnav-navigate"};
+  cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
+  cli.add_option("--memory", a.memory, "visual memory directory (written by vmnav-teach)")->capture_default_str();
+  cli.add_option("--start", a.start,
+                 "true start pose x,y,yaw_deg in the world (m, m, deg); default: the world's spawn pose "
+                 "(in the default world: 0.2 m left of and 10 deg off the start of path P0)");
+  cli.add_option("--goal", a.goal, "goal: key image id, PATH:INDEX (e.g. P1:-1, P1:mid) or an image file")
+      ->capture_default_str();
+  cli.add_option("--out", a.out, "run directory for log.csv, summary.json, plots")->capture_default_str();
+  cli.add_option("--camera", a.camera,
+                 "camera file or preset (perspective, catadioptric) used by navigation; default: the memory's");
+  cli.add_option("--tracker", a.tracker, "correspondence source: features or pattern")->capture_default_str();
+  cli.add_option("--controller", a.controller, "steering law: chained (the method) or bearing (baseline)")
+      ->capture_default_str();
+  cli.add_option("--images", a.images, "replay this recorded image directory instead of simulating");
+  cli.add_option("--groundtruth", a.groundtruth, "teach ground truth directory (evaluation only)");
+  cli.add_flag("--no-groundtruth", a.no_groundtruth, "ignore the teach ground truth");
+  cli.add_option("--seed", a.seed, "seed of every random effect")->capture_default_str();
+  cli.add_flag("--video", a.video, "write video.avi: camera view, tracked features, target key image");
+  cli.add_option("--timeout", a.timeout, "mission timeout (s)")->capture_default_str();
+  cli.add_option("--speed", a.speed, "cruise speed V (m/s)")->capture_default_str();
+  cli.add_option("--convergence-distance", a.convergence, "controller convergence distance L (m)")
+      ->capture_default_str();
+  cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
+  cli.add_option("--noise", a.noise, "simulated sensor noise std (gray levels)")->capture_default_str();
+  if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
+
+  // Load and validate every input before anything is written.
+  VisualMemory memory = loadMemory(a.memory);
+  CameraRig nav_rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
+  if (nav_rig.camera.width() != memory.rig.camera.width() || nav_rig.camera.height() != memory.rig.camera.height())
+    throw InputError(a.camera, "", "camera image size differs from the memory's key images");
+  NavigatorOptions nopt;
+  nopt.tracker = parseTrackerKind(a.tracker);
+  nopt.controller = parseControllerKind(a.controller);
+  nopt.control.speed = a.speed;
+  nopt.control.convergence_distance = a.convergence;
+  nopt.mission_timeout = a.timeout;
+  nopt.homography.seed = a.seed;
+  nopt.validate();
+  const int goal = resolveGoal(memory, a.goal);
+
+  if (!a.images.empty()) return runOffline(a, memory, nav_rig, nopt, goal);
+
+  const World world = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  std::optional<TeachGroundTruth> truth;
+  if (!a.no_groundtruth) {
+    const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
+    if (fs::exists(gt)) truth = loadTeachGroundTruth(gt);
+    else if (!a.groundtruth.empty()) throw InputError(gt, "", "ground truth directory not found");
+  }
+  Pose2D start;
+  if (!a.start.empty()) {
+    auto v = app::parseNumbers(a.start, "--start", 3);
+    start = {v[0], v[1], v[2] * M_PI / 180.0};
+  } else {
+    start = world.spawn;
+  }
+
+  SimMissionConfig cfg;
+  cfg.world = &world;
+  cfg.memory = &memory;
+  cfg.truth = truth ? &*truth : nullptr;
+  cfg.sim_rig = memory.rig;
+  cfg.nav_rig = nav_rig;
+  cfg.start = start;
+  cfg.goal_key = goal;
+  cfg.navigator = nopt;
+  cfg.simulator.seed = a.seed;
+  cfg.simulator.camera_rate = a.rate;
+  cfg.simulator.effects.noise_sigma = a.noise;
+  cfg.simulator.validate();
+  OutputDir out(a.out);
+  cfg.out_dir = out.path();
+  if (a.video) cfg.video_path = out.file("video.avi");
+  app::Progress progress(app::stderrIsTerminal());
+  cfg.on_frame = [&](const NavigationStepReport& r) {
+    if (r.frame_index % 10 != 0) return;
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1) << "t=" << r.timestamp << "s  " << toString(r.phase) << "  key "
+       << r.target_key << " (" << r.route_position + 1 << "/" << memory.size() << ")  inliers " << r.inliers;
+    progress.show(os.str());
+  };
+  SimMissionResult res = runSimMission(cfg);
+  progress.done();
+  out.commit();
+  printSummary(res.summary, a.out);
+  if (!res.plot_error.empty()) std::cerr << "vmnav-navigate: warning: " << res.plot_error << "\n";
+  return res.summary.success ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return app::guardedMain("vmnav-navigate", [&] { return run(argc, argv); }); }

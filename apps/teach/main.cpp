@@ -1,0 +1,164 @@
+// vmnav-teach: the human-guided learning stage. Drives the taught paths in the
+// simulator (scripted driver) or reads a recorded image sequence, and writes the
+// visual memory (DESIGN §5, §6). Exit codes: 0 done, 1 failure, 2 bad input.
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "common/app_util.h"
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/core/data_dir.h"
+#include "vmnav/core/image_sequence.h"
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/sim_teach.h"
+#include "vmnav/memory/graph_export.h"
+#include "vmnav/memory/memory_storage.h"
+#include "vmnav/sim/paths.h"
+#include "vmnav/sim/world.h"
+#include "vmnav/teach/teach_pipeline.h"
+
+namespace fs = std::filesystem;
+using namespace vmnav;
+
+namespace {
+
+struct Args {
+  std::string world = "default";
+  std::string paths = "default";
+  std::string camera = "perspective";
+  std::string out = "out/memory";
+  std::string tracker = "features";
+  std::string images;
+  std::vector<std::string> only;
+  std::uint64_t seed = 1;
+  double speed = 0.0;
+  double rate = 30.0;
+  double steering_noise = 0.0;
+};
+
+/// Saves the memory and writes the graph beside it.
+void saveOutputs(const VisualMemory& memory, const std::string& out) {
+  saveMemory(memory, out);
+  const std::string dot = out + "_graph.dot";
+  writeGraphDot(memory, dot);
+  std::string err;
+  if (graphvizAvailable() && !renderGraphPng(memory, out + "_graph.png", {}, &err))
+    std::cerr << "vmnav-teach: warning: " << err << "\n";
+}
+
+int runOffline(const Args& a, const CameraRig& rig, TeachOptions topt) {
+  // One path per sub-directory (in name order), or the directory itself as one path.
+  std::vector<std::string> dirs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(a.images, ec))
+    if (e.is_directory()) dirs.push_back(e.path().string());
+  std::sort(dirs.begin(), dirs.end());
+  if (ec) throw InputError(a.images, "", "cannot list directory: " + ec.message());
+  if (dirs.empty()) dirs.push_back(a.images);
+  std::vector<RecordedPath> recorded;
+  ImageSequenceOptions sopt;
+  sopt.rate = a.rate;
+  sopt.expected_width = rig.camera.width();
+  sopt.expected_height = rig.camera.height();
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    ImageSequenceSource source(dirs[i], sopt);
+    PathRecorder rec(rig, topt, fs::path(dirs[i]).filename().string());
+    app::Progress progress(app::stderrIsTerminal());
+    while (auto f = source.next()) {
+      rec.addFrame(*f, Odometry{f->timestamp, 0, 0, 0});
+      progress.show(fs::path(dirs[i]).filename().string() + ": frame " + std::to_string(f->index + 1) + "/" +
+                    std::to_string(source.files().size()) + ", " + std::to_string(rec.keyImageCount()) +
+                    " key images");
+    }
+    recorded.push_back(rec.finish());
+  }
+  // Without odometry, plane distances take the nominal value and Hypothesis 1 cannot be checked.
+  topt.max_curvature = 0.0;
+  TeachReport report;
+  VisualMemory memory = buildMemory(rig, recorded, topt, &report);
+  saveOutputs(memory, a.out);
+  std::cout << report.text() << "memory written to " << a.out << "\n";
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  Args a;
+  CLI::App cli{"vmnav-teach: drive the taught paths and build a visual memory of key images.\n"
+               "Runs in the simulator by default; --images builds the memory from a recorded sequence.",
+               "vmnav-teach"};
+  cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
+  cli.add_option("--paths", a.paths, "path file or name in share/paths (several paths per file)")
+      ->capture_default_str();
+  cli.add_option("--path", a.only, "teach only these paths of the file (repeatable)");
+  cli.add_option("--camera", a.camera, "camera file (vmnav YAML, ViSP XML, cv::omnidir YAML) or preset "
+                                       "(perspective, catadioptric)")
+      ->capture_default_str();
+  cli.add_option("--out", a.out, "memory directory to write (replaced atomically)")->capture_default_str();
+  cli.add_option("--tracker", a.tracker, "what selects key images: features or pattern")->capture_default_str();
+  cli.add_option("--images", a.images,
+                 "build the memory from this recorded image directory (one sub-directory per path) instead "
+                 "of simulating");
+  cli.add_option("--seed", a.seed, "seed of every random effect")->capture_default_str();
+  cli.add_option("--speed", a.speed, "driving speed (m/s); 0: the path file's, else 0.2")->capture_default_str();
+  cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
+  cli.add_option("--steering-noise", a.steering_noise, "human-like steering noise of the driver (1/m)")
+      ->capture_default_str();
+  if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
+
+  const CameraRig rig = loadCameraRig(a.camera);
+  TeachOptions topt;
+  topt.tracker = parseTrackerKind(a.tracker);
+  topt.homography.seed = a.seed;
+  topt.validate();
+  if (!a.images.empty()) return runOffline(a, rig, topt);
+
+  const World world = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  std::vector<TaughtPath> paths = loadPaths(resolveDataFile(a.paths, "paths", ".yaml"));
+  if (!a.only.empty()) {
+    std::vector<TaughtPath> chosen;
+    for (const std::string& n : a.only) {
+      auto it = std::find_if(paths.begin(), paths.end(), [&](const TaughtPath& p) { return p.name == n; });
+      if (it == paths.end()) throw InputError("--path", "", "no path named '" + n + "' in " + a.paths);
+      chosen.push_back(*it);
+    }
+    paths = chosen;
+  }
+  SimTeachConfig cfg;
+  cfg.world = &world;
+  cfg.rig = rig;
+  cfg.paths = paths;
+  cfg.teach = topt;
+  cfg.simulator.seed = a.seed;
+  cfg.simulator.camera_rate = a.rate;
+  cfg.simulator.validate();
+  cfg.driver.seed = a.seed;
+  if (a.speed > 0) cfg.driver.speed = a.speed;
+  cfg.driver.steering_noise = a.steering_noise;
+  if (a.speed > 0)
+    for (TaughtPath& p : cfg.paths) p.speed = a.speed;
+  cfg.driver.validate();
+  app::Progress progress(app::stderrIsTerminal());
+  cfg.on_progress = [&](const std::string& name, double frac, int keys) {
+    std::ostringstream os;
+    os << "teach " << name << ": " << std::fixed << std::setprecision(0) << 100 * frac << "% driven, " << keys
+       << " key images";
+    progress.show(os.str());
+  };
+  SimTeachResult res = runSimTeach(cfg);
+  progress.done();
+
+  saveOutputs(res.memory, a.out);
+  const std::string gt = groundTruthDirFor(a.out);
+  saveTeachGroundTruth(res.truth, gt);
+  std::string err;
+  if (!writeTeachTopView(gt, world, res.memory, res.truth, &err))
+    std::cerr << "vmnav-teach: warning: " << err << "\n";
+  std::cout << res.report.text() << "memory written to " << a.out << " (graph: " << a.out << "_graph.png)\n"
+            << "ground truth (evaluation only) and top view: " << gt << "/topview.png\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return app::guardedMain("vmnav-teach", [&] { return run(argc, argv); }); }

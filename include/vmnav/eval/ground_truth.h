@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// Ground truth of simulated runs, kept apart from the memory (DESIGN §5): TUM
+/// trajectories (`timestamp tx ty tz qx qy qz qw`) and key image poses. Only the
+/// evaluation reads these files; navigation never does.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include "vmnav/sim/pose2d.h"
+
+namespace vmnav {
+
+/// A robot pose at a time.
+struct StampedPose {
+  double timestamp = 0.0;   ///< (s)
+  vpHomogeneousMatrix wMr;  ///< robot frame in the world frame (m)
+};
+
+/// Writes a TUM trajectory file (`timestamp tx ty tz qx qy qz qw`, one pose per line).
+void writeTum(const std::string& path, const std::vector<StampedPose>& poses);
+/// Reads a TUM trajectory file (comments with '#'); throws InputError naming file and line.
+std::vector<StampedPose> readTum(const std::string& path);
+
+/// True pose of one key image at teach time.
+struct KeyImageTruth {
+  int key_id = -1;
+  int path_id = -1;
+  int index = -1;
+  double timestamp = 0.0;  ///< teach time (s) of the path's run
+  Pose2D wPr;              ///< robot pose (m, rad)
+};
+
+/// Ground truth of a teach session: every path's dense robot trajectory and the
+/// pose of every key image.
+struct TeachGroundTruth {
+  std::map<int, std::vector<StampedPose>> trajectories;  ///< path id -> robot trajectory
+  std::map<int, KeyImageTruth> key_images;               ///< key id -> true pose
+  std::string world;                                     ///< world file used
+};
+
+/// Writes `dir/keyimages.csv`, `dir/keyimages.tum` and `dir/taught_path_<id>.tum`
+/// (written beside, then renamed).
+void saveTeachGroundTruth(const TeachGroundTruth& truth, const std::string& dir);
+/// Reads what saveTeachGroundTruth() wrote; throws InputError on bad files.
+TeachGroundTruth loadTeachGroundTruth(const std::string& dir);
+
+/// The ground-truth directory that goes with a memory directory: `<memory>_groundtruth`.
+std::string groundTruthDirFor(const std::string& memory_dir);
+
+}  // namespace vmnav

@@ -1,0 +1,80 @@
+#pragma once
+/// @file
+/// Comparison of a navigation run with the ground truth: true state per frame,
+/// lateral error to the taught path, final errors, and the mission summary.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/memory/visual_memory.h"
+#include "vmnav/navigate/navigator.h"
+
+namespace vmnav {
+
+/// Figures of one mission, written as `summary.json`.
+struct MissionSummary {
+  bool success = false;                 ///< goal reached (navigator's verdict)
+  std::string stop_reason;              ///< toString(StopReason)
+  int goal_key = -1;
+  std::vector<int> route_keyimages;     ///< the last planned route
+  int route_paths = 0;                  ///< number of visual paths the route crosses
+  int relocalizations = 0;
+  int frames = 0;
+  double mission_time_s = 0.0;          ///< simulated / recorded time
+  double wall_time_s = 0.0;             ///< processing time of the whole run
+  double distance_m = 0.0;              ///< travelled (ground truth when known, else odometry)
+  bool has_ground_truth = false;        ///< the errors below are known
+  double final_position_error_m = 0.0;  ///< robot origin to the goal key image's true pose
+  double final_heading_error_deg = 0.0;
+  double final_longitudinal_error_m = 0.0;  ///< along the goal heading (signed, + = past it)
+  double final_lateral_error_m = 0.0;       ///< across it (signed, + = left)
+  double max_lateral_error_m = 0.0;     ///< to the taught path, after the first key image is reached
+  double rms_lateral_error_m = 0.0;     ///< same frames
+  double max_lateral_error_including_start_m = 0.0;  ///< every frame
+  double mean_frame_ms = 0.0;           ///< navigator step time
+  double median_frame_ms = 0.0;
+  double max_frame_ms = 0.0;
+  double max_abs_v = 0.0;               ///< over all commands (m/s)
+  double max_abs_omega = 0.0;           ///< (rad/s)
+  bool commands_finite = true;          ///< no NaN or inf was ever sent
+  std::string tracker, controller, camera;
+  /// As JSON text.
+  std::string toJson() const;
+};
+
+/// Accumulates a run frame by frame.
+class MissionEvaluator {
+ public:
+  /// `truth` may be null (no ground truth: only the navigator's own figures).
+  MissionEvaluator(const VisualMemory& memory, const TeachGroundTruth* truth);
+  /// The state of `wPr` relative to key image `key_id`'s true pose; nullopt without truth.
+  std::optional<PlanarState> trueState(int key_id, const Pose2D& wPr) const;
+  /// Distance of `wPr` to the taught path of the route (m); nullopt without truth.
+  std::optional<double> lateralError(const Pose2D& wPr) const;
+  /// Records one frame. `wPr` is the true robot pose when known.
+  void add(const NavigationStepReport& report, const std::optional<Pose2D>& wPr, const Odometry& odometry);
+  /// Sets the route whose taught segments count for the lateral error (call on replans).
+  void setRoute(const Route& route);
+  /// The summary, after the run.
+  MissionSummary summarize(const Navigator& navigator, int goal_key, double wall_time_s) const;
+
+ private:
+  const VisualMemory& memory_;
+  const TeachGroundTruth* truth_;
+  std::vector<std::vector<Eigen::Vector2d>> polylines_;
+  std::vector<double> frame_ms_;
+  std::vector<double> lateral_after_start_;
+  double max_lateral_all_ = 0.0;
+  bool first_reached_ = false;
+  std::optional<Pose2D> first_pose_, last_pose_;
+  double distance_gt_ = 0.0, distance_odo_ = 0.0;
+  std::optional<Odometry> last_odo_;
+  double t0_ = -1, t1_ = 0;
+  int frames_ = 0;
+  double max_v_ = 0, max_omega_ = 0;
+  bool finite_ = true;
+};
+
+}  // namespace vmnav

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// The per-frame navigation log `log.csv` (DESIGN §6).
+
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "vmnav/geometry/planar_state.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/sim/pose2d.h"
+
+namespace vmnav {
+
+/// Ground-truth columns of one log row (empty when unknown).
+struct LogTruth {
+  std::optional<PlanarState> state;  ///< true (s, y, theta) wrt the target key image
+  std::optional<Pose2D> wPr;         ///< true robot pose
+  std::optional<double> lateral;     ///< distance to the taught path (m)
+};
+
+/// Writes `log.csv`. Columns 1–16 are computed by the navigator alone (identical
+/// with or without ground truth); 17 is the step time; 18–24 the ground truth.
+/// time_s, frame, phase, target_key, route_pos, correspondences, inliers,
+/// estimate_ok, s_est_m, y_est_m, theta_est_rad, v_mps, omega_radps, switched,
+/// dropped, event, frame_ms, s_true_m, y_true_m, theta_true_rad, x_true_m,
+/// y_world_true_m, yaw_true_rad, lateral_error_true_m.
+class MissionLogWriter {
+ public:
+  /// Opens `path` for writing (throws InputError when it cannot).
+  explicit MissionLogWriter(const std::string& path);
+  /// Appends one row.
+  void write(const NavigationStepReport& report, const LogTruth& truth);
+  /// Flushes and closes; throws InputError on write errors.
+  void close();
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+/// Column numbers (1-based) of log.csv used by the plot scripts.
+namespace log_columns {
+constexpr int kTime = 1, kEstimateOk = 8, kSEst = 9, kYEst = 10, kThetaEst = 11, kV = 12, kOmega = 13,
+              kSwitched = 14, kFrameMs = 17, kSTrue = 18, kYTrue = 19, kThetaTrue = 20;
+}
+
+}  // namespace vmnav

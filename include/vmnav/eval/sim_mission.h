@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// One navigation mission in the simulator, with its outputs (DESIGN §6):
+/// `log.csv`, `summary.json`, `errors.png`, `trajectory.png`, TUM trajectories and
+/// optionally a video. Used by `vmnav-navigate`, the closed-loop tests and the trials.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/mission_evaluation.h"
+#include "vmnav/memory/visual_memory.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/sim/simulator.h"
+#include "vmnav/sim/world.h"
+
+namespace vmnav {
+
+/// Everything one simulated mission needs.
+struct SimMissionConfig {
+  const World* world = nullptr;          ///< required
+  const VisualMemory* memory = nullptr;  ///< required
+  const TeachGroundTruth* truth = nullptr;  ///< optional: evaluation only, never seen by the navigator
+  CameraRig sim_rig;    ///< the camera the simulator renders with (the true one)
+  CameraRig nav_rig;    ///< the camera as calibrated for navigation
+  Pose2D start;         ///< true start pose of the robot (m, rad)
+  int goal_key = -1;    ///< goal key image id
+  NavigatorOptions navigator;
+  Simulator::Options simulator;
+  std::string out_dir;  ///< where outputs go; empty: none written
+  bool write_plots = true;
+  std::string video_path;  ///< empty: no video
+  /// Called every frame (progress display); may be empty.
+  std::function<void(const NavigationStepReport&)> on_frame;
+};
+
+/// What a simulated mission gives.
+struct SimMissionResult {
+  MissionSummary summary;
+  StopReason stop_reason = StopReason::kNone;
+  bool collided = false;          ///< the robot touched a wall or box
+  std::string plot_error;         ///< non-empty when a plot could not be drawn
+};
+
+/// Runs the mission to its end (goal, failure or timeout) and writes the outputs.
+/// Throws InputError on bad configuration.
+SimMissionResult runSimMission(const SimMissionConfig& config);
+
+}  // namespace vmnav

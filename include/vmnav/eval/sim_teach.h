@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// Teach in the simulator: drive each path with the scripted "human" driver,
+/// record key images, build the memory, and keep the ground truth apart.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/memory/visual_memory.h"
+#include "vmnav/sim/paths.h"
+#include "vmnav/sim/scripted_driver.h"
+#include "vmnav/sim/simulator.h"
+#include "vmnav/sim/world.h"
+#include "vmnav/teach/teach_pipeline.h"
+
+namespace vmnav {
+
+/// Everything a simulated teach session needs.
+struct SimTeachConfig {
+  const World* world = nullptr;       ///< required
+  CameraRig rig;                      ///< the robot's camera
+  std::vector<TaughtPath> paths;      ///< driven in order
+  TeachOptions teach;
+  Simulator::Options simulator;
+  ScriptedDriver::Options driver;
+  double max_path_time = 600.0;       ///< give up on a path after this simulated time (s)
+  /// Progress: path name, fraction of its length driven, key images so far.
+  std::function<void(const std::string&, double, int)> on_progress;
+};
+
+/// What a simulated teach session gives.
+struct SimTeachResult {
+  VisualMemory memory;
+  TeachGroundTruth truth;   ///< evaluation only: never saved inside the memory
+  TeachReport report;
+  std::vector<RecordedPath> recorded;
+  double simulated_time_s = 0.0;
+};
+
+/// Drives every path and builds the memory. Throws InputError on bad input, and
+/// when the driver cannot finish a path (collision, time limit).
+SimTeachResult runSimTeach(const SimTeachConfig& config);
+
+/// Writes the top view of the taught paths with every key image pose
+/// (`<dir>/topview.png` and its gnuplot script). Returns false with `error` set
+/// when the plot could not be drawn.
+bool writeTeachTopView(const std::string& dir, const World& world, const VisualMemory& memory,
+                       const TeachGroundTruth& truth, std::string* error = nullptr);
+
+}  // namespace vmnav

@@ -1,0 +1,184 @@
+#pragma once
+/// @file
+/// The navigation pipeline (DESIGN §2.5): localize, plan the visual route, follow
+/// it key image by key image with homography-based state estimation and the
+/// chained-form law, stop on the goal; on tracking loss stop, relocalize, replan.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/core/drive.h"
+#include "vmnav/core/image_source.h"
+#include "vmnav/geometry/planar_state.h"
+#include "vmnav/geometry/ray_homography.h"
+#include "vmnav/memory/localizer.h"
+#include "vmnav/memory/visual_memory.h"
+#include "vmnav/tracking/correspondences.h"
+#include "vmnav/tracking/tracker_kind.h"
+
+namespace vmnav {
+
+/// Which steering law is used.
+enum class ControllerKind {
+  kChainedForm,  ///< law (4) on (y, theta) from the homography (the method)
+  kBearing,      ///< baseline: omega from the median bearing offset, odometry for progress
+};
+
+/// Parses "chained" / "bearing" (throws InputError naming `option`).
+ControllerKind parseControllerKind(const std::string& text, const std::string& option = "--controller");
+/// "chained" / "bearing".
+std::string toString(ControllerKind kind);
+
+/// Options of the bearing-only baseline.
+struct BearingControllerOptions {
+  double gain = 1.0;  ///< omega per radian of median bearing offset (1/s)
+};
+
+/// Options of Navigator. Defaults work for the shipped cameras at 0.2 m/s and 30 Hz.
+struct NavigatorOptions {
+  TrackerKind tracker = TrackerKind::kFeatures;
+  ControllerKind controller = ControllerKind::kChainedForm;
+  ChainedFormControllerOptions control;        ///< the law and speed profile
+  BearingControllerOptions bearing;            ///< baseline gains
+  RayHomographyOptions homography;             ///< robust estimation
+  LocalizerOptions localizer;                  ///< closest key image search
+  int min_correspondences = 12;   ///< fewer verified pairs: no safe estimate this frame
+  double switch_distance = 0.10;  ///< an intermediate key image is reached when s > -this (m)
+  double hold_time = 0.4;         ///< keep the last command this long without an estimate (s)
+  double lost_timeout = 1.0;      ///< no estimate this long: stop and relocalize (s)
+  double relocalize_timeout = 8.0;///< relocalization attempts this long before giving up (s)
+  int max_relocalizations = 20;   ///< give up after this many stop/relocalize cycles
+  double mission_timeout = 600.0; ///< stop with "timeout" after this mission time (s)
+  double nominal_dk = 2.0;        ///< plane distance when a key image has no estimate (m)
+  /// Fit the homography to the floor first: correspondences whose key ray points
+  /// below the horizon by more than `floor_min_depression` are tried alone; when
+  /// they give a plane whose normal is within `floor_max_tilt` of the robot's
+  /// vertical, its distance is the camera height known from rMc (exact metric
+  /// scale, the same plane in every frame). Otherwise all correspondences are used
+  /// with the key image's taught dk.
+  bool prefer_floor_plane = true;
+  double floor_min_depression = 0.09;  ///< (rad), about 5 deg
+  double floor_max_tilt = 0.17;        ///< (rad), about 10 deg
+  /// Throws InputError naming every bad field.
+  void validate() const;
+};
+
+/// State of the navigation state machine.
+enum class NavigationPhase {
+  kLocalizing,    ///< waiting for the first localization and route
+  kFollowing,     ///< following the route
+  kRelocalizing,  ///< stopped after a loss, looking for the closest key image again
+  kGoalReached,   ///< done, on the goal key image
+  kFailed,        ///< stopped for good; see StopReason
+};
+
+/// Why a mission ended.
+enum class StopReason {
+  kNone,             ///< still running
+  kGoalReached,      ///< success
+  kLost,             ///< tracking lost and relocalization failed
+  kTimeout,          ///< mission timeout
+  kUnreachableGoal,  ///< no route from the localized key image to the goal
+  kNotLocalized,     ///< the first image matches no key image
+  kEndOfStream,      ///< the image source ended before the goal
+};
+
+/// "goal_reached", "lost", "timeout", "unreachable_goal", "not_localized", "end_of_stream", "none".
+std::string toString(StopReason reason);
+/// "localizing", "following", "relocalizing", "goal_reached", "failed".
+std::string toString(NavigationPhase phase);
+
+/// Everything the navigator computed for one frame (for logs, plots and video).
+struct NavigationStepReport {
+  int frame_index = 0;
+  double timestamp = 0.0;              ///< (s)
+  NavigationPhase phase = NavigationPhase::kLocalizing;
+  int target_key = -1;                 ///< key image id targeted this frame (-1: none)
+  int route_position = -1;             ///< index of the target in the route
+  int correspondences = 0;             ///< pairs from the source
+  int inliers = 0;                     ///< homography inliers
+  bool estimate_ok = false;            ///< the state below was measured this frame
+  bool floor_plane = false;            ///< the homography was the floor's (metric scale from rMc)
+  PlanarState state;                   ///< estimated (s, y, theta) wrt the target
+  VelocityCommand command;             ///< what to send (finite, within limits)
+  bool switched = false;               ///< the target advanced this frame
+  bool dropped_frame = false;          ///< the frame had no image
+  double frame_ms = 0.0;               ///< perception + estimation + control time (ms)
+  std::string event;                   ///< e.g. "localized at 3", "lost", "replanned"
+  std::vector<cv::Point2f> cur_points; ///< inlier points in the current image (for video)
+  std::vector<cv::Point2f> key_points; ///< their matches in the key image
+};
+
+/// The navigation pipeline, independent of where images and odometry come from.
+/// Usage: construct, setGoal(), then for each frame call step() and send its
+/// command until finished().
+class Navigator {
+ public:
+  /// `rig` is the camera as calibrated for navigation (may differ from the one
+  /// stored in the memory; both key and current points are lifted with it).
+  Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options = {});
+  ~Navigator();
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
+
+  /// The goal key image id (throws InputError when it is not in the memory).
+  void setGoal(int goal_key_id);
+  /// Processes one frame and returns the command to send now.
+  NavigationStepReport step(const Frame& frame, const Odometry& odometry);
+  /// The mission is over (goal reached or failed); the last command was a stop.
+  bool finished() const;
+  /// Why it ended (kNone while running).
+  StopReason stopReason() const { return stop_reason_; }
+  /// The current visual route (empty before localization).
+  const Route& route() const { return route_; }
+  /// Number of stop → relocalize → replan cycles so far.
+  int relocalizations() const { return relocalizations_; }
+  /// The options in use.
+  const NavigatorOptions& options() const { return options_; }
+
+ private:
+  struct Impl;
+  void stopWith(StopReason reason, NavigationStepReport& report, const std::string& event);
+  bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
+  void setTarget(int route_position);
+  bool measure(const cv::Mat& image, NavigationStepReport& report);
+  VelocityCommand bearingCommand(const NavigationStepReport& report, const Odometry& odometry, bool final_target,
+                                 bool& reached);
+
+  const VisualMemory& memory_;
+  CameraRig rig_;
+  NavigatorOptions options_;
+  std::unique_ptr<Impl> impl_;
+  int goal_ = -1;
+  Route route_;
+  int route_pos_ = -1;
+  NavigationPhase phase_ = NavigationPhase::kLocalizing;
+  StopReason stop_reason_ = StopReason::kNone;
+  double start_time_ = -1.0;
+  double last_estimate_time_ = -1.0;
+  double lost_since_ = -1.0;
+  double last_time_ = 0.0;
+  int relocalizations_ = 0;
+  VelocityCommand last_command_;
+  Odometry target_odometry_start_;
+  double target_odometric_distance_ = 0.0;
+};
+
+/// Options of runMission().
+struct MissionOptions {
+  int max_frames = 1000000;  ///< hard bound on the loop
+};
+
+/// Per-frame callback of runMission() (logging, video, progress).
+using MissionCallback = std::function<void(const Frame&, const NavigationStepReport&)>;
+
+/// Runs the loop: next frame → step → send, until the navigator finishes or the
+/// source ends. Always sends a final stop (V = 0, omega = 0).
+StopReason runMission(ImageSource& source, Drive& drive, Navigator& navigator, const MissionCallback& callback,
+                      const MissionOptions& options = {});
+
+}  // namespace vmnav

@@ -1,0 +1,98 @@
+#pragma once
+/// @file
+/// The teach pipeline (DESIGN §1, §2.6): record key images along each driven path,
+/// estimate their plane distances from odometry and homographies, build the
+/// visual memory, find its junctions and report its connectivity.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/core/drive.h"
+#include "vmnav/core/image_source.h"
+#include "vmnav/geometry/ray_homography.h"
+#include "vmnav/memory/junction_finder.h"
+#include "vmnav/memory/visual_memory.h"
+#include "vmnav/teach/key_image_selector.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/tracker_kind.h"
+
+namespace vmnav {
+
+/// Options of the teach pipeline.
+struct TeachOptions {
+  TrackerKind tracker = TrackerKind::kFeatures;  ///< what is tracked to select key images
+  KeyImageSelectorOptions selector;              ///< when to store a key image
+  FeatureDetectorOptions features;               ///< features stored with each key image
+  JunctionFinderOptions junctions;               ///< automatic junctions (Proposition 1)
+  RayHomographyOptions homography;               ///< for the plane distance estimates
+  double nominal_dk = 2.0;      ///< plane distance when it cannot be estimated (m)
+  double min_dk = 0.3;          ///< estimates outside [min_dk, max_dk] fall back to nominal (m)
+  double max_dk = 30.0;         ///< (m)
+  double min_dk_baseline = 0.1; ///< odometric baseline needed for an estimate (m)
+  double max_curvature = 2.5;   ///< Hypothesis 1: |dyaw| / distance between key images bound (1/m)
+  /// Throws InputError naming every bad field.
+  void validate() const;
+};
+
+/// One key image recorded during teach, before the memory is built.
+struct RecordedKeyImage {
+  cv::Mat image;           ///< 8-bit gray
+  Odometry odometry;       ///< wheel odometry when it was taken
+  double timestamp = 0.0;  ///< (s)
+  int frame_index = 0;
+  int verified_matches = 0;  ///< verified correspondences with the previous key image (0 for the first)
+};
+
+/// A recorded visual path.
+struct RecordedPath {
+  std::string name;
+  std::vector<RecordedKeyImage> keys;
+  int frames = 0;  ///< frames seen
+};
+
+/// Records the key images of one path from a stream of frames and odometry.
+class PathRecorder {
+ public:
+  PathRecorder(const CameraRig& rig, const TeachOptions& options, const std::string& name);
+  ~PathRecorder();
+  PathRecorder(const PathRecorder&) = delete;
+  PathRecorder& operator=(const PathRecorder&) = delete;
+  /// Feeds one frame (dropped frames are ignored); returns true when a key image was stored.
+  bool addFrame(const Frame& frame, const Odometry& odometry);
+  /// Ends the path (stores its last frame as the final key image) and returns it.
+  RecordedPath finish();
+  /// Key images stored so far.
+  int keyImageCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What buildMemory() did.
+struct TeachReport {
+  struct PathInfo {
+    std::string name;
+    int path_id = -1;
+    int key_images = 0;
+    int frames = 0;
+    int dk_estimated = 0;   ///< key images whose dk was estimated
+    double length_odometry_m = 0.0;
+  };
+  std::vector<PathInfo> paths;
+  int junctions = 0;
+  ConnectivityReport connectivity;
+  /// Human-readable summary (several lines).
+  std::string text() const;
+};
+
+/// Builds the memory from recorded paths: features, global descriptors,
+/// odometry between consecutive key images, plane distances dk, junctions,
+/// connectivity. Throws InputError when a path violates Hypothesis 1 (backwards
+/// motion or a turn sharper than `max_curvature` between two key images).
+VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& paths, const TeachOptions& options,
+                         TeachReport* report = nullptr);
+
+}  // namespace vmnav

@@ -1,0 +1,424 @@
+#include "vmnav/navigate/navigator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "vmnav/core/error.h"
+
+namespace vmnav {
+
+namespace {
+double wrapAngle(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+VelocityCommand stopCommand() { return {0.0, 0.0}; }
+}  // namespace
+
+ControllerKind parseControllerKind(const std::string& text, const std::string& option) {
+  if (text == "chained") return ControllerKind::kChainedForm;
+  if (text == "bearing") return ControllerKind::kBearing;
+  throw InputError(option, "", "expected 'chained' or 'bearing', got '" + text + "'");
+}
+
+std::string toString(ControllerKind kind) { return kind == ControllerKind::kBearing ? "bearing" : "chained"; }
+
+std::string toString(StopReason reason) {
+  switch (reason) {
+    case StopReason::kNone: return "none";
+    case StopReason::kGoalReached: return "goal_reached";
+    case StopReason::kLost: return "lost";
+    case StopReason::kTimeout: return "timeout";
+    case StopReason::kUnreachableGoal: return "unreachable_goal";
+    case StopReason::kNotLocalized: return "not_localized";
+    case StopReason::kEndOfStream: return "end_of_stream";
+  }
+  return "none";
+}
+
+std::string toString(NavigationPhase phase) {
+  switch (phase) {
+    case NavigationPhase::kLocalizing: return "localizing";
+    case NavigationPhase::kFollowing: return "following";
+    case NavigationPhase::kRelocalizing: return "relocalizing";
+    case NavigationPhase::kGoalReached: return "goal_reached";
+    case NavigationPhase::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+void NavigatorOptions::validate() const {
+  std::vector<std::string> bad;
+  auto check = [&bad](bool ok, const std::string& field, double v, const std::string& rule) {
+    if (!ok) bad.push_back("field '" + field + "' " + rule + ", got " + formatValue(v));
+  };
+  check(min_correspondences >= 4, "min_correspondences", min_correspondences, "must be >= 4");
+  check(std::isfinite(switch_distance) && switch_distance >= 0 && switch_distance < 2, "switch_distance",
+        switch_distance, "must be in [0, 2) m");
+  check(std::isfinite(hold_time) && hold_time >= 0, "hold_time", hold_time, "must be >= 0 s");
+  check(std::isfinite(lost_timeout) && lost_timeout > 0, "lost_timeout", lost_timeout, "must be > 0 s");
+  check(std::isfinite(relocalize_timeout) && relocalize_timeout > 0, "relocalize_timeout", relocalize_timeout,
+        "must be > 0 s");
+  check(max_relocalizations >= 0, "max_relocalizations", max_relocalizations, "must be >= 0");
+  check(std::isfinite(mission_timeout) && mission_timeout > 0, "mission_timeout", mission_timeout,
+        "must be > 0 s");
+  check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
+  check(std::isfinite(bearing.gain) && bearing.gain > 0, "bearing.gain", bearing.gain, "must be > 0");
+  if (!bad.empty()) {
+    std::ostringstream os;
+    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
+    throw InputError("navigator options", "", os.str());
+  }
+  control.validate();
+  homography.validate();
+  localizer.validate();
+}
+
+struct Navigator::Impl {
+  std::unique_ptr<CorrespondenceSource> source;
+  std::unique_ptr<Localizer> localizer;
+  ChainedFormController controller;
+  Eigen::Vector3d previous_normal = Eigen::Vector3d::Zero();
+  double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
+  bool bearing_ok = false;
+  explicit Impl(const ChainedFormControllerOptions& c) : controller(c) {}
+};
+
+Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options)
+    : memory_(memory), rig_(rig), options_(options) {
+  options_.validate();
+  if (memory_.empty()) throw InputError("memory", "", "the visual memory holds no key image");
+  impl_ = std::make_unique<Impl>(options_.control);
+  impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed);
+  impl_->localizer = std::make_unique<Localizer>(memory_, options_.localizer);
+}
+
+Navigator::~Navigator() = default;
+
+void Navigator::setGoal(int goal_key_id) {
+  if (!memory_.hasKeyImage(goal_key_id))
+    throw InputError("--goal", "", "no key image with id " + std::to_string(goal_key_id) + " in the memory");
+  goal_ = goal_key_id;
+}
+
+bool Navigator::finished() const {
+  return phase_ == NavigationPhase::kGoalReached || phase_ == NavigationPhase::kFailed;
+}
+
+void Navigator::stopWith(StopReason reason, NavigationStepReport& report, const std::string& event) {
+  stop_reason_ = reason;
+  phase_ = reason == StopReason::kGoalReached ? NavigationPhase::kGoalReached : NavigationPhase::kFailed;
+  report.phase = phase_;
+  report.command = stopCommand();
+  report.event = event;
+  last_command_ = stopCommand();
+}
+
+void Navigator::setTarget(int route_position) {
+  route_pos_ = route_position;
+  const KeyImage& key = memory_.keyImage(route_.steps[route_pos_].key_id);
+  TrackingTarget target;
+  target.key_id = key.id;
+  target.image = key.image;
+  target.features = key.features;
+  impl_->source->setTarget(target);
+  impl_->previous_normal.setZero();
+  target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
+}
+
+bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& report) {
+  const LocalizationResult loc = impl_->localizer->localize(image);
+  if (!loc.found) {
+    report.event = "localization: no key image found";
+    return false;
+  }
+  Route route = memory_.planRoute(loc.key_id, goal_);
+  if (!route.found) {
+    stopWith(StopReason::kUnreachableGoal, report,
+             "no route from key image " + std::to_string(loc.key_id) + " to goal " + std::to_string(goal_) +
+                 ": " + route.reason);
+    return false;
+  }
+  route_ = std::move(route);
+  std::ostringstream os;
+  os << "localized at key image " << loc.key_id << " (score " << loc.score << "), route of " << route_.size()
+     << " key images";
+  report.event = os.str();
+  setTarget(0);
+  impl_->controller.reset();
+  return true;
+}
+
+bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
+  const KeyImage& key = memory_.keyImage(route_.steps[route_pos_].key_id);
+  CorrespondenceResult corr = impl_->source->update(image);
+  report.target_key = key.id;
+  report.route_position = route_pos_;
+  report.correspondences = static_cast<int>(corr.pairs.size());
+  impl_->bearing_ok = false;
+  if (corr.lost || static_cast<int>(corr.pairs.size()) < options_.min_correspondences) return false;
+
+  RayHomographyOptions hopt = options_.homography;
+  hopt.seed = options_.homography.seed + static_cast<std::uint64_t>(report.frame_index);
+  const vpRotationMatrix rRc_vp = rig_.rMc.getRotationMatrix();
+  Eigen::Matrix3d rRc;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rRc(i, j) = rRc_vp[i][j];
+  const double camera_height = rig_.rMc[2][3];
+
+  // Candidate subsets: the floor first (when asked), then every correspondence.
+  std::vector<std::vector<std::size_t>> subsets;
+  if (options_.prefer_floor_plane && camera_height > 0.05) {
+    std::vector<std::size_t> floor;
+    const double sin_dep = std::sin(options_.floor_min_depression);
+    for (std::size_t i = 0; i < corr.pairs.size(); ++i)
+      if ((rRc * corr.pairs.key_rays[i]).z() < -sin_dep) floor.push_back(i);
+    if (static_cast<int>(floor.size()) >= options_.min_correspondences) subsets.push_back(std::move(floor));
+  }
+  {
+    std::vector<std::size_t> all(corr.pairs.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    subsets.push_back(std::move(all));
+  }
+
+  for (std::size_t attempt = 0; attempt < subsets.size(); ++attempt) {
+    const std::vector<std::size_t>& idx = subsets[attempt];
+    const bool floor_attempt = options_.prefer_floor_plane && attempt + 1 < subsets.size();
+    std::vector<Eigen::Vector3d> cur, keyr;
+    cur.reserve(idx.size());
+    keyr.reserve(idx.size());
+    for (std::size_t i : idx) {
+      cur.push_back(corr.pairs.cur_rays[i]);
+      keyr.push_back(corr.pairs.key_rays[i]);
+    }
+    const RayHomographyResult H = estimateRayHomography(cur, keyr, hopt);
+    if (!H.ok || H.num_inliers < options_.min_correspondences) continue;
+    std::vector<Eigen::Vector3d> key_in, cur_in;
+    std::vector<std::size_t> in_idx;
+    for (std::size_t j = 0; j < idx.size(); ++j) {
+      if (!H.inliers[j]) continue;
+      key_in.push_back(keyr[j]);
+      cur_in.push_back(cur[j]);
+      in_idx.push_back(idx[j]);
+    }
+    PlanarStateOptions sopt;
+    sopt.rMc = rig_.rMc;
+    sopt.dk = key.dk_estimated ? key.dk : options_.nominal_dk;
+    sopt.previous_normal_k = impl_->previous_normal;
+    PlanarStateEstimate est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
+    if (!est.ok) continue;
+    // Is the plane the floor? n_k points from the key camera to the plane.
+    const Eigen::Vector3d n_r = rRc * est.solution.nk;
+    const bool is_floor = -n_r.z() > std::cos(options_.floor_max_tilt);
+    if (floor_attempt && !is_floor) continue;
+    if (is_floor && camera_height > 0.05) {
+      sopt.dk = camera_height;
+      sopt.previous_normal_k = est.solution.nk;
+      est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
+      if (!est.ok) continue;
+    }
+    if (!std::isfinite(est.state.s) || !std::isfinite(est.state.y) || !std::isfinite(est.state.theta)) continue;
+    report.inliers = H.num_inliers;
+    std::vector<double> bearings;
+    for (std::size_t i : in_idx) {
+      report.cur_points.push_back(corr.pairs.cur_px[i]);
+      report.key_points.push_back(corr.pairs.key_px[i]);
+      const Eigen::Vector3d rc = rRc * corr.pairs.cur_rays[i], rk = rRc * corr.pairs.key_rays[i];
+      bearings.push_back(wrapAngle(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
+    }
+    if (!bearings.empty()) {
+      std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
+      impl_->median_bearing = bearings[bearings.size() / 2];
+      impl_->bearing_ok = true;
+    }
+    impl_->previous_normal = est.solution.nk;
+    report.state = est.state;
+    report.estimate_ok = true;
+    report.floor_plane = is_floor;
+    return true;
+  }
+  return false;
+}
+
+VelocityCommand Navigator::bearingCommand(const NavigationStepReport& report, const Odometry& odometry,
+                                          bool final_target, bool& reached) {
+  // Longitudinal progress from odometry since the target was set (as teach-and-repeat systems do).
+  const double travelled =
+      std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
+  const double remaining = target_odometric_distance_ - travelled;
+  reached = remaining <= (final_target ? options_.control.stop_tolerance : options_.switch_distance);
+  PlanarState pseudo;
+  pseudo.s = -std::max(remaining, 0.0);
+  ControlOutput out = impl_->controller.compute(pseudo, final_target, report.frame_index > 0 ? 1.0 / 30 : 0.0);
+  VelocityCommand cmd = out.command;
+  cmd.omega = impl_->bearing_ok ? options_.bearing.gain * impl_->median_bearing : 0.0;
+  cmd.omega = std::clamp(cmd.omega, -options_.control.max_omega, options_.control.max_omega);
+  if (final_target && reached) cmd = stopCommand();
+  return cmd;
+}
+
+NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometry) {
+  const auto t0 = std::chrono::steady_clock::now();
+  NavigationStepReport report;
+  report.frame_index = frame.index;
+  report.timestamp = frame.timestamp;
+  if (start_time_ < 0) start_time_ = frame.timestamp;
+  const double dt = std::clamp(frame.timestamp - last_time_, 0.0, 0.5);
+  last_time_ = frame.timestamp;
+  auto finish = [&]() {
+    report.phase = phase_;
+    if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) report.command = stopCommand();
+    report.frame_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return report;
+  };
+
+  if (finished()) {
+    report.command = stopCommand();
+    return finish();
+  }
+  if (goal_ < 0) throw InputError("navigator", "goal", "setGoal() was not called");
+  if (frame.timestamp - start_time_ > options_.mission_timeout) {
+    stopWith(StopReason::kTimeout, report, "mission timeout");
+    return finish();
+  }
+  report.dropped_frame = frame.image.empty();
+
+  if (phase_ == NavigationPhase::kLocalizing || phase_ == NavigationPhase::kRelocalizing) {
+    report.command = stopCommand();
+    if (lost_since_ < 0) lost_since_ = frame.timestamp;
+    if (!report.dropped_frame && localizeAndPlan(frame.image, report)) {
+      if (phase_ == NavigationPhase::kRelocalizing) report.event = "replanned: " + report.event;
+      phase_ = NavigationPhase::kFollowing;
+      lost_since_ = -1;
+      last_estimate_time_ = frame.timestamp;
+      target_odometry_start_ = odometry;
+    } else if (finished()) {
+      return finish();
+    } else if (frame.timestamp - lost_since_ > options_.relocalize_timeout) {
+      stopWith(phase_ == NavigationPhase::kLocalizing ? StopReason::kNotLocalized : StopReason::kLost, report,
+               "no key image found for " + formatValue(options_.relocalize_timeout) + " s");
+      return finish();
+    } else {
+      return finish();
+    }
+  }
+
+  // Following.
+  if (report.dropped_frame) {
+    const bool hold = frame.timestamp - last_estimate_time_ <= options_.hold_time;
+    report.command = hold ? last_command_ : stopCommand();
+    report.target_key = route_.steps[route_pos_].key_id;
+    report.route_position = route_pos_;
+    return finish();
+  }
+
+  bool ok = measure(frame.image, report);
+  // Advance the target while the current one is reached (or passed).
+  const bool chained = options_.controller == ControllerKind::kChainedForm;
+  for (int guard = 0; guard < 4; ++guard) {
+    const bool final_target = route_pos_ + 1 >= route_.size();
+    if (final_target) break;
+    bool reached = false;
+    if (chained) {
+      reached = ok && report.state.s > -options_.switch_distance;
+    } else {
+      const double travelled =
+          std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
+      reached = travelled >= target_odometric_distance_ - options_.switch_distance;
+    }
+    if (!reached) break;
+    setTarget(route_pos_ + 1);
+    target_odometry_start_ = odometry;
+    report.switched = true;
+    report.cur_points.clear();
+    report.key_points.clear();
+    report.inliers = 0;
+    report.estimate_ok = false;
+    ok = measure(frame.image, report);
+  }
+  if (!ok && route_pos_ + 1 < route_.size() && chained &&
+      frame.timestamp - last_estimate_time_ > options_.hold_time) {
+    // The target is not usable: try the next key image of the route.
+    const int saved = route_pos_;
+    setTarget(route_pos_ + 1);
+    report.cur_points.clear();
+    report.key_points.clear();
+    ok = measure(frame.image, report);
+    if (ok) {
+      report.switched = true;
+      report.event = "skipped key image " + std::to_string(route_.steps[saved].key_id);
+      target_odometry_start_ = odometry;
+    } else {
+      setTarget(saved);
+    }
+  }
+
+  const bool final_target = route_pos_ + 1 >= route_.size();
+  if (ok) {
+    last_estimate_time_ = frame.timestamp;
+    lost_since_ = -1;
+    if (chained) {
+      ControlOutput out = impl_->controller.compute(report.state, final_target, dt);
+      report.command = out.command;
+      if (final_target && out.goal_reached) {
+        stopWith(StopReason::kGoalReached, report, "goal key image reached");
+        return finish();
+      }
+    } else {
+      bool reached = false;
+      report.command = bearingCommand(report, odometry, final_target, reached);
+      if (final_target && reached) {
+        stopWith(StopReason::kGoalReached, report, "goal key image reached (odometry)");
+        return finish();
+      }
+    }
+    last_command_ = report.command;
+    return finish();
+  }
+
+  // No estimate this frame.
+  const double since = frame.timestamp - last_estimate_time_;
+  if (since <= options_.hold_time) {
+    report.command = last_command_;
+  } else if (since <= options_.lost_timeout) {
+    report.command = {0.0, 0.0};
+    if (report.event.empty()) report.event = "no estimate: holding still";
+  } else {
+    report.command = stopCommand();
+    if (relocalizations_ >= options_.max_relocalizations) {
+      stopWith(StopReason::kLost, report, "tracking lost, relocalization budget exhausted");
+      return finish();
+    }
+    ++relocalizations_;
+    phase_ = NavigationPhase::kRelocalizing;
+    lost_since_ = frame.timestamp;
+    impl_->controller.reset();
+    last_command_ = stopCommand();
+    report.event = "lost: stopped, relocalizing";
+  }
+  return finish();
+}
+
+StopReason runMission(ImageSource& source, Drive& drive, Navigator& navigator, const MissionCallback& callback,
+                      const MissionOptions& options) {
+  StopReason reason = StopReason::kEndOfStream;
+  for (int i = 0; i < options.max_frames; ++i) {
+    std::optional<Frame> frame = source.next();
+    if (!frame) break;
+    NavigationStepReport report = navigator.step(*frame, drive.odometry());
+    drive.send(report.command);
+    if (callback) callback(*frame, report);
+    if (navigator.finished()) {
+      reason = navigator.stopReason();
+      break;
+    }
+  }
+  drive.send({0.0, 0.0});
+  return reason;
+}
+
+}  // namespace vmnav

@@ -1,0 +1,194 @@
+// buildMemory(): from recorded paths to a visual memory (features, descriptors,
+// odometry between key images, plane distances, junctions, connectivity).
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "vmnav/core/error.h"
+#include "vmnav/geometry/planar_state.h"
+#include "vmnav/memory/global_descriptor.h"
+#include "vmnav/teach/teach_pipeline.h"
+#include "vmnav/tracking/feature_matcher.h"
+
+namespace vmnav {
+namespace {
+
+double wrap(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+/// (dx, dy, dyaw) of odometry pose `b` in the robot frame of `a`.
+Eigen::Vector3d relativeOdometry(const Odometry& a, const Odometry& b) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return {c * dx + s * dy, -s * dx + c * dy, wrap(b.yaw - a.yaw)};
+}
+
+vpHomogeneousMatrix planarMotion(const Eigen::Vector3d& d) {
+  vpHomogeneousMatrix M;
+  M.buildFrom(vpTranslationVector(d.x(), d.y(), 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, d.z())));
+  return M;
+}
+
+/// Plane distance of key image `key` from the pair (`cur`, `key`) and the robot
+/// displacement `rkMrc` (current robot in the key robot frame, from odometry).
+/// Returns <= 0 when it cannot be estimated.
+double estimatePlaneDistance(const CameraRig& rig, const KeyImage& cur, const KeyImage& key,
+                             const vpHomogeneousMatrix& rkMrc, const TeachOptions& o) {
+  if (cur.features.keypoints.empty() || key.features.keypoints.empty()) return -1;
+  const std::vector<cv::DMatch> matches = matchFeatures(cur.features, key.features);
+  std::vector<Eigen::Vector3d> cur_rays, key_rays;
+  for (const cv::DMatch& m : matches) {
+    const cv::Point2f pc = cur.features.keypoints[m.queryIdx].pt, pk = key.features.keypoints[m.trainIdx].pt;
+    auto rc = rig.camera.lift({pc.x, pc.y});
+    auto rk = rig.camera.lift({pk.x, pk.y});
+    if (rc && rk) {
+      cur_rays.push_back(*rc);
+      key_rays.push_back(*rk);
+    }
+  }
+  if (cur_rays.size() < 12) return -1;
+  const RayHomographyResult H = estimateRayHomography(cur_rays, key_rays, o.homography);
+  if (!H.ok) return -1;
+  std::vector<Eigen::Vector3d> ki, ci;
+  for (std::size_t i = 0; i < cur_rays.size(); ++i)
+    if (H.inliers[i]) {
+      ki.push_back(key_rays[i]);
+      ci.push_back(cur_rays[i]);
+    }
+  PlanarStateOptions so;
+  so.rMc = rig.rMc;
+  so.dk = 1.0;
+  const PlanarStateEstimate est = estimatePlanarState(H.cHk, ki, ci, so);
+  if (!est.ok) return -1;
+  const double t_over_d = est.solution.ctk_over_d.norm();
+  // The camera displacement from odometry: cMk = rMc^-1 * (rkMrc)^-1 * rMc.
+  const vpHomogeneousMatrix cMk = rig.rMc.inverse() * rkMrc.inverse() * rig.rMc;
+  const double t = cMk.getTranslationVector().frobeniusNorm();
+  if (t < o.min_dk_baseline || t_over_d < 1e-6) return -1;
+  const double dk = t / t_over_d;
+  if (!std::isfinite(dk) || dk < o.min_dk || dk > o.max_dk) return -1;
+  return dk;
+}
+
+}  // namespace
+
+void TeachOptions::validate() const {
+  std::vector<std::string> bad;
+  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
+    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
+  };
+  check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
+  check(std::isfinite(min_dk) && min_dk > 0, "min_dk", min_dk, "must be > 0 m");
+  check(std::isfinite(max_dk) && max_dk > min_dk, "max_dk", max_dk, "must be > min_dk");
+  check(std::isfinite(min_dk_baseline) && min_dk_baseline >= 0, "min_dk_baseline", min_dk_baseline,
+        "must be >= 0 m");
+  check(std::isfinite(max_curvature) && max_curvature >= 0, "max_curvature", max_curvature,
+        "must be >= 0 1/m (0: no check)");
+  if (!bad.empty()) {
+    std::ostringstream os;
+    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
+    throw InputError("teach options", "", os.str());
+  }
+  selector.validate();
+  features.validate();
+  junctions.validate();
+  homography.validate();
+}
+
+std::string TeachReport::text() const {
+  std::ostringstream os;
+  os << "teach: " << paths.size() << " visual paths\n";
+  for (const PathInfo& p : paths)
+    os << "  path " << p.path_id << " '" << p.name << "': " << p.key_images << " key images from " << p.frames
+       << " frames, " << std::fixed << std::setprecision(2) << p.length_odometry_m << " m (odometry), dk estimated for "
+       << p.dk_estimated << "\n";
+  os << "  junctions: " << junctions << "\n";
+  os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
+  if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
+  os << "\n";
+  if (!connectivity.summary.empty()) os << "  " << connectivity.summary << "\n";
+  return os.str();
+}
+
+VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& paths, const TeachOptions& options,
+                         TeachReport* report) {
+  options.validate();
+  VisualMemory memory(rig);
+  const cv::Mat mask = rig.camera.fieldOfViewMask();
+  TeachReport rep;
+  for (const RecordedPath& rp : paths) {
+    if (rp.keys.empty()) throw InputError(rp.name, "", "path has no key image");
+    std::vector<KeyImage> keys;
+    double length = 0;
+    for (std::size_t i = 0; i < rp.keys.size(); ++i) {
+      const RecordedKeyImage& r = rp.keys[i];
+      if (r.image.empty() || r.image.type() != CV_8UC1 || r.image.cols != rig.camera.width() ||
+          r.image.rows != rig.camera.height())
+        throw InputError(rp.name, "key image " + std::to_string(i),
+                         "image must be 8-bit gray of the camera's size " + std::to_string(rig.camera.width()) + "x" +
+                             std::to_string(rig.camera.height()));
+      KeyImage k;
+      k.image = r.image.clone();
+      k.features = detectFeatures(k.image, mask, options.features);
+      k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, memory.descriptor_options);
+      if (i > 0) {
+        k.odo_from_previous = relativeOdometry(rp.keys[i - 1].odometry, r.odometry);
+        const double dist = k.odo_from_previous.head<2>().norm();
+        length += dist;
+        if (options.max_curvature > 0) {
+          // Hypothesis 1: forward motion with a bounded turn between consecutive key images.
+          if (k.odo_from_previous.x() < -0.02)
+            throw InputError(rp.name, "key image " + std::to_string(i),
+                             "violates Hypothesis 1: the robot moved backwards (dx = " +
+                                 formatValue(k.odo_from_previous.x()) + " m) since the previous key image");
+          const double curvature = std::abs(k.odo_from_previous.z()) / std::max(dist, 0.05);
+          if (curvature > options.max_curvature && std::abs(k.odo_from_previous.z()) > 0.2)
+            throw InputError(rp.name, "key image " + std::to_string(i),
+                             "violates Hypothesis 1: turn of " + formatValue(k.odo_from_previous.z() * 180 / M_PI) +
+                                 " deg over " + formatValue(dist) + " m exceeds the curvature bound " +
+                                 formatValue(options.max_curvature) + " 1/m");
+        }
+      }
+      k.dk = options.nominal_dk;
+      k.dk_estimated = false;
+      keys.push_back(std::move(k));
+    }
+    // Plane distances: key i from the pair (i-1 as current, i as key); the first key from (1, 0).
+    int estimated = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      double dk = -1;
+      if (i > 0) {
+        // Current = key i-1; its pose in key i's robot frame is the inverse of the odometry i-1 -> i.
+        const vpHomogeneousMatrix rkMrc = planarMotion(keys[i].odo_from_previous).inverse();
+        dk = estimatePlaneDistance(rig, keys[i - 1], keys[i], rkMrc, options);
+      } else if (keys.size() > 1) {
+        const vpHomogeneousMatrix rkMrc = planarMotion(keys[1].odo_from_previous);
+        dk = estimatePlaneDistance(rig, keys[1], keys[0], rkMrc, options);
+      }
+      if (dk > 0) {
+        keys[i].dk = dk;
+        keys[i].dk_estimated = true;
+        ++estimated;
+      }
+    }
+    const int pid = memory.addPath(rp.name, std::move(keys));
+    TeachReport::PathInfo info;
+    info.name = rp.name;
+    info.path_id = pid;
+    info.key_images = static_cast<int>(rp.keys.size());
+    info.frames = rp.frames;
+    info.dk_estimated = estimated;
+    info.length_odometry_m = length;
+    rep.paths.push_back(info);
+  }
+  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions).size());
+  rep.connectivity = memory.connectivity();
+  if (report) *report = rep;
+  return memory;
+}
+
+}  // namespace vmnav
