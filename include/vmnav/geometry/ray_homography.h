@@ -21,6 +21,11 @@ struct RayHomographyOptions {
   int min_inliers = 8;        ///< fewer inliers: the result is not ok
   bool refine = true;         ///< re-estimate on all inliers (normalized DLT + iterations)
   std::uint64_t seed = 1;     ///< RNG seed: same data and seed give the same result
+  /// Smallest spread of the inlier rays (rad: square root of the smallest
+  /// eigenvalue of their second-moment matrix, in either view) for the result to
+  /// count as `well_conditioned`. Rays in a tight cluster or on one great circle
+  /// (collinear image points) have a small spread.
+  double min_spread = 0.02;
   /// Throws InputError naming every bad field.
   void validate() const;
 };
@@ -34,6 +39,7 @@ struct RayHomographyResult {
   double rms_angle = 0.0;            ///< RMS angular residual of the inliers (rad)
   int iterations = 0;                ///< RANSAC samples drawn
   bool well_conditioned = false;     ///< inliers spread enough for a stable estimate
+  double spread = 0.0;               ///< spread of the inlier rays (rad), see RayHomographyOptions::min_spread
   std::string reason;                ///< why not ok (empty when ok)
 };
 

@@ -1,0 +1,1 @@
+vmnav_add_test(NAME geometry_ray_homography_test SOURCES ray_homography_test.cpp LABELS unit)
