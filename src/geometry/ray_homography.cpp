@@ -25,7 +25,7 @@ constexpr double kMinimalRankThreshold = 1e-9;
 constexpr int kMaxDegenerateFactor = 10;
 /// Inlier re-selection rounds of the refinement.
 constexpr int kRefineRounds = 4;
-/// Levenberg–Marquardt iterations per refinement round.
+/// Damped least-squares iterations per refinement round.
 constexpr int kLmIterations = 6;
 /// Smallest eigenvalue gap (second smallest / largest eigenvalue of the
 /// conditioned DLT normal matrix) for a well-conditioned estimate.
@@ -39,7 +39,7 @@ bool finiteRay(const Eigen::Vector3d& v) { return v.allFinite() && v.squaredNorm
 
 /// Linear conditioning of a ray set: T = M^{-1/2}, M the second moment of the
 /// rays, so that the conditioned rays have an isotropic second moment (the
-/// sphere counterpart of Hartley's normalization; valid for any sign of z).
+/// sphere counterpart of the usual image-point normalization; valid for any sign of z).
 struct Conditioner {
   Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d T_inv = Eigen::Matrix3d::Identity();
@@ -227,7 +227,7 @@ double angularCost(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>&
   return cost;
 }
 
-/// Levenberg–Marquardt on the chord residual `normalize(H k) - c` over a fixed
+/// Damped least squares on the chord residual `normalize(H k) - c` over a fixed
 /// inlier set; H kept at unit Frobenius norm. Returns the refined H.
 Eigen::Matrix3d refineLm(const Eigen::Matrix3d& h0, const std::vector<Eigen::Vector3d>& cur,
                          const std::vector<Eigen::Vector3d>& key, const std::vector<int>& idx) {

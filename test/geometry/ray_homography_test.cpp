@@ -115,7 +115,7 @@ TEST(RayHomography, NoiseFreeCatadioptricWithRaysBehindTheImagePlane) {
 void checkNoisyScene(const SceneSpec& spec, const char* label) {
   const PlanarScene s = test::makePlanarScene(spec);
   RayHomographyOptions o;
-  o.inlier_angle = 5.0 * spec.noise_px * spec.camera.anglePerPixel();
+  o.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
   const RayHomographyResult r = estimateRayHomography(s.cur_rays, s.key_rays, o);
   ASSERT_TRUE(r.ok) << label << ": " << r.reason;
   EXPECT_TRUE(r.well_conditioned) << label;
@@ -123,9 +123,9 @@ void checkNoisyScene(const SceneSpec& spec, const char* label) {
   EXPECT_GE(c.recall, kMinInlierRecall) << label;
   EXPECT_LE(c.acceptance, kMaxOutlierAcceptance) << label;
   const double err = test::homographyTruthError(r.cHk, s);
-  const double err_px = err / spec.camera.anglePerPixel();
+  const double err_px = err / spec.camera.maxAnglePerPixel();
   std::printf("[%s] ray homography: %d inliers, %d samples, truth error %.4f px, rms residual %.4f px\n", label,
-              r.num_inliers, r.iterations, err_px, r.rms_angle / spec.camera.anglePerPixel());
+              r.num_inliers, r.iterations, err_px, r.rms_angle / spec.camera.maxAnglePerPixel());
   EXPECT_LT(err_px, kNoisyTruthErrorPx) << label;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) EXPECT_TRUE(std::isfinite(r.cHk(i, j)));
@@ -142,12 +142,12 @@ TEST(RayHomography, ManySeedsAndScenes) {
     spec.seed = seed * 31;
     const PlanarScene s = test::makePlanarScene(spec);
     RayHomographyOptions o;
-    o.inlier_angle = 5.0 * spec.noise_px * spec.camera.anglePerPixel();
+    o.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
     o.seed = seed;
     const RayHomographyResult r = estimateRayHomography(s.cur_rays, s.key_rays, o);
     ASSERT_TRUE(r.ok) << "seed " << seed << ": " << r.reason;
     EXPECT_GE(classify(r, s).recall, kMinInlierRecall) << "seed " << seed;
-    EXPECT_LT(test::homographyTruthError(r.cHk, s) / spec.camera.anglePerPixel(), kNoisyTruthErrorPx)
+    EXPECT_LT(test::homographyTruthError(r.cHk, s) / spec.camera.maxAnglePerPixel(), kNoisyTruthErrorPx)
         << "seed " << seed;
   }
 }
@@ -200,11 +200,11 @@ TEST(RayHomography, AntipodalOutliersAreRejected) {
   PlanarScene s = test::makePlanarScene(spec);
   for (std::size_t i = 0; i < s.cur_rays.size(); i += 4) s.cur_rays[i] = -s.cur_rays[i];
   RayHomographyOptions o;
-  o.inlier_angle = 5.0 * spec.noise_px * spec.camera.anglePerPixel();
+  o.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
   const RayHomographyResult r = estimateRayHomography(s.cur_rays, s.key_rays, o);
   ASSERT_TRUE(r.ok) << r.reason;
   for (std::size_t i = 0; i < s.cur_rays.size(); i += 4) EXPECT_EQ(r.inliers[i], 0) << i;
-  EXPECT_LT(test::homographyTruthError(r.cHk, s) / spec.camera.anglePerPixel(), kNoisyTruthErrorPx);
+  EXPECT_LT(test::homographyTruthError(r.cHk, s) / spec.camera.maxAnglePerPixel(), kNoisyTruthErrorPx);
 }
 
 TEST(RayHomography, CollinearPointsAreNotWellConditioned) {
@@ -248,7 +248,7 @@ TEST(RayHomography, TooFewAndInvalidRays) {
   key2[1] = Eigen::Vector3d(0, INFINITY, 1);
   cur2[2].setZero();
   RayHomographyOptions o;
-  o.inlier_angle = 5.0 * 0.5 * RefCamera::perspective().anglePerPixel();
+  o.inlier_angle = 5.0 * 0.5 * RefCamera::perspective().maxAnglePerPixel();
   r = estimateRayHomography(cur2, key2, o);
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.inliers[0], 0);

@@ -28,12 +28,16 @@ struct RefCamera {
 
   /// Pinhole 640x480 camera, f = 420 px.
   static RefCamera perspective() { return RefCamera{}; }
-  /// Catadioptric 640x480 camera (xi = 0.8, g = 110 px) with its axis pointing
-  /// down; sees from 60 deg below the horizon up to ~23 deg above it (z < 0 rays).
+  /// Catadioptric 800x800 camera (xi = 0.8, g = 200 px) with its axis pointing
+  /// down; sees from 60 deg below the horizon up to 20-30 deg above it (z < 0 rays).
   static RefCamera catadioptric() {
     RefCamera c;
+    c.width = 800;
+    c.height = 800;
+    c.u0 = 399.5;
+    c.v0 = 399.5;
     c.xi = 0.8;
-    c.g = 110.0;
+    c.g = 200.0;
     c.min_elevation = -60.0 * M_PI / 180.0;
     return c;
   }
@@ -64,10 +68,22 @@ struct RefCamera {
     return Eigen::Vector3d(lambda * x, lambda * y, lambda - xi).normalized();
   }
 
-  /// Angle (rad) seen by one pixel near the principal point.
+  /// Angle (rad) seen by one pixel (radially) where the scene is: near the
+  /// principal point for a pinhole, at the horizon for a catadioptric camera.
   double anglePerPixel() const {
-    const Eigen::Vector3d a = lift(Eigen::Vector2d(u0 + 60.0, v0));
-    const Eigen::Vector3d b = lift(Eigen::Vector2d(u0 + 61.0, v0));
+    const double r = isCatadioptric() ? g / xi : 60.0;
+    const Eigen::Vector3d a = lift(Eigen::Vector2d(u0 + r, v0));
+    const Eigen::Vector3d b = lift(Eigen::Vector2d(u0 + r + 1.0, v0));
+    return std::acos(std::min(1.0, a.dot(b)));
+  }
+
+  /// Largest angle (rad) seen by one pixel in the visible region: at the
+  /// principal point for a pinhole, at the inner mask edge for a catadioptric camera.
+  double maxAnglePerPixel() const {
+    double r = 0.0;
+    if (isCatadioptric()) r = g * std::cos(min_elevation) / (xi - std::sin(min_elevation));
+    const Eigen::Vector3d a = lift(Eigen::Vector2d(u0 + r, v0));
+    const Eigen::Vector3d b = lift(Eigen::Vector2d(u0 + r + 1.0, v0));
     return std::acos(std::min(1.0, a.dot(b)));
   }
 };
