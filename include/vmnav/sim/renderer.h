@@ -1,0 +1,93 @@
+#pragma once
+/// @file
+/// Offscreen rendering (OSMesa) of a World through a CentralCamera.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/camera/central_camera.h"
+#include "vmnav/sim/world.h"
+
+namespace vmnav {
+
+/// Options of Renderer.
+struct RendererOptions {
+  double near_clip = 0.02;   ///< nearest rendered distance (m)
+  double far_clip = 80.0;    ///< farthest rendered distance (m)
+  /// Side of each cube-map face (px) for catadioptric or distorted cameras;
+  /// 0 chooses it from the camera's finest angular resolution.
+  int cube_face_size = 0;
+  double cube_resolution_scale = 1.0;  ///< scales the automatic face size (dimensionless)
+  int anisotropy = 4;        ///< maximum anisotropic texture filtering (1 = off)
+  /// Relative standard deviation of a per-surface brightness factor (lighting
+  /// that differs from surface to surface, drawn once from `appearance_seed`).
+  double surface_gain_sigma = 0.0;
+  std::uint64_t appearance_seed = 1;  ///< seed of the per-surface factors
+  /// Throws InputError naming every bad field and value.
+  void validate() const;
+};
+
+/// An extra box drawn in the scene for one frame (e.g. an occluder); not in the
+/// physics.
+struct RenderBox {
+  vpHomogeneousMatrix wMb;             ///< box centre and orientation in the world (m)
+  Eigen::Vector3d size{0.3, 0.3, 0.3}; ///< extents along the box axes (m)
+  double gray = 90.0;                  ///< uniform colour, 0-255, modulated by a coarse pattern
+};
+
+/// Renders a World as seen by a central camera.
+///
+/// A pinhole camera without distortion is rendered directly with a projection
+/// built from K (pixel (0, 0) is the centre of the top-left pixel). Any other
+/// camera (xi > 0 or distortion) is rendered as a cube map of perspective faces
+/// around the camera centre, resampled per pixel (bilinear) through a lookup table
+/// of `CentralCamera::lift` built once; pixels outside the field-of-view mask are
+/// black (0).
+///
+/// Each Renderer owns an OSMesa context (creation takes tens of ms); reuse it.
+/// A Renderer may be used from one thread at a time.
+class Renderer {
+ public:
+  /// Builds the GL scene (textures, baked lighting). Throws InputError on bad
+  /// options or textures, std::runtime_error when OSMesa fails.
+  Renderer(const World& world, const CentralCamera& camera, const RendererOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Colour image (CV_8UC3, BGR) seen from camera pose `wMc` (camera frame: x
+  /// right, y down, z along the optical / mirror axis).
+  cv::Mat renderBgr(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra = {});
+  /// 8-bit gray image (CV_8UC1) seen from `wMc`.
+  cv::Mat renderGray(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra = {});
+
+  /// The camera rendered.
+  const CentralCamera& camera() const;
+  /// The options in use.
+  const RendererOptions& options() const;
+  /// Side of the cube-map faces (px), 0 for a direct perspective render.
+  int cubeFaceSize() const;
+  /// Number of cube faces rendered per frame (0 for a direct perspective render).
+  int cubeFacesUsed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Renders one gray view of `world` from `wMc` with the rig's camera, without
+/// physics or image effects. Keeps a small per-thread cache of Renderers keyed by
+/// world content and camera, so repeated calls are fast.
+cv::Mat renderView(const World& world, const CameraRig& rig, const vpHomogeneousMatrix& wMc);
+/// Same, with the camera given directly.
+cv::Mat renderView(const World& world, const CentralCamera& camera, const vpHomogeneousMatrix& wMc);
+/// Colour (BGR) variant of renderView.
+cv::Mat renderViewBgr(const World& world, const CentralCamera& camera,
+                      const vpHomogeneousMatrix& wMc);
+
+}  // namespace vmnav

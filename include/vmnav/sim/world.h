@@ -1,0 +1,111 @@
+#pragma once
+/// @file
+/// A simulated indoor scene: textured walls, floor, ceiling, posters, boxes and
+/// lights, and its YAML scene file (documented in `share/worlds/README.md`).
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vmnav/sim/pose2d.h"
+
+namespace vmnav {
+
+/// A texture: an image file or a procedural, deterministic generator.
+struct TextureSpec {
+  std::string name;       ///< key used by surfaces
+  std::string file;       ///< image file (resolved path); empty for a procedural texture
+  /// Procedural generator when `file` is empty: "noise", "brick", "wood", "shapes",
+  /// "tiles", "checker", "solid".
+  std::string generator;
+  int width = 512;        ///< generated image width (px)
+  int height = 512;       ///< generated image height (px)
+  std::uint64_t seed = 1; ///< generator seed
+  std::array<double, 3> color_a{{180, 170, 150}};  ///< main colour, RGB 0-255
+  std::array<double, 3> color_b{{60, 55, 50}};     ///< second colour, RGB 0-255
+  double feature_scale = 1.0;  ///< relative size of the generated pattern (1 = default)
+  int cells = 8;          ///< checker: number of squares along the width (and height)
+};
+
+/// How a surface is textured.
+struct Material {
+  std::string texture;        ///< name of a TextureSpec of the world
+  double tile_width = 2.0;    ///< one texture repeat along the surface's width (m)
+  double tile_height = 2.0;   ///< one texture repeat along the surface's height (m)
+  double brightness = 1.0;    ///< multiplies the lit colour (dimensionless)
+};
+
+/// A vertical wall: a box of `thickness` centred on the segment a-b, from the
+/// floor up to `height`. Both faces carry the material.
+struct Wall {
+  Eigen::Vector2d a{0, 0};    ///< segment start in the world frame (m)
+  Eigen::Vector2d b{1, 0};    ///< segment end (m)
+  double height = 2.5;        ///< (m)
+  double thickness = 0.1;     ///< (m)
+  Material material;
+};
+
+/// A horizontal surface (floor at z = 0 or ceiling) over a rectangle.
+struct HorizontalSurface {
+  Eigen::Vector2d min{0, 0};  ///< lower corner (m)
+  Eigen::Vector2d max{1, 1};  ///< upper corner (m)
+  double z = 0.0;             ///< height (m)
+  Material material;
+};
+
+/// A flat rectangular picture: centre, facing direction and size. The picture's
+/// top row is at the top; seen from the front, its first column is on the left.
+struct Poster {
+  Eigen::Vector3d center{0, 0, 1.2};  ///< (m)
+  double facing = 0.0;  ///< direction of the poster's normal (towards the viewer), from x_w (rad)
+  double width = 1.0;   ///< (m)
+  double height = 1.0;  ///< (m)
+  Material material;    ///< the texture spans the whole poster (tiles ignored)
+};
+
+/// A box standing on the floor (static obstacle, collides with the robot).
+struct Box {
+  Eigen::Vector2d center{0, 0};      ///< (m)
+  Eigen::Vector3d size{0.5, 0.5, 0.5}; ///< x, y, z extents before the yaw rotation (m)
+  double yaw = 0.0;                  ///< (rad)
+  Material material;
+};
+
+/// A point light (lighting is baked per vertex: Lambert, no shadows).
+struct Light {
+  Eigen::Vector3d position{0, 0, 2.4};  ///< (m)
+  double intensity = 0.5;  ///< contribution at `range` metres, facing (dimensionless)
+  double range = 3.0;      ///< distance where the intensity halves (m)
+};
+
+/// A complete scene.
+struct World {
+  std::string name;            ///< informative
+  std::string source;          ///< file it was loaded from (informative)
+  std::vector<TextureSpec> textures;
+  std::vector<Wall> walls;
+  HorizontalSurface floor;     ///< z = 0
+  bool has_ceiling = true;
+  HorizontalSurface ceiling;   ///< seen from below
+  std::vector<Poster> posters;
+  std::vector<Box> boxes;
+  std::vector<Light> lights;
+  double ambient = 0.5;        ///< ambient light level (dimensionless, 0-1)
+  Pose2D spawn;                ///< default robot pose
+
+  /// The texture named `name`, or nullptr.
+  const TextureSpec* findTexture(const std::string& name) const;
+  /// Throws InputError naming every bad field (unknown texture, non-finite or
+  /// non-positive sizes...). `loadWorld` calls it.
+  void validate() const;
+};
+
+/// Loads a scene file. `path` may be a file or the name of a world of
+/// `share/worlds/` ("default"). Texture files are looked up beside the scene file,
+/// then in `share/textures/`. Throws InputError with file, line and field for a
+/// missing field, a wrong type, an unknown texture, NaN or a bad value.
+World loadWorld(const std::string& path);
+
+}  // namespace vmnav

@@ -1,0 +1,670 @@
+#include "vmnav/sim/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <list>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/gl_internal.h"
+#include "vmnav/core/error.h"
+#include "vmnav/sim/texture.h"
+
+namespace vmnav {
+namespace {
+
+using sim_internal::GlApi;
+using Vec3 = Eigen::Vector3d;
+
+constexpr GLenum kMaxAnisotropy = 0x84FE;      // GL_TEXTURE_MAX_ANISOTROPY_EXT
+constexpr GLenum kMaxAnisotropyQuery = 0x84FF;  // GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT
+
+struct Vertex {
+  float x, y, z;
+  float s, t;
+  float r, g, b;
+};
+
+/// The OpenGL projection matrix (column-major) of a pinhole K for a W x H
+/// viewport, applied to camera-frame points (x right, y down, z forward).
+/// Pixel (u, v) of the ViSP/OpenCV convention (centre of the top-left pixel at
+/// (0, 0)) lands on window coordinates (u + 0.5, v + 0.5) of the viewport: the
+/// window is drawn upside down, so row v of OSMesa's bottom-up buffer is image
+/// row v.
+std::array<double, 16> projectionFromK(double gx, double gy, double s, double u0, double v0, int w,
+                                       int h, double n, double f) {
+  std::array<double, 16> m{};
+  auto at = [&](int r, int c) -> double& { return m[c * 4 + r]; };
+  at(0, 0) = 2.0 * gx / w;
+  at(0, 1) = 2.0 * s / w;
+  at(0, 2) = 2.0 * (u0 + 0.5) / w - 1.0;
+  at(1, 1) = 2.0 * gy / h;
+  at(1, 2) = 2.0 * (v0 + 0.5) / h - 1.0;
+  at(2, 2) = (f + n) / (f - n);
+  at(2, 3) = -2.0 * f * n / (f - n);
+  at(3, 2) = 1.0;
+  return m;
+}
+
+std::array<double, 16> columnMajor(const vpHomogeneousMatrix& M) {
+  std::array<double, 16> m{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[c * 4 + r] = M[r][c];
+  return m;
+}
+
+/// Rotation cRf of the cube face looking along axis `i` (+X, -X, +Y, -Y, +Z, -Z
+/// of the camera frame); each face frame has z along its axis.
+Eigen::Matrix3d faceRotation(int i) {
+  Vec3 x, y, z;
+  switch (i) {
+    case 0: z = Vec3(1, 0, 0); x = Vec3(0, 0, -1); y = Vec3(0, 1, 0); break;
+    case 1: z = Vec3(-1, 0, 0); x = Vec3(0, 0, 1); y = Vec3(0, 1, 0); break;
+    case 2: z = Vec3(0, 1, 0); x = Vec3(1, 0, 0); y = Vec3(0, 0, -1); break;
+    case 3: z = Vec3(0, -1, 0); x = Vec3(1, 0, 0); y = Vec3(0, 0, 1); break;
+    case 4: z = Vec3(0, 0, 1); x = Vec3(1, 0, 0); y = Vec3(0, 1, 0); break;
+    default: z = Vec3(0, 0, -1); x = Vec3(-1, 0, 0); y = Vec3(0, 1, 0); break;
+  }
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = z;
+  return R;
+}
+
+int faceOf(const Vec3& r) {
+  const Vec3 a = r.cwiseAbs();
+  if (a.x() >= a.y() && a.x() >= a.z()) return r.x() >= 0 ? 0 : 1;
+  if (a.y() >= a.z()) return r.y() >= 0 ? 2 : 3;
+  return r.z() >= 0 ? 4 : 5;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+void RendererOptions::validate() const {
+  std::string bad;
+  auto add = [&](const std::string& f, double v) { bad += (bad.empty() ? "" : "; ") + f + " = " + formatValue(v); };
+  if (!(near_clip > 0 && std::isfinite(near_clip))) add("near_clip", near_clip);
+  if (!(far_clip > near_clip && std::isfinite(far_clip))) add("far_clip", far_clip);
+  if (cube_face_size != 0 && (cube_face_size < 16 || cube_face_size > 4096)) add("cube_face_size", cube_face_size);
+  if (!(cube_resolution_scale > 0.1 && cube_resolution_scale <= 4)) add("cube_resolution_scale", cube_resolution_scale);
+  if (anisotropy < 1 || anisotropy > 16) add("anisotropy", anisotropy);
+  if (!(surface_gain_sigma >= 0 && surface_gain_sigma < 1)) add("surface_gain_sigma", surface_gain_sigma);
+  if (!bad.empty()) throw InputError("RendererOptions", "", "bad values: " + bad);
+}
+
+struct Renderer::Impl {
+  World world;
+  CentralCamera camera;
+  RendererOptions opt;
+  GlApi gl;
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> buffer;  // BGRA
+  int buf_w = 0, buf_h = 0;
+  std::vector<GLuint> textures;      // per world texture
+  std::vector<GLuint> lists;         // display list per texture (0 when unused), walls etc.
+  std::vector<GLuint> poster_lists;  // display list per texture for posters (drawn with offset)
+  GLuint pattern = 0;                // texture of extra boxes
+  cv::RNG gain_rng;
+  // Cube map resampling (catadioptric or distorted cameras).
+  bool use_cube = false;
+  int face = 0;  // face side (px)
+  std::array<bool, 6> face_used{};
+  std::array<Eigen::Matrix3d, 6> cRf;
+  struct Tap {
+    std::int32_t offset;  // pixel index of the top-left bilinear neighbour in the cube buffer
+    std::uint16_t fx, fy; // bilinear fractions * 256
+  };
+  std::vector<std::int32_t> tap_start;  // per output pixel, size W*H+1
+  std::vector<Tap> taps;
+
+  Impl(const World& w, const CentralCamera& c, const RendererOptions& o)
+      : world(w), camera(c), opt(o), gain_rng(o.appearance_seed * 2654435761ULL + 7) {}
+
+  ~Impl() {
+    if (!ctx) return;
+    makeCurrent();
+    for (GLuint l : lists)
+      if (l) gl.DeleteLists(l, 1);
+    for (GLuint l : poster_lists)
+      if (l) gl.DeleteLists(l, 1);
+    if (!textures.empty()) gl.DeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    if (pattern) gl.DeleteTextures(1, &pattern);
+    OSMesaDestroyContext(ctx);
+  }
+
+  void makeCurrent() {
+    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, buf_w, buf_h))
+      throw std::runtime_error("OSMesaMakeCurrent failed");
+  }
+
+  double surfaceGain() {
+    if (opt.surface_gain_sigma <= 0) return 1.0;
+    return std::max(0.2, 1.0 + gain_rng.gaussian(opt.surface_gain_sigma));
+  }
+
+  Vec3 lightAt(const Vec3& p, const Vec3& n, double gain) const {
+    double v = world.ambient;
+    for (const auto& l : world.lights) {
+      const Vec3 d = l.position - p;
+      const double dist = d.norm();
+      if (dist < 1e-9) continue;
+      const double c = n.dot(d) / dist;
+      if (c <= 0) continue;
+      v += l.intensity * c / (1.0 + (dist / l.range) * (dist / l.range));
+    }
+    v = std::clamp(v * gain, 0.0, 1.0);
+    return Vec3(v, v, v);
+  }
+
+  /// Adds a rectangle with bottom-left corner `o`, right and up unit vectors,
+  /// size w x h (m), texture repeats (tw, th) (m), subdivided for the lighting.
+  void addFace(std::vector<Vertex>& out, const Vec3& o, const Vec3& R, const Vec3& U, double w, double h,
+               double tw, double th, double gain, double cell = 0.5) {
+    const Vec3 n = R.cross(U).normalized();
+    const int nu = std::max(1, static_cast<int>(std::ceil(w / cell)));
+    const int nv = std::max(1, static_cast<int>(std::ceil(h / cell)));
+    auto vert = [&](int i, int j) {
+      const double a = w * i / nu, b = h * j / nv;
+      const Vec3 p = o + R * a + U * b;
+      const Vec3 c = lightAt(p, n, gain);
+      return Vertex{static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                    static_cast<float>(a / tw), static_cast<float>((h - b) / th),
+                    static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
+    };
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        const Vertex v00 = vert(i, j), v10 = vert(i + 1, j), v11 = vert(i + 1, j + 1), v01 = vert(i, j + 1);
+        out.insert(out.end(), {v00, v10, v11, v00, v11, v01});
+      }
+  }
+
+  /// The faces of a box standing on the floor (no bottom face).
+  void addBox(std::vector<Vertex>& out, const Vec3& c, const Vec3& ex, const Vec3& ey, const Vec3& size,
+              double tw, double th, double gain, bool bottom = false) {
+    const Vec3 ez(0, 0, 1);
+    const double sx = size.x(), sy = size.y(), sz = size.z();
+    // Side faces: normal n, right = z x n.
+    struct Side {
+      Vec3 n;
+      double extent, width;
+    };
+    const std::array<Side, 4> sides = {{{ex, sx, sy}, {-ex, sx, sy}, {ey, sy, sx}, {-ey, sy, sx}}};
+    for (const auto& [n, extent, width] : sides) {
+      const Vec3 R = ez.cross(n);
+      const Vec3 o = c + n * (extent / 2) - R * (width / 2);
+      addFace(out, o, R, ez, width, sz, tw, th, gain);
+    }
+    addFace(out, c - ex * (sx / 2) - ey * (sy / 2) + ez * sz, ex, ey, sx, sy, tw, th, gain);
+    if (bottom) addFace(out, c - ex * (sx / 2) + ey * (sy / 2), ex, -ey, sx, sy, tw, th, gain);
+  }
+
+  GLuint compile(const std::vector<Vertex>& v) {
+    if (v.empty()) return 0;
+    const GLuint list = gl.GenLists(1);
+    gl.VertexPointer(3, GL_FLOAT, sizeof(Vertex), &v[0].x);
+    gl.TexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].s);
+    gl.ColorPointer(3, GL_FLOAT, sizeof(Vertex), &v[0].r);
+    gl.NewList(list, GL_COMPILE);
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+    gl.EndList();
+    return list;
+  }
+
+  GLuint upload(const cv::Mat& bgr, bool repeat, GLint anisotropy) {
+    cv::Mat img = bgr.isContinuous() ? bgr : bgr.clone();
+    GLuint id = 0;
+    gl.GenTextures(1, &id);
+    gl.BindTexture(GL_TEXTURE_2D, id);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.cols, img.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, img.data);
+    gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    const GLint wrap = repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+    if (anisotropy > 1) gl.TexParameterf(GL_TEXTURE_2D, kMaxAnisotropy, static_cast<GLfloat>(anisotropy));
+    return id;
+  }
+
+  int textureIndex(const std::string& name) const {
+    for (std::size_t i = 0; i < world.textures.size(); ++i)
+      if (world.textures[i].name == name) return static_cast<int>(i);
+    throw InputError(world.source, "texture", "unknown texture '" + name + "'");
+  }
+
+  void buildScene() {
+    const std::size_t nt = world.textures.size();
+    std::vector<std::vector<Vertex>> geo(nt), poster_geo(nt);
+    std::vector<bool> tiled(nt, false);
+    const Vec3 ez(0, 0, 1);
+    for (const auto& w : world.walls) {
+      const int ti = textureIndex(w.material.texture);
+      tiled[ti] = true;
+      const double gain = w.material.brightness * surfaceGain();
+      const Vec3 a(w.a.x(), w.a.y(), 0), b(w.b.x(), w.b.y(), 0);
+      const double len = (b - a).norm();
+      const Vec3 d = (b - a) / len;
+      const Vec3 nl(-d.y(), d.x(), 0);
+      const double t = w.thickness / 2;
+      auto& g = geo[ti];
+      const double tw = w.material.tile_width, th = w.material.tile_height;
+      addFace(g, b + nl * t, -d, ez, len, w.height, tw, th, gain);         // left face
+      addFace(g, a - nl * t, d, ez, len, w.height, tw, th, gain);          // right face
+      addFace(g, a + nl * t, -nl, ez, w.thickness, w.height, tw, th, gain);  // end cap at a (normal -d)
+      addFace(g, b - nl * t, nl, ez, w.thickness, w.height, tw, th, gain);   // end cap at b (normal +d)
+      addFace(g, a - nl * t + ez * w.height, d, nl, len, w.thickness, tw, th, gain);  // top
+    }
+    auto horizontal = [&](const HorizontalSurface& s, bool up) {
+      const int ti = textureIndex(s.material.texture);
+      tiled[ti] = true;
+      const double gain = s.material.brightness * surfaceGain();
+      const double w = s.max.x() - s.min.x(), h = s.max.y() - s.min.y();
+      if (up)
+        addFace(geo[ti], Vec3(s.min.x(), s.min.y(), s.z), Vec3(1, 0, 0), Vec3(0, 1, 0), w, h,
+                s.material.tile_width, s.material.tile_height, gain);
+      else
+        addFace(geo[ti], Vec3(s.min.x(), s.max.y(), s.z), Vec3(1, 0, 0), Vec3(0, -1, 0), w, h,
+                s.material.tile_width, s.material.tile_height, gain);
+    };
+    horizontal(world.floor, true);
+    if (world.has_ceiling) horizontal(world.ceiling, false);
+    for (const auto& bx : world.boxes) {
+      const int ti = textureIndex(bx.material.texture);
+      tiled[ti] = true;
+      const double gain = bx.material.brightness * surfaceGain();
+      const Vec3 ex(std::cos(bx.yaw), std::sin(bx.yaw), 0), ey(-std::sin(bx.yaw), std::cos(bx.yaw), 0);
+      addBox(geo[ti], Vec3(bx.center.x(), bx.center.y(), 0), ex, ey, bx.size, bx.material.tile_width,
+             bx.material.tile_height, gain);
+    }
+    for (const auto& p : world.posters) {
+      const int ti = textureIndex(p.material.texture);
+      const double gain = p.material.brightness * surfaceGain();
+      const Vec3 n(std::cos(p.facing), std::sin(p.facing), 0);
+      const Vec3 R = ez.cross(n);
+      const Vec3 o = p.center - R * (p.width / 2) - ez * (p.height / 2);
+      addFace(poster_geo[ti], o, R, ez, p.width, p.height, p.width, p.height, gain, 0.25);
+    }
+    GLint max_aniso = 1;
+    const char* ext = reinterpret_cast<const char*>(gl.GetString(GL_EXTENSIONS));
+    if (ext && std::strstr(ext, "GL_EXT_texture_filter_anisotropic")) {
+      gl.GetIntegerv(kMaxAnisotropyQuery, &max_aniso);
+    }
+    const GLint aniso = std::min<GLint>(opt.anisotropy, std::max<GLint>(1, max_aniso));
+    textures.assign(nt, 0);
+    lists.assign(nt, 0);
+    poster_lists.assign(nt, 0);
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl.EnableClientState(GL_COLOR_ARRAY);
+    for (std::size_t i = 0; i < nt; ++i) {
+      if (geo[i].empty() && poster_geo[i].empty()) continue;
+      textures[i] = upload(textureImage(world.textures[i]), tiled[i], aniso);
+      lists[i] = compile(geo[i]);
+      poster_lists[i] = compile(poster_geo[i]);
+    }
+    // A coarse gray pattern for extra boxes (occluders).
+    cv::Mat pat(64, 64, CV_8UC3);
+    cv::RNG rng(99);
+    cv::Mat small(8, 8, CV_8U);
+    rng.fill(small, cv::RNG::UNIFORM, 150, 256);
+    cv::Mat big;
+    cv::resize(small, big, cv::Size(64, 64), 0, 0, cv::INTER_NEAREST);
+    cv::cvtColor(big, pat, cv::COLOR_GRAY2BGR);
+    pattern = upload(pat, true, 1);
+  }
+
+  void setupState() {
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_DITHER);
+    gl.Disable(GL_LIGHTING);
+    gl.Enable(GL_TEXTURE_2D);
+    gl.ShadeModel(GL_SMOOTH);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl.Hint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+    gl.ClearColor(0.f, 0.f, 0.f, 1.f);
+    gl.ClearDepth(1.0);
+  }
+
+  /// Draws the scene in the current viewport with camera K (a w x h image) at cMw.
+  void drawView(const std::array<double, 16>& proj, const vpHomogeneousMatrix& cMw,
+                const std::vector<RenderBox>& extra) {
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadMatrixd(proj.data());
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadMatrixd(columnMajor(cMw).data());
+    for (std::size_t i = 0; i < lists.size(); ++i) {
+      if (!lists[i]) continue;
+      gl.BindTexture(GL_TEXTURE_2D, textures[i]);
+      gl.CallList(lists[i]);
+    }
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(-1.0f, -4.0f);
+    for (std::size_t i = 0; i < poster_lists.size(); ++i) {
+      if (!poster_lists[i]) continue;
+      gl.BindTexture(GL_TEXTURE_2D, textures[i]);
+      gl.CallList(poster_lists[i]);
+    }
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    if (!extra.empty()) {
+      std::vector<Vertex> v;
+      for (const auto& b : extra) {
+        const Vec3 c(b.wMb[0][3], b.wMb[1][3], b.wMb[2][3] - b.size.z() / 2);
+        const Vec3 ex(b.wMb[0][0], b.wMb[1][0], b.wMb[2][0]), ey(b.wMb[0][1], b.wMb[1][1], b.wMb[2][1]);
+        std::vector<Vertex> bv;
+        addBox(bv, c, ex, ey, b.size, 0.4, 0.4, 1.0, true);
+        const float k = static_cast<float>(std::clamp(b.gray, 0.0, 255.0) / 255.0);
+        for (auto& x : bv) x.r = x.g = x.b = k * (0.7f + 0.3f * x.r);
+        v.insert(v.end(), bv.begin(), bv.end());
+      }
+      gl.BindTexture(GL_TEXTURE_2D, pattern);
+      gl.VertexPointer(3, GL_FLOAT, sizeof(Vertex), &v[0].x);
+      gl.TexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].s);
+      gl.ColorPointer(3, GL_FLOAT, sizeof(Vertex), &v[0].r);
+      gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+    }
+  }
+
+  // ---- cube map lookup table ----
+
+  /// Pixel coordinates in face i of a camera-frame ray.
+  Eigen::Vector2d facePixel(int i, const Vec3& r) const {
+    const Vec3 rf = cRf[i].transpose() * r;
+    const double f = (face - 2) / 2.0, c = (face - 1) / 2.0;
+    return {f * rf.x() / rf.z() + c, f * rf.y() / rf.z() + c};
+  }
+
+  void buildCubeTable() {
+    const int W = camera.width(), H = camera.height();
+    for (int i = 0; i < 6; ++i) cRf[i] = faceRotation(i);
+    // Rays of the pixel centres.
+    std::vector<Vec3> rays(static_cast<std::size_t>(W) * H, Vec3::Zero());
+    std::vector<char> valid(rays.size(), 0);
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const Eigen::Vector2d px(u, v);
+        if (!camera.isVisible(px)) continue;
+        const auto r = camera.lift(px);
+        if (!r) continue;
+        rays[v * W + u] = r->normalized();
+        valid[v * W + u] = 1;
+      }
+    // Finest angular resolution -> face size.
+    double alpha_min = 1e9;
+    for (int v = 0; v + 1 < H; ++v)
+      for (int u = 0; u + 1 < W; ++u) {
+        const std::size_t k = v * W + u;
+        if (!valid[k]) continue;
+        if (valid[k + 1]) alpha_min = std::min(alpha_min, std::acos(std::clamp(rays[k].dot(rays[k + 1]), -1.0, 1.0)));
+        if (valid[k + W]) alpha_min = std::min(alpha_min, std::acos(std::clamp(rays[k].dot(rays[k + W]), -1.0, 1.0)));
+      }
+    if (opt.cube_face_size > 0) {
+      face = opt.cube_face_size;
+    } else {
+      const double f = opt.cube_resolution_scale / std::max(alpha_min, 1e-4);
+      face = std::clamp(static_cast<int>(std::ceil(2 * f + 2)), 64, 2048);
+      face = (face + 3) / 4 * 4;
+    }
+    // Per-pixel footprint in face pixels decides the number of taps (anti-aliasing).
+    face_used.fill(false);
+    tap_start.assign(static_cast<std::size_t>(W) * H + 1, 0);
+    taps.clear();
+    taps.reserve(rays.size());
+    auto addTap = [&](const Vec3& r) {
+      const int fi = faceOf(r);
+      face_used[fi] = true;
+      const Eigen::Vector2d p = facePixel(fi, r);
+      const double x = std::clamp(p.x(), 0.0, face - 1.001), y = std::clamp(p.y(), 0.0, face - 1.001);
+      const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+      Tap t;
+      t.offset = (fi * face + y0) * face + x0;
+      t.fx = static_cast<std::uint16_t>(std::lround((x - x0) * 256));
+      t.fy = static_cast<std::uint16_t>(std::lround((y - y0) * 256));
+      taps.push_back(t);
+    };
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const std::size_t k = v * W + u;
+        tap_start[k] = static_cast<std::int32_t>(taps.size());
+        if (!valid[k]) continue;
+        // Footprint: angle to the neighbours times the face focal.
+        double foot = 0.0;
+        const double f = (face - 2) / 2.0;
+        if (u + 1 < W && valid[k + 1]) foot = std::max(foot, std::acos(std::clamp(rays[k].dot(rays[k + 1]), -1.0, 1.0)));
+        if (v + 1 < H && valid[k + W]) foot = std::max(foot, std::acos(std::clamp(rays[k].dot(rays[k + W]), -1.0, 1.0)));
+        foot *= f;  // face pixels at the face centre (upper bound elsewhere up to 2x)
+        const int n = std::clamp(static_cast<int>(std::ceil(foot / 1.25)), 1, 3);
+        if (n == 1) {
+          addTap(rays[k]);
+          continue;
+        }
+        bool ok = true;
+        const std::size_t before = taps.size();
+        for (int j = 0; j < n && ok; ++j)
+          for (int i = 0; i < n && ok; ++i) {
+            const Eigen::Vector2d px(u + (i + 0.5) / n - 0.5, v + (j + 0.5) / n - 0.5);
+            const auto r = camera.lift(px);
+            if (!r) ok = false;
+            else addTap(r->normalized());
+          }
+        if (!ok) {
+          taps.resize(before);
+          addTap(rays[k]);
+        }
+      }
+    tap_start[rays.size()] = static_cast<std::int32_t>(taps.size());
+  }
+
+  void renderCube(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
+    const double f = (face - 2) / 2.0, c = (face - 1) / 2.0;
+    const auto proj = projectionFromK(f, f, 0.0, c, c, face, face, opt.near_clip, opt.far_clip);
+    const vpHomogeneousMatrix cMw = wMc.inverse();
+    gl.Enable(GL_SCISSOR_TEST);
+    for (int i = 0; i < 6; ++i) {
+      if (!face_used[i]) continue;
+      gl.Viewport(0, i * face, face, face);
+      gl.Scissor(0, i * face, face, face);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      vpHomogeneousMatrix fMc;
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) fMc[r][k] = cRf[i](k, r);  // transpose
+      drawView(proj, fMc * cMw, extra);
+    }
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Finish();
+  }
+
+  cv::Mat resample() const {
+    const int W = camera.width(), H = camera.height();
+    cv::Mat out(H, W, CV_8UC3, cv::Scalar(0, 0, 0));
+    const std::uint8_t* src = buffer.data();
+    const int row = face * 4;
+    for (int v = 0; v < H; ++v) {
+      std::uint8_t* o = out.ptr<std::uint8_t>(v);
+      for (int u = 0; u < W; ++u, o += 3) {
+        const std::size_t k = static_cast<std::size_t>(v) * W + u;
+        const int b = tap_start[k], e = tap_start[k + 1];
+        if (b == e) continue;
+        std::uint32_t acc[3] = {0, 0, 0};
+        for (int t = b; t < e; ++t) {
+          const Tap& tp = taps[t];
+          const std::uint8_t* p = src + static_cast<std::size_t>(tp.offset) * 4;
+          const std::uint32_t fx = tp.fx, fy = tp.fy, gx = 256 - fx, gy = 256 - fy;
+          for (int ch = 0; ch < 3; ++ch) {
+            const std::uint32_t top = p[ch] * gx + p[ch + 4] * fx;
+            const std::uint32_t bot = p[row + ch] * gx + p[row + ch + 4] * fx;
+            acc[ch] += top * gy + bot * fy;
+          }
+        }
+        const std::uint32_t n = static_cast<std::uint32_t>(e - b);
+        const std::uint32_t half = n * 32768u;
+        for (int ch = 0; ch < 3; ++ch) o[ch] = static_cast<std::uint8_t>((acc[ch] + half) / (n * 65536u));
+      }
+    }
+    return out;
+  }
+
+  cv::Mat render(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
+    makeCurrent();
+    if (use_cube) {
+      renderCube(wMc, extra);
+      return resample();
+    }
+    const auto& p = camera.parameters();
+    gl.Viewport(0, 0, buf_w, buf_h);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawView(projectionFromK(p.gx, p.gy, p.s, p.u0, p.v0, buf_w, buf_h, opt.near_clip, opt.far_clip),
+             wMc.inverse(), extra);
+    gl.Finish();
+    cv::Mat bgra(buf_h, buf_w, CV_8UC4, buffer.data());
+    cv::Mat bgr;
+    cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
+    return bgr;
+  }
+};
+
+Renderer::Renderer(const World& world, const CentralCamera& camera, const RendererOptions& options)
+    : impl_(std::make_unique<Impl>(world, camera, options)) {
+  options.validate();
+  world.validate();
+  if (camera.width() <= 0 || camera.height() <= 0)
+    throw InputError(camera.parameters().width <= 0 ? "camera" : "", "width", "camera has no image size");
+  Impl& m = *impl_;
+  m.use_cube = !(camera.isPerspective() && camera.parameters().distortion.isZero());
+  if (m.use_cube) {
+    m.buildCubeTable();
+    m.buf_w = m.face;
+    m.buf_h = 6 * m.face;
+  } else {
+    m.buf_w = camera.width();
+    m.buf_h = camera.height();
+  }
+  m.buffer.assign(static_cast<std::size_t>(m.buf_w) * m.buf_h * 4, 0);
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_BGRA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+  m.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!m.ctx) throw std::runtime_error("OSMesaCreateContextAttribs failed");
+  m.makeCurrent();
+  m.gl.load();
+  m.setupState();
+  m.buildScene();
+}
+
+Renderer::~Renderer() = default;
+
+cv::Mat Renderer::renderBgr(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
+  return impl_->render(wMc, extra);
+}
+
+cv::Mat Renderer::renderGray(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
+  cv::Mat bgr = impl_->render(wMc, extra);
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  return gray;
+}
+
+const CentralCamera& Renderer::camera() const { return impl_->camera; }
+const RendererOptions& Renderer::options() const { return impl_->opt; }
+int Renderer::cubeFaceSize() const { return impl_->use_cube ? impl_->face : 0; }
+int Renderer::cubeFacesUsed() const {
+  if (!impl_->use_cube) return 0;
+  return static_cast<int>(std::count(impl_->face_used.begin(), impl_->face_used.end(), true));
+}
+
+// ---- renderView and its cache ----
+
+namespace {
+
+std::string materialKey(const Material& m) {
+  return m.texture + "," + fmt(m.tile_width) + "," + fmt(m.tile_height) + "," + fmt(m.brightness);
+}
+
+std::string worldKey(const World& w) {
+  std::ostringstream os;
+  os.precision(17);
+  for (const auto& t : w.textures)
+    os << "T" << t.name << ',' << t.file << ',' << t.generator << ',' << t.width << ',' << t.height << ','
+       << t.seed << ',' << t.color_a[0] << ',' << t.color_a[1] << ',' << t.color_a[2] << ',' << t.color_b[0]
+       << ',' << t.color_b[1] << ',' << t.color_b[2] << ',' << t.feature_scale << ',' << t.cells << ';';
+  for (const auto& x : w.walls)
+    os << "W" << x.a.x() << ',' << x.a.y() << ',' << x.b.x() << ',' << x.b.y() << ',' << x.height << ','
+       << x.thickness << ',' << materialKey(x.material) << ';';
+  auto hk = [&](const HorizontalSurface& h) {
+    os << h.min.x() << ',' << h.min.y() << ',' << h.max.x() << ',' << h.max.y() << ',' << h.z << ','
+       << materialKey(h.material) << ';';
+  };
+  os << "F";
+  hk(w.floor);
+  os << "C" << w.has_ceiling;
+  hk(w.ceiling);
+  for (const auto& p : w.posters)
+    os << "P" << p.center.x() << ',' << p.center.y() << ',' << p.center.z() << ',' << p.facing << ','
+       << p.width << ',' << p.height << ',' << materialKey(p.material) << ';';
+  for (const auto& b : w.boxes)
+    os << "B" << b.center.x() << ',' << b.center.y() << ',' << b.size.x() << ',' << b.size.y() << ','
+       << b.size.z() << ',' << b.yaw << ',' << materialKey(b.material) << ';';
+  for (const auto& l : w.lights)
+    os << "L" << l.position.x() << ',' << l.position.y() << ',' << l.position.z() << ',' << l.intensity
+       << ',' << l.range << ';';
+  os << "A" << w.ambient;
+  return os.str();
+}
+
+std::string cameraKey(const CentralCamera& c) {
+  const auto& p = c.parameters();
+  std::ostringstream os;
+  os.precision(17);
+  os << p.width << ',' << p.height << ',' << p.xi << ',' << p.gx << ',' << p.gy << ',' << p.s << ',' << p.u0
+     << ',' << p.v0 << ',' << p.distortion.k1 << ',' << p.distortion.k2 << ',' << p.distortion.p1 << ','
+     << p.distortion.p2 << ',' << p.has_elevation_limits << ',' << p.min_elevation << ',' << p.max_elevation;
+  return os.str();
+}
+
+Renderer& cachedRenderer(const World& world, const CentralCamera& camera) {
+  struct Entry {
+    std::string key;
+    std::unique_ptr<Renderer> renderer;
+  };
+  thread_local std::list<Entry> cache;
+  const std::string key = worldKey(world) + "|" + cameraKey(camera);
+  for (auto it = cache.begin(); it != cache.end(); ++it) {
+    if (it->key == key) {
+      cache.splice(cache.begin(), cache, it);
+      return *cache.front().renderer;
+    }
+  }
+  auto r = std::make_unique<Renderer>(world, camera);
+  cache.push_front(Entry{key, std::move(r)});
+  while (cache.size() > 4) cache.pop_back();
+  return *cache.front().renderer;
+}
+
+}  // namespace
+
+cv::Mat renderView(const World& world, const CameraRig& rig, const vpHomogeneousMatrix& wMc) {
+  return renderView(world, rig.camera, wMc);
+}
+
+cv::Mat renderView(const World& world, const CentralCamera& camera, const vpHomogeneousMatrix& wMc) {
+  return cachedRenderer(world, camera).renderGray(wMc);
+}
+
+cv::Mat renderViewBgr(const World& world, const CentralCamera& camera, const vpHomogeneousMatrix& wMc) {
+  return cachedRenderer(world, camera).renderBgr(wMc);
+}
+
+}  // namespace vmnav

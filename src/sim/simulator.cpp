@@ -1,0 +1,249 @@
+#include "vmnav/sim/simulator.h"
+
+#include <cmath>
+#include <deque>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/physics_internal.h"
+#include "sim/random_internal.h"
+#include "vmnav/core/error.h"
+
+namespace vmnav {
+namespace {
+
+using sim_internal::streamKey;
+using sim_internal::uniform01;
+
+enum Purpose : std::uint64_t { kDrop = 1, kNoise = 2, kJitter = 3, kAppearance = 4 };
+
+double finiteOr0(double v) { return std::isfinite(v) ? v : 0.0; }
+
+/// Standard normal draw from a key (Box-Muller on two uniforms).
+double gaussian(std::uint64_t key) {
+  const double u1 = std::max(1e-300, uniform01(key)), u2 = uniform01(key ^ 0xA5A5A5A5A5A5A5A5ULL);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+}  // namespace
+
+void Simulator::Options::validate() const {
+  std::string bad;
+  if (!(physics_step > 0 && physics_step <= 0.01)) bad += "physics_step = " + formatValue(physics_step);
+  if (!(camera_rate > 0 && camera_rate <= 1000 && std::isfinite(camera_rate)))
+    bad += (bad.empty() ? "" : "; ") + std::string("camera_rate = ") + formatValue(camera_rate);
+  if (!bad.empty()) throw InputError("Simulator::Options", "", "bad values: " + bad);
+  effects.validate();
+  robot.validate();
+  renderer.validate();
+}
+
+struct Simulator::Impl {
+  World world;
+  CameraRig rig;
+  Options opt;
+  std::unique_ptr<sim_internal::RobotPhysics> physics;
+  std::unique_ptr<Renderer> renderer;
+  long long steps = 0;        // physics steps since reset
+  double target_time = 0.0;   // requested time (s)
+  VelocityCommand cmd;
+  Odometry odo;
+  double last_l = 0.0, last_r = 0.0;
+  bool collided = false;
+  int frames = 0;
+  struct Stamped {
+    double t;
+    vpHomogeneousMatrix wMr;
+  };
+  std::deque<Stamped> history;  // for motion blur
+
+  double time() const { return steps * opt.physics_step; }
+
+  void updateOdometry() {
+    const RobotOptions& r = opt.robot;
+    const double l = physics->leftWheelAngle(), rr = physics->rightWheelAngle();
+    const double dl = (l - last_l) * r.wheel_radius * (1.0 + r.odometry_radius_error_left);
+    const double dr = (rr - last_r) * r.wheel_radius * (1.0 + r.odometry_radius_error_right);
+    last_l = l;
+    last_r = rr;
+    const double ds = 0.5 * (dl + dr);
+    const double dyaw = (dr - dl) / (r.axle_track * (1.0 + r.odometry_track_error));
+    const double mid = odo.yaw + 0.5 * dyaw;
+    odo.x += ds * std::cos(mid);
+    odo.y += ds * std::sin(mid);
+    odo.yaw = wrapAngle(odo.yaw + dyaw);
+    odo.timestamp = time();
+  }
+
+  std::vector<RenderBox> occludersAt(double t, const vpHomogeneousMatrix& wMr) const {
+    std::vector<RenderBox> boxes;
+    const Pose2D p = toPose2D(wMr);
+    const vpHomogeneousMatrix wMr_upright = toHomogeneous(p);
+    for (const Occluder& o : opt.effects.occluders) {
+      if (t < o.t_start || t > o.t_end) continue;
+      double a = 1.0;  // 0: out, 1: in
+      if (o.slide_time > 0) {
+        a = std::min({1.0, (t - o.t_start) / o.slide_time, (o.t_end - t) / o.slide_time});
+        a = std::max(0.0, a);
+      }
+      const Eigen::Vector3d rP = o.rP_out + a * (o.rP_in - o.rP_out);
+      RenderBox b;
+      b.wMb = wMr_upright * vpHomogeneousMatrix(vpTranslationVector(rP.x(), rP.y(), rP.z()), vpRotationMatrix());
+      b.size = o.size;
+      b.gray = o.gray;
+      boxes.push_back(b);
+    }
+    return boxes;
+  }
+
+  vpHomogeneousMatrix poseAt(double t) const {
+    // Latest stored pose not after t (history is at physics-step resolution).
+    for (auto it = history.rbegin(); it != history.rend(); ++it)
+      if (it->t <= t + 1e-12) return it->wMr;
+    return history.empty() ? physics->wMr() : history.front().wMr;
+  }
+
+  /// The colour image with blur and occluders, before photometric effects.
+  cv::Mat renderScene() {
+    const double t = time();
+    const ImageEffects& e = opt.effects;
+    if (e.exposure_time <= 0 || e.blur_samples <= 1) {
+      const vpHomogeneousMatrix wMr = physics->wMr();
+      return renderer->renderBgr(wMr * rig.rMc, occludersAt(t, wMr));
+    }
+    cv::Mat acc;
+    for (int i = 0; i < e.blur_samples; ++i) {
+      const double ti = t - e.exposure_time * i / (e.blur_samples - 1);
+      const vpHomogeneousMatrix wMr = poseAt(ti);
+      cv::Mat img = renderer->renderBgr(wMr * rig.rMc, occludersAt(ti, wMr));
+      if (acc.empty()) acc = cv::Mat::zeros(img.size(), CV_32FC3);
+      cv::accumulate(img, acc);
+    }
+    cv::Mat out;
+    acc.convertTo(out, CV_8UC3, 1.0 / e.blur_samples);
+    return out;
+  }
+
+  /// Gain, bias and noise for frame `k`, in place, saturating to 8 bits.
+  void photometric(cv::Mat& img, int k) const {
+    const ImageEffects& e = opt.effects;
+    double g = e.gain;
+    if (e.gain_wave_amplitude > 0) g *= 1.0 + e.gain_wave_amplitude * std::sin(2.0 * M_PI * time() / e.gain_wave_period);
+    if (e.gain_jitter > 0) g *= std::max(0.0, 1.0 + e.gain_jitter * gaussian(streamKey(opt.seed, k, kJitter)));
+    const bool photometric_change = g != 1.0 || e.bias != 0.0;
+    if (e.noise_sigma <= 0) {
+      if (photometric_change) img.convertTo(img, img.type(), g, e.bias);
+      return;
+    }
+    cv::Mat f;
+    img.convertTo(f, CV_32F, g, e.bias);
+    cv::Mat noise(f.size(), f.type());
+    cv::RNG rng(streamKey(opt.seed, k, kNoise));
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, e.noise_sigma);
+    f += noise;
+    f.convertTo(img, img.type());
+  }
+};
+
+Simulator::Simulator(const World& world, const CameraRig& rig) : Simulator(world, rig, Options()) {}
+
+Simulator::Simulator(const World& world, const CameraRig& rig, const Options& options)
+    : impl_(std::make_unique<Impl>()) {
+  options.validate();
+  world.validate();
+  Impl& m = *impl_;
+  m.world = world;
+  m.rig = rig;
+  m.opt = options;
+  RendererOptions ro = options.renderer;
+  ro.surface_gain_sigma = options.effects.surface_gain_sigma;
+  ro.appearance_seed = streamKey(options.seed, 0, kAppearance);
+  m.renderer = std::make_unique<Renderer>(world, rig.camera, ro);
+  m.physics = std::make_unique<sim_internal::RobotPhysics>(world, options.robot, options.physics_step);
+  reset(world.spawn);
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::reset(const Pose2D& wPr) {
+  Impl& m = *impl_;
+  m.physics->reset(wPr);
+  m.steps = 0;
+  m.target_time = 0.0;
+  m.cmd = VelocityCommand{};
+  m.odo = Odometry{};
+  m.last_l = m.last_r = 0.0;
+  m.collided = false;
+  m.frames = 0;
+  m.history.clear();
+  m.physics->setWheelSpeeds(0, 0);
+}
+
+void Simulator::setCommand(const VelocityCommand& command) {
+  Impl& m = *impl_;
+  const RobotOptions& r = m.opt.robot;
+  m.cmd.v = std::clamp(finiteOr0(command.v), -r.max_speed, r.max_speed);
+  m.cmd.omega = std::clamp(finiteOr0(command.omega), -r.max_omega, r.max_omega);
+  const double half = 0.5 * r.axle_track;
+  m.physics->setWheelSpeeds((m.cmd.v - m.cmd.omega * half) / r.wheel_radius,
+                            (m.cmd.v + m.cmd.omega * half) / r.wheel_radius);
+}
+
+VelocityCommand Simulator::command() const { return impl_->cmd; }
+
+void Simulator::advance(double dt) {
+  Impl& m = *impl_;
+  if (!(dt > 0) || !std::isfinite(dt)) return;
+  m.target_time += dt;
+  const long long target = static_cast<long long>(std::floor(m.target_time / m.opt.physics_step + 1e-6));
+  const bool blur = m.opt.effects.exposure_time > 0 && m.opt.effects.blur_samples > 1;
+  while (m.steps < target) {
+    m.physics->step();
+    ++m.steps;
+    m.updateOdometry();
+    m.collided = m.collided || m.physics->touchedObstacle();
+    if (blur) {
+      m.history.push_back({m.time(), m.physics->wMr()});
+      while (!m.history.empty() && m.history.front().t < m.time() - m.opt.effects.exposure_time - 0.01)
+        m.history.pop_front();
+    }
+  }
+}
+
+double Simulator::time() const { return impl_->time(); }
+
+cv::Mat Simulator::renderGray() {
+  Impl& m = *impl_;
+  const int k = m.frames++;
+  if (m.opt.effects.drop_probability > 0 &&
+      uniform01(streamKey(m.opt.seed, k, kDrop)) < m.opt.effects.drop_probability)
+    return cv::Mat();
+  cv::Mat bgr = m.renderScene();
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  m.photometric(gray, k);
+  return gray;
+}
+
+cv::Mat Simulator::renderRgb() {
+  Impl& m = *impl_;
+  const int k = m.frames++;
+  cv::Mat bgr = m.renderScene();
+  m.photometric(bgr, k);
+  return bgr;
+}
+
+int Simulator::frameCount() const { return impl_->frames; }
+vpHomogeneousMatrix Simulator::wMr() const { return impl_->physics->wMr(); }
+vpHomogeneousMatrix Simulator::wMc() const { return impl_->physics->wMr() * impl_->rig.rMc; }
+Pose2D Simulator::groundTruthPose() const { return toPose2D(impl_->physics->wMr()); }
+Odometry Simulator::odometry() const { return impl_->odo; }
+bool Simulator::collided() const { return impl_->collided; }
+double Simulator::groundTruthSpeed() const { return impl_->physics->forwardSpeed(); }
+const World& Simulator::world() const { return impl_->world; }
+const CameraRig& Simulator::rig() const { return impl_->rig; }
+const Simulator::Options& Simulator::options() const { return impl_->opt; }
+Renderer& Simulator::renderer() { return *impl_->renderer; }
+
+}  // namespace vmnav
