@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// Localization in the visual memory: the key image closest to a query image
+/// (DESIGN §2.8, paper §2.2: the route starts from it).
+///
+/// Three stages:
+/// 1. global descriptor of the query against every key image: one matrix-vector
+///    product over a contiguous float matrix (for catadioptric cameras, on
+///    rotation-invariant azimuthal Fourier magnitudes of the panoramas);
+/// 2. the best `shortlist` candidates re-scored exactly (circular shift for
+///    panoramas, small horizontal shifts for perspective images);
+/// 3. the best `rerank` candidates verified geometrically: ORB matches in the
+///    camera's field of view, lifted rays, ray homography inliers.
+
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vmnav/geometry/ray_homography.h"
+#include "vmnav/memory/orb_features.h"
+#include "vmnav/memory/visual_memory.h"
+
+namespace vmnav {
+
+/// Options of Localizer.
+struct LocalizerOptions {
+  int shortlist = 64;  ///< candidates re-scored exactly after the fast stage (>= 1)
+  int rerank = 6;      ///< candidates verified geometrically (>= 1, <= shortlist)
+  /// Perspective: horizontal shift tolerated in the exact re-scoring, as a
+  /// fraction of the descriptor width (covers heading offsets), in [0, 0.5].
+  double max_shift_fraction = 0.2;
+  int min_inliers = 15;        ///< fewer homography inliers: the candidate is rejected (>= 4)
+  int confident_inliers = 30;  ///< `confident` needs at least this many inliers (>= min_inliers)
+  /// `confident` also needs the best candidate unrivalled: every verified
+  /// candidate that is not the best key image or one of its graph neighbours has
+  /// fewer than `ambiguity_ratio` × the best's inliers (in (0, 1]).
+  double ambiguity_ratio = 0.8;
+  OrbOptions orb;               ///< query feature detection
+  BinaryMatchOptions matching;  ///< query-to-key descriptor matching
+  RayHomographyOptions homography;  ///< verification (inlier angle, RANSAC)
+  /// Throws InputError naming every bad field and value.
+  void validate() const;
+};
+
+/// One candidate key image of a localization.
+struct LocalizationCandidate {
+  int key_id = -1;
+  double global_score = 0.0;  ///< descriptor similarity after exact re-scoring, in [-1, 1]
+  /// Catadioptric: robot heading of the query relative to the key image from the
+  /// panorama shift (rad, counter-clockwise about the robot's z axis); 0 otherwise.
+  double heading = 0.0;
+  bool verified = false;  ///< geometric verification was run on it
+  int matches = 0;        ///< descriptor matches (verified candidates)
+  int inliers = 0;        ///< ray homography inliers (verified candidates)
+};
+
+/// Result of Localizer::localize(). "Not found" is a normal outcome.
+struct LocalizationResult {
+  bool found = false;     ///< a key image passed geometric verification (>= min_inliers)
+  int key_id = -1;        ///< the closest key image (-1 when not found)
+  /// Score of the chosen key image: its inlier count when found, else the best
+  /// global descriptor similarity.
+  double score = 0.0;
+  bool confident = false; ///< found, with enough inliers and no rival elsewhere in the memory
+  int query_features = 0; ///< ORB features detected in the query
+  /// The verified candidates first (by decreasing inliers), then the others of the
+  /// shortlist (by decreasing global score).
+  std::vector<LocalizationCandidate> candidates;
+  std::string reason;     ///< why not found / not confident (empty otherwise)
+};
+
+/// Finds the key image of a memory closest to a query image. Holds a reference to
+/// the memory (which must outlive it and not change while it is used) and a
+/// contiguous copy of the global descriptors. `localize()` is const and
+/// thread-safe.
+class Localizer {
+ public:
+  /// Builds the descriptor index. Key images without a global descriptor get one
+  /// computed from their image. Throws InputError on invalid options, on a memory
+  /// without a valid camera, or on a descriptor of the wrong length that cannot be
+  /// recomputed.
+  Localizer(const VisualMemory& memory, LocalizerOptions options = {});
+  ~Localizer();
+  Localizer(const Localizer&) = delete;
+  Localizer& operator=(const Localizer&) = delete;
+
+  /// Localizes an 8-bit gray image of the memory's camera. Throws InputError
+  /// only on a bad image (empty, wrong type or size).
+  LocalizationResult localize(const cv::Mat& image) const;
+
+  /// Stage 1 + 2 only (no feature detection): the shortlist by descriptor
+  /// similarity, best first.
+  std::vector<LocalizationCandidate> rankByDescriptor(const cv::Mat& image) const;
+
+  /// The options in use.
+  const LocalizerOptions& options() const { return options_; }
+
+ private:
+  struct Index;
+  std::vector<LocalizationCandidate> rank(const cv::Mat& query_descriptor) const;
+  const VisualMemory& memory_;
+  LocalizerOptions options_;
+  std::unique_ptr<Index> index_;
+};
+
+}  // namespace vmnav

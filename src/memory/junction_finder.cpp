@@ -1,0 +1,182 @@
+#include "vmnav/memory/junction_finder.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "verification_internal.h"
+#include "vmnav/core/error.h"
+#include "vmnav/geometry/planar_state.h"
+
+namespace vmnav {
+
+void JunctionFinderOptions::validate() const {
+  std::ostringstream bad;
+  auto add = [&](const char* f, const std::string& v, const char* why) {
+    bad << (bad.tellp() > 0 ? "; " : "") << f << " = " << v << " (" << why << ")";
+  };
+  if (min_matches < 4) add("min_matches", std::to_string(min_matches), "must be >= 4");
+  if (min_inliers < 4 || min_inliers > min_matches)
+    add("min_inliers", std::to_string(min_inliers), "must be in [4, min_matches]");
+  if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0))
+    add("min_inlier_ratio", formatValue(min_inlier_ratio), "must be in [0, 1]");
+  if (!std::isfinite(max_s)) add("max_s", formatValue(max_s), "must be finite");
+  if (!(max_distance > 0.0) || !std::isfinite(max_distance))
+    add("max_distance", formatValue(max_distance), "must be finite and > 0");
+  if (!(max_turn > 0.0 && max_turn <= M_PI)) add("max_turn", formatValue(max_turn), "must be in (0, pi]");
+  if (!(min_turn_radius >= 0.0) || !std::isfinite(min_turn_radius))
+    add("min_turn_radius", formatValue(min_turn_radius), "must be finite and >= 0");
+  if (same_path_min_gap < 0) add("same_path_min_gap", std::to_string(same_path_min_gap), "must be >= 0");
+  if (bad.tellp() > 0) throw InputError("", "JunctionFinderOptions", bad.str());
+  matching.validate();
+  homography.validate();
+}
+
+namespace {
+
+struct Finder {
+  const VisualMemory& m;
+  const JunctionFinderOptions& o;
+  std::map<int, internal::LiftedFeatures> lifted;
+  std::map<std::pair<int, int>, JunctionCandidate> cache;
+  int pairs_tested = 0;
+
+  const internal::LiftedFeatures& lift(int id) {
+    auto it = lifted.find(id);
+    if (it == lifted.end())
+      it = lifted.emplace(id, internal::liftFeatures(m.keyImage(id).features, m.rig.camera)).first;
+    return it->second;
+  }
+
+  JunctionCandidate evaluate(int from, int to) {
+    const auto key = std::make_pair(from, to);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    JunctionCandidate c;
+    c.junction.from = from;
+    c.junction.to = to;
+    c.junction.automatic = true;
+    ++pairs_tested;
+    const internal::PairEvidence ev = internal::verifyPair(lift(from), lift(to), o.matching, o.homography, o.min_matches);
+    c.junction.matches = ev.matches;
+    c.junction.inliers = ev.inliers;
+    auto reject = [&](const std::string& why) {
+      c.reason = why;
+      cache.emplace(key, c);
+      return c;
+    };
+    if (ev.matches < o.min_matches)
+      return reject(std::to_string(ev.matches) + " matches < " + std::to_string(o.min_matches));
+    if (!ev.homography_ok || ev.inliers < o.min_inliers)
+      return reject(std::to_string(ev.inliers) + " homography inliers < " + std::to_string(o.min_inliers));
+    if (ev.inliers < o.min_inlier_ratio * ev.matches)
+      return reject("inlier ratio " + formatValue(static_cast<double>(ev.inliers) / ev.matches) + " < " +
+                    formatValue(o.min_inlier_ratio));
+    PlanarStateOptions po;
+    po.rMc = m.rig.rMc;
+    po.dk = m.keyImage(to).dk;
+    // current view = from (A), key view = to (B): the state is A's pose in B's robot frame.
+    const PlanarStateEstimate st = estimatePlanarState(ev.cHk, ev.key_inlier_rays, ev.cur_inlier_rays, po);
+    if (!st.ok) return reject("homography decomposition failed: " + st.reason);
+    const double s = st.state.s, y = st.state.y, th = st.state.theta;
+    c.junction.s = s;
+    c.junction.y = y;
+    c.junction.theta = th;
+    if (!(std::isfinite(s) && std::isfinite(y) && std::isfinite(th))) return reject("non-finite relative pose");
+    std::ostringstream pose;
+    pose << " (s " << s << " m, y " << y << " m, theta " << th << " rad)";
+    if (!(s < o.max_s)) return reject("target not ahead" + pose.str());
+    if (std::abs(th) > o.max_turn) return reject("turn too large" + pose.str());
+    const double dist = std::hypot(s, y);
+    if (dist > o.max_distance) return reject("too far" + pose.str());
+    if (o.min_turn_radius > 0.0 && dist > std::max(o.max_s, 1e-6)) {
+      const double kmax = 1.0 / o.min_turn_radius;
+      // Circle tangent to B's heading through A, and tangent to A's heading through B.
+      const double kb = 2.0 * y / (s * s + y * y);
+      const double dx = -(s * std::cos(th) + y * std::sin(th));
+      const double dy = s * std::sin(th) - y * std::cos(th);
+      const double ka = 2.0 * dy / (dx * dx + dy * dy);
+      if (std::abs(kb) > kmax || std::abs(ka) > kmax) return reject("turn radius below the minimum" + pose.str());
+    }
+    c.accepted = true;
+    cache.emplace(key, c);
+    return c;
+  }
+};
+
+bool pathEdge(const VisualMemory& m, int from, int to) {
+  const KeyImage& a = m.keyImage(from);
+  const KeyImage& b = m.keyImage(to);
+  return a.path_id == b.path_id && b.index == a.index + 1;
+}
+
+}  // namespace
+
+JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to, const JunctionFinderOptions& options) {
+  options.validate();
+  memory.keyImage(from);
+  memory.keyImage(to);
+  if (memory.rig.camera.width() <= 0) throw InputError("", "camera", "the memory has no valid camera");
+  Finder f{memory, options, {}, {}, 0};
+  return f.evaluate(from, to);
+}
+
+JunctionSearchReport findJunctions(VisualMemory& memory, const JunctionFinderOptions& o) {
+  o.validate();
+  if (memory.rig.camera.width() <= 0) throw InputError("", "camera", "the memory has no valid camera");
+  JunctionSearchReport report;
+  Finder f{memory, o, {}, {}, 0};
+  std::vector<JunctionCandidate> chosen;
+  auto consider = [&](const std::vector<std::pair<int, int>>& edges) {
+    // All candidates of one (path pair, direction): keep the closest accepted one(s).
+    const JunctionCandidate* best = nullptr;
+    std::vector<JunctionCandidate> accepted;
+    for (auto [a, b] : edges) {
+      if (a == b || pathEdge(memory, a, b)) continue;
+      JunctionCandidate c = f.evaluate(a, b);
+      if (c.junction.matches >= o.min_matches) report.examined.push_back(c);
+      if (c.accepted) accepted.push_back(c);
+    }
+    for (const auto& c : accepted) {
+      if (!o.one_per_path_pair) {
+        chosen.push_back(c);
+        continue;
+      }
+      const double d = std::hypot(c.junction.s, c.junction.y);
+      if (!best || d < std::hypot(best->junction.s, best->junction.y) - 1e-9 ||
+          (std::abs(d - std::hypot(best->junction.s, best->junction.y)) <= 1e-9 && c.junction.inliers > best->junction.inliers))
+        best = &c;
+    }
+    if (o.one_per_path_pair && best) chosen.push_back(*best);
+  };
+  const auto& paths = memory.paths();
+  for (const VisualPath& p : paths) {
+    if (p.key_ids.empty()) continue;
+    const int last = p.key_ids.back(), first = p.key_ids.front();
+    for (const VisualPath& q : paths) {
+      const bool same = p.id == q.id;
+      if (same && o.same_path_min_gap <= 0) continue;
+      std::vector<std::pair<int, int>> leaving, entering;
+      for (std::size_t i = 0; i < q.key_ids.size(); ++i) {
+        const int c = q.key_ids[i];
+        if (same) {
+          const int n = static_cast<int>(p.key_ids.size());
+          // leaving: last -> c needs c at least `gap` before the end; entering: c -> first, c after the gap.
+          if (n - 1 - static_cast<int>(i) >= o.same_path_min_gap) leaving.emplace_back(last, c);
+          if (static_cast<int>(i) >= o.same_path_min_gap) entering.emplace_back(c, first);
+        } else {
+          leaving.emplace_back(last, c);
+          entering.emplace_back(c, first);
+        }
+      }
+      consider(leaving);
+      consider(entering);
+    }
+  }
+  report.pairs_tested = f.pairs_tested;
+  for (const auto& c : chosen)
+    if (memory.addJunction(c.junction)) report.added.push_back(c.junction);
+  return report;
+}
+
+}  // namespace vmnav

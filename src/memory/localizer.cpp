@@ -1,0 +1,255 @@
+#include "vmnav/memory/localizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "verification_internal.h"
+#include "vmnav/core/error.h"
+
+namespace vmnav {
+
+namespace {
+
+using RowMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Radius (in undirected graph edges) of the neighbourhood that does not count as a rival.
+constexpr int kNeighbourhood = 2;
+
+// The fast-stage descriptor of a full descriptor (unit norm row):
+// panoramas: per-row azimuthal DFT magnitudes (invariant to circular shift);
+// perspective: the grid blurred along x (tolerant to small horizontal shifts).
+void coarseDescriptor(const cv::Mat& full, cv::Size grid, bool panoramic, double x_sigma, float* out) {
+  const int W = grid.width, H = grid.height;
+  const cv::Mat g = full.reshape(1, H);
+  if (panoramic) {
+    cv::Mat spec;
+    cv::dft(g, spec, cv::DFT_ROWS | cv::DFT_COMPLEX_OUTPUT);
+    const int bins = W / 2 + 1;
+    double n2 = 0.0;
+    for (int r = 0; r < H; ++r) {
+      const cv::Vec2f* s = spec.ptr<cv::Vec2f>(r);
+      for (int b = 0; b < bins; ++b) {
+        const float m = std::hypot(s[b][0], s[b][1]);
+        out[r * bins + b] = m;
+        n2 += static_cast<double>(m) * m;
+      }
+    }
+    const float inv = n2 > 1e-18 ? static_cast<float>(1.0 / std::sqrt(n2)) : 0.0f;
+    for (int i = 0; i < H * bins; ++i) out[i] *= inv;
+    return;
+  }
+  cv::Mat b;
+  if (x_sigma > 0.3) {
+    cv::GaussianBlur(g, b, cv::Size(0, 0), x_sigma, 1e-3, cv::BORDER_REFLECT);
+  } else {
+    b = g.clone();
+  }
+  b -= cv::mean(b)[0];
+  const double n = cv::norm(b);
+  if (n > 1e-9) b /= n;
+  std::copy(b.ptr<float>(), b.ptr<float>() + W * H, out);
+}
+
+int coarseLength(cv::Size grid, bool panoramic) {
+  return panoramic ? grid.height * (grid.width / 2 + 1) : grid.width * grid.height;
+}
+
+}  // namespace
+
+void LocalizerOptions::validate() const {
+  std::ostringstream bad;
+  auto add = [&](const char* f, const std::string& v, const char* why) {
+    bad << (bad.tellp() > 0 ? "; " : "") << f << " = " << v << " (" << why << ")";
+  };
+  if (shortlist < 1) add("shortlist", std::to_string(shortlist), "must be >= 1");
+  if (rerank < 1 || rerank > std::max(1, shortlist)) add("rerank", std::to_string(rerank), "must be in [1, shortlist]");
+  if (!(max_shift_fraction >= 0.0 && max_shift_fraction <= 0.5))
+    add("max_shift_fraction", formatValue(max_shift_fraction), "must be in [0, 0.5]");
+  if (min_inliers < 4) add("min_inliers", std::to_string(min_inliers), "must be >= 4");
+  if (confident_inliers < min_inliers)
+    add("confident_inliers", std::to_string(confident_inliers), "must be >= min_inliers");
+  if (!(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0))
+    add("ambiguity_ratio", formatValue(ambiguity_ratio), "must be in (0, 1]");
+  if (bad.tellp() > 0) throw InputError("", "LocalizerOptions", bad.str());
+  orb.validate();
+  matching.validate();
+  homography.validate();
+}
+
+struct Localizer::Index {
+  cv::Size grid;
+  bool panoramic = false;
+  int full_len = 0;
+  int coarse_len = 0;
+  int max_shift_cells = 0;
+  double x_sigma = 0.0;
+  double heading_sign = 0.0;  // robot yaw per unit of panorama shift
+  std::vector<int> slots;     // index row -> position in memory.keyImages()
+  cv::Mat full;               // N x full_len CV_32F, one descriptor per row
+  RowMatrixXf coarse;         // N x coarse_len
+  cv::Mat fov_mask;           // camera field of view (for query ORB)
+};
+
+Localizer::Localizer(const VisualMemory& memory, LocalizerOptions options)
+    : memory_(memory), options_(std::move(options)), index_(std::make_unique<Index>()) {
+  options_.validate();
+  memory_.descriptor_options.validate();
+  const CentralCamera& cam = memory_.rig.camera;
+  if (cam.width() <= 0 || cam.height() <= 0)
+    throw InputError("", "camera", "the memory has no valid camera: cannot localize");
+  Index& ix = *index_;
+  ix.grid = globalDescriptorGrid(cam, memory_.descriptor_options);
+  ix.panoramic = globalDescriptorIsPanoramic(cam);
+  ix.full_len = ix.grid.area();
+  ix.coarse_len = coarseLength(ix.grid, ix.panoramic);
+  ix.max_shift_cells = static_cast<int>(std::round(options_.max_shift_fraction * ix.grid.width));
+  ix.x_sigma = 0.5 * ix.max_shift_cells;
+  {
+    // Robot z axis in the camera frame: yaw about z_r vs rotation about z_c.
+    const vpHomogeneousMatrix& rMc = memory_.rig.rMc;
+    const double zc_in_r_z = rMc[2][2];  // z component of the camera axis in the robot frame
+    ix.heading_sign = std::abs(zc_in_r_z) > 0.5 ? (zc_in_r_z > 0 ? 1.0 : -1.0) : 0.0;
+  }
+  const auto& keys = memory_.keyImages();
+  ix.slots.reserve(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) ix.slots.push_back(static_cast<int>(i));
+  ix.full = cv::Mat(static_cast<int>(keys.size()), ix.full_len, CV_32F);
+  ix.coarse.resize(static_cast<Eigen::Index>(keys.size()), ix.coarse_len);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const KeyImage& k = keys[i];
+    cv::Mat d = k.global_descriptor;
+    if (d.empty() || static_cast<int>(d.total()) != ix.full_len || d.type() != CV_32FC1) {
+      if (k.image.empty())
+        throw InputError("", "key_images[id=" + std::to_string(k.id) + "].global_descriptor",
+                         "has " + std::to_string(d.total()) + " values, expected " + std::to_string(ix.full_len) +
+                             ", and there is no image to recompute it from");
+      d = computeGlobalDescriptor(k.image, cam, memory_.descriptor_options);
+    }
+    d.reshape(1, 1).copyTo(ix.full.row(static_cast<int>(i)));
+    coarseDescriptor(ix.full.row(static_cast<int>(i)), ix.grid, ix.panoramic, ix.x_sigma,
+                     ix.coarse.row(static_cast<Eigen::Index>(i)).data());
+  }
+  ix.fov_mask = cam.fieldOfViewMask();
+}
+
+Localizer::~Localizer() = default;
+
+std::vector<LocalizationCandidate> Localizer::rank(const cv::Mat& qd) const {
+  const Index& ix = *index_;
+  const auto& keys = memory_.keyImages();
+  const Eigen::Index n = ix.coarse.rows();
+  std::vector<LocalizationCandidate> out;
+  if (n == 0) return out;
+  std::vector<float> qc(ix.coarse_len);
+  coarseDescriptor(qd, ix.grid, ix.panoramic, ix.x_sigma, qc.data());
+  const Eigen::Map<const Eigen::VectorXf> q(qc.data(), ix.coarse_len);
+  const Eigen::VectorXf scores = ix.coarse * q;
+  const int m = static_cast<int>(std::min<Eigen::Index>(options_.shortlist, n));
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::partial_sort(order.begin(), order.begin() + m, order.end(),
+                    [&](int a, int b) { return scores[a] > scores[b] || (scores[a] == scores[b] && a < b); });
+  out.reserve(m);
+  for (int i = 0; i < m; ++i) {
+    const int row = order[i];
+    const DescriptorSimilarity sim =
+        compareGlobalDescriptors(qd, ix.full.row(row), ix.grid, ix.panoramic, ix.max_shift_cells);
+    LocalizationCandidate c;
+    c.key_id = keys[ix.slots[row]].id;
+    c.global_score = sim.score;
+    c.heading = ix.panoramic ? ix.heading_sign * sim.shift : 0.0;
+    if (c.heading > M_PI) c.heading -= 2 * M_PI;
+    if (c.heading <= -M_PI) c.heading += 2 * M_PI;
+    out.push_back(c);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const LocalizationCandidate& a, const LocalizationCandidate& b) {
+    return a.global_score > b.global_score;
+  });
+  return out;
+}
+
+std::vector<LocalizationCandidate> Localizer::rankByDescriptor(const cv::Mat& image) const {
+  return rank(computeGlobalDescriptor(image, memory_.rig.camera, memory_.descriptor_options));
+}
+
+LocalizationResult Localizer::localize(const cv::Mat& image) const {
+  const CentralCamera& cam = memory_.rig.camera;
+  const cv::Mat qd = computeGlobalDescriptor(image, cam, memory_.descriptor_options);  // validates the image
+  LocalizationResult res;
+  std::vector<LocalizationCandidate> cands = rank(qd);
+  if (cands.empty()) {
+    res.reason = "the memory has no key image";
+    return res;
+  }
+  const KeyFeatures qf = detectOrbFeatures(image, index_->fov_mask, options_.orb);
+  res.query_features = static_cast<int>(qf.keypoints.size());
+  const internal::LiftedFeatures ql = internal::liftFeatures(qf, cam);
+  const int k = std::min<int>(options_.rerank, static_cast<int>(cands.size()));
+  for (int i = 0; i < k; ++i) {
+    LocalizationCandidate& c = cands[i];
+    const KeyImage& key = memory_.keyImage(c.key_id);
+    c.verified = true;
+    if (key.features.keypoints.empty() || qf.keypoints.empty()) continue;
+    const internal::LiftedFeatures kl = internal::liftFeatures(key.features, cam);
+    const internal::PairEvidence ev =
+        internal::verifyPair(ql, kl, options_.matching, options_.homography, options_.min_inliers);
+    c.matches = ev.matches;
+    c.inliers = ev.inliers;
+  }
+  std::stable_sort(cands.begin(), cands.begin() + k, [](const LocalizationCandidate& a, const LocalizationCandidate& b) {
+    return a.inliers > b.inliers || (a.inliers == b.inliers && a.global_score > b.global_score);
+  });
+  res.candidates = cands;
+  const LocalizationCandidate& best = cands.front();
+  if (best.inliers < options_.min_inliers) {
+    res.score = cands.front().global_score;
+    std::ostringstream os;
+    os << "no key image verified: best candidate " << best.key_id << " has " << best.inliers
+       << " homography inliers (" << best.matches << " matches, " << res.query_features
+       << " query features), need " << options_.min_inliers;
+    res.reason = os.str();
+    return res;
+  }
+  res.found = true;
+  res.key_id = best.key_id;
+  res.score = best.inliers;
+  // Rivals: verified candidates outside the best's graph neighbourhood.
+  std::set<int> near{best.key_id};
+  std::vector<int> frontier{best.key_id};
+  for (int r = 0; r < kNeighbourhood; ++r) {
+    std::vector<int> next;
+    for (int id : frontier) {
+      for (int s : memory_.successors(id))
+        if (near.insert(s).second) next.push_back(s);
+      for (int p : memory_.predecessors(id))
+        if (near.insert(p).second) next.push_back(p);
+    }
+    frontier.swap(next);
+  }
+  int rival = -1, rival_inliers = 0;
+  for (int i = 1; i < k; ++i)
+    if (!near.count(cands[i].key_id) && cands[i].inliers > rival_inliers) {
+      rival = cands[i].key_id;
+      rival_inliers = cands[i].inliers;
+    }
+  const bool enough = best.inliers >= options_.confident_inliers;
+  const bool unrivalled = rival_inliers < options_.ambiguity_ratio * best.inliers;
+  res.confident = enough && unrivalled;
+  if (!enough) {
+    res.reason = "only " + std::to_string(best.inliers) + " inliers (confident needs " +
+                 std::to_string(options_.confident_inliers) + ")";
+  } else if (!unrivalled) {
+    res.reason = "ambiguous: key image " + std::to_string(rival) + " elsewhere in the memory has " +
+                 std::to_string(rival_inliers) + " inliers against " + std::to_string(best.inliers);
+  }
+  return res;
+}
+
+}  // namespace vmnav
