@@ -1,0 +1,30 @@
+#pragma once
+// Collects every bad field of an Options struct, then throws one InputError.
+
+#include <string>
+
+#include "vmnav/core/error.h"
+
+namespace vmnav::internal {
+
+/// Accumulates "field = value (requirement)" messages for one Options struct.
+class OptionErrors {
+ public:
+  explicit OptionErrors(std::string options_name) : name_(std::move(options_name)) {}
+  /// Records `field` as bad unless `ok`.
+  void require(bool ok, const char* field, double value, const char* requirement) {
+    if (ok) return;
+    if (!msg_.empty()) msg_ += "; ";
+    msg_ += std::string(field) + " = " + formatValue(value) + " (" + requirement + ")";
+  }
+  /// Throws InputError listing every recorded field (no-op when none).
+  void throwIfAny() const {
+    if (!msg_.empty()) throw InputError(name_ + ": " + msg_);
+  }
+
+ private:
+  std::string name_;
+  std::string msg_;
+};
+
+}  // namespace vmnav::internal

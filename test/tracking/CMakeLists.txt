@@ -1,0 +1,1 @@
+vmnav_add_test(NAME tracking_feature_detector_test SOURCES feature_detector_test.cpp LABELS unit)
