@@ -1,1 +1,2 @@
 vmnav_add_test(NAME tracking_feature_detector_test SOURCES feature_detector_test.cpp LABELS unit)
+vmnav_add_test(NAME tracking_pattern_tracker_test SOURCES pattern_tracker_test.cpp LABELS unit)

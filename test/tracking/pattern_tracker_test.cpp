@@ -1,0 +1,201 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ray_cast_scene.h"
+#include "vmnav/core/error.h"
+#include "vmnav/tracking/pattern_model.h"
+#include "vmnav/tracking/pattern_tracker.h"
+
+namespace vmnav {
+namespace {
+
+using test::lookAlong;
+
+// A poster on a wall 2 m in front of a perspective camera; the camera slides
+// parallel to the wall, rolls and approaches: the pattern's image motion is a
+// similarity, so the tracked centre has exact ground truth.
+struct PosterSequence {
+  CentralCamera cam = CentralCamera::pinhole(640, 480, 421.5);
+  test::RayCastScene scene;
+  std::vector<vpHomogeneousMatrix> poses;
+  std::vector<cv::Mat> images;
+  cv::Rect2f window{270.f, 190.f, 100.f, 100.f};
+
+  PosterSequence() {
+    cv::Mat tex = test::vispImage("Solvay/Solvay_conference_1927_Version2_1024x705.png");
+    scene.quads.emplace_back(Eigen::Vector3d(2, 1.5, 2.0), Eigen::Vector3d(0, -3.0, 0),
+                             Eigen::Vector3d(0, 0, -2.0), tex);
+    test::RayCastRenderer r(cam, 1);
+    for (int k = 0; k < 100; ++k) {
+      const double t = k / 99.0;
+      const Eigen::Vector3d pos(0.25 * t, 0.35 * std::sin(M_PI * t), 1.0 + 0.12 * t);
+      vpHomogeneousMatrix M = lookAlong(pos, Eigen::Vector3d(1, 0, 0));
+      vpHomogeneousMatrix roll(0, 0, 0, 0, 0, 0.12 * t);
+      poses.push_back(M * roll);
+      images.push_back(r.render(scene, poses.back()));
+    }
+  }
+  // True image position of the key pattern centre in frame k.
+  Eigen::Vector2d truth(int k, cv::Point2f key_px) const {
+    auto p = test::transfer(scene, cam, poses[0], poses[static_cast<std::size_t>(k)],
+                            Eigen::Vector2d(key_px.x, key_px.y));
+    EXPECT_TRUE(p.has_value());
+    return p ? *p : Eigen::Vector2d(-1, -1);
+  }
+};
+
+const PosterSequence& sequence() {
+  static const PosterSequence s;
+  return s;
+}
+
+TEST(PatternModel, BuildsThePaperModel) {
+  const auto& s = sequence();
+  ASSERT_FALSE(s.images[0].empty());
+  PatternModel m = buildPatternModel(s.images[0], s.window);
+  ASSERT_TRUE(m.valid) << m.reason;
+  EXPECT_EQ(m.points.size(), 64u);
+  EXPECT_EQ(m.num_samples, 20);
+  EXPECT_EQ(m.profiles.size(), 64u * 20u);
+  EXPECT_FALSE(m.polygons.empty());
+  for (int j = 0; j < 64; ++j) {
+    EXPECT_TRUE(m.window.contains(m.keyPoint(j)));
+    EXPECT_GT(m.points[j].slope, 0.f);
+    // The line approximates the auto-correlation near 0: C(1 px) ≈ 1 - W.
+    const double c1 = patternAutoCorrelation(s.images[0], m, j, 1.0);
+    EXPECT_NEAR(patternAutoCorrelation(s.images[0], m, j, 0.0), 1.0, 1e-4);
+    EXPECT_LT(c1, 1.0);
+  }
+  // Well spread: the points cover each quadrant of the window.
+  int quad[4] = {0, 0, 0, 0};
+  for (const auto& p : m.points) ++quad[(p.offset.x > 0) + 2 * (p.offset.y > 0)];
+  for (int q : quad) EXPECT_GE(q, 6);
+  // A flat window gives an invalid model with a reason, not an exception.
+  cv::Mat flat(200, 200, CV_8U, cv::Scalar(128));
+  PatternModel f = buildPatternModel(flat, cv::Rect2f(50, 50, 100, 100));
+  EXPECT_FALSE(f.valid);
+  EXPECT_FALSE(f.reason.empty());
+  PatternModelOptions bad;
+  bad.num_samples = 2;
+  bad.sample_step = -1;
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("num_samples"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("sample_step"), std::string::npos);
+  }
+}
+
+TEST(PatternTracker, FollowsPlanarPatternWithinOnePointFivePixelsRms) {
+  const auto& s = sequence();
+  PatternModel m = buildPatternModel(s.images[0], s.window);
+  ASSERT_TRUE(m.valid);
+  PatternTracker tr(m);
+  double se = 0.0, max_e = 0.0;
+  for (int k = 1; k < 100; ++k) {
+    PatternTrackResult r = tr.update(s.images[static_cast<std::size_t>(k)]);
+    ASSERT_FALSE(r.lost) << "frame " << k;
+    const Eigen::Vector2d t = s.truth(k, m.centre);
+    const double e = std::hypot(r.state.x - t.x(), r.state.y - t.y());
+    se += e * e;
+    max_e = std::max(max_e, e);
+  }
+  const double rms = std::sqrt(se / 99.0);
+  RecordProperty("centre_rms_px", std::to_string(rms));
+  std::printf("condensation centre error: RMS %.3f px, max %.3f px\n", rms, max_e);
+  EXPECT_LE(rms, 1.5);
+}
+
+TEST(PatternTracker, WeightsStayNormalizedAndSeedIsReproducible) {
+  const auto& s = sequence();
+  PatternModel m = buildPatternModel(s.images[0], s.window);
+  PatternTracker a(m), b(m);
+  PatternTrackerOptions o;
+  o.seed = 99;
+  PatternTracker c(m, o);
+  bool differs = false;
+  for (int k = 1; k < 30; ++k) {
+    const auto ra = a.update(s.images[static_cast<std::size_t>(k)]);
+    const auto rb = b.update(s.images[static_cast<std::size_t>(k)]);
+    const auto rc = c.update(s.images[static_cast<std::size_t>(k)]);
+    double sum = 0.0;
+    for (double w : a.weights()) {
+      EXPECT_GE(w, 0.0);
+      sum += w;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    EXPECT_EQ(a.weights().size(), 256u);
+    EXPECT_EQ(ra.state.x, rb.state.x);
+    EXPECT_EQ(ra.state.y, rb.state.y);
+    EXPECT_EQ(ra.state.theta, rb.state.theta);
+    EXPECT_EQ(ra.state.s, rb.state.s);
+    EXPECT_GT(ra.ess, 0.99);
+    EXPECT_LE(ra.ess, 256.0 + 1e-9);
+    differs = differs || rc.state.x != ra.state.x;
+  }
+  EXPECT_TRUE(differs) << "another seed should draw other particles";
+}
+
+TEST(PatternTracker, SurvivesThirtyPercentOcclusionForTenFrames) {
+  const auto& s = sequence();
+  PatternModel m = buildPatternModel(s.images[0], s.window);
+  PatternTracker tr(m);
+  double max_after = 0.0;
+  for (int k = 1; k < 70; ++k) {
+    cv::Mat im = s.images[static_cast<std::size_t>(k)].clone();
+    const Eigen::Vector2d t = s.truth(k, m.centre);
+    if (k >= 30 && k < 40) {
+      // A flat occluder over the left 30 % of the pattern's current footprint.
+      const cv::Rect occ(static_cast<int>(t.x() - 55), static_cast<int>(t.y() - 60), 33, 120);
+      im(occ & cv::Rect(0, 0, im.cols, im.rows)).setTo(cv::Scalar(60));
+    }
+    PatternTrackResult r = tr.update(im);
+    EXPECT_FALSE(r.lost) << "frame " << k;
+    const double e = std::hypot(r.state.x - t.x(), r.state.y - t.y());
+    if (k >= 30 && k < 40) {
+      EXPECT_LT(e, 4.0) << "frame " << k;
+      EXPECT_LT(r.match_fraction, 0.9);  // the occluded points do not match
+    }
+    if (k >= 45) max_after = std::max(max_after, e);
+  }
+  EXPECT_LT(max_after, 3.0);
+}
+
+TEST(PatternTracker, DeclaresLostWithinFiveFramesAfterLeavingTheImage) {
+  const auto& s = sequence();
+  // A pattern near the left border of the key image.
+  PatternModel m = buildPatternModel(s.images[0], cv::Rect2f(40.f, 190.f, 100.f, 100.f));
+  ASSERT_TRUE(m.valid) << m.reason;
+  PatternTracker tr(m);
+  test::RayCastRenderer r(s.cam, 1);
+  // Pan right (2.5 px per frame): the pattern slides out on the left.
+  // starts_at: the pattern's left edge leaves; left_at: its right edge has left.
+  int starts_at = -1, left_at = -1, lost_at = -1;
+  for (int k = 1; k < 140; ++k) {
+    const double yaw = -0.006 * k;  // rad, turning right
+    const Eigen::Vector3d fwd(std::cos(yaw), std::sin(yaw), 0.0);
+    const vpHomogeneousMatrix M = lookAlong(Eigen::Vector3d(0, 0, 1), fwd);
+    const cv::Mat im = r.render(s.scene, M);
+    auto edge = [&](double dx) {
+      return test::transfer(s.scene, s.cam, s.poses[0], M,
+                            Eigen::Vector2d(m.centre.x + dx, m.centre.y)).has_value();
+    };
+    if (!edge(-50) && starts_at < 0) starts_at = k;
+    if (!edge(50) && left_at < 0) left_at = k;
+    PatternTrackResult res = tr.update(im);
+    if (res.lost && lost_at < 0) lost_at = k;
+    if (lost_at >= 0 && left_at >= 0 && k > left_at + 6) break;
+  }
+  ASSERT_GT(starts_at, 0);
+  ASSERT_GT(left_at, 0);
+  ASSERT_GE(lost_at, 0) << "never declared lost";
+  std::printf("pattern starts leaving at %d, has left at %d, declared lost at %d\n", starts_at,
+              left_at, lost_at);
+  EXPECT_LE(lost_at - left_at, 5);
+  EXPECT_GE(lost_at, starts_at) << "declared lost while fully inside the image";
+}
+
+}  // namespace
+}  // namespace vmnav
