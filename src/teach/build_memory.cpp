@@ -105,7 +105,11 @@ std::string TeachReport::text() const {
   for (const PathInfo& p : paths)
     os << "  path " << p.path_id << " '" << p.name << "': " << p.key_images << " key images from " << p.frames
        << " frames, " << std::fixed << std::setprecision(2) << p.length_odometry_m << " m (odometry), dk estimated for "
-       << p.dk_estimated << "\n";
+       << p.dk_estimated;
+    if (p.hypothesis2_violations > 0)
+      os << ", WARNING: " << p.hypothesis2_violations << " key images without enough verified correspondences "
+         << "(Hypothesis 2) - drive slower or in a richer scene";
+    os << "\n";
   os << "  junctions: " << junctions << "\n";
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
   if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
@@ -133,7 +137,7 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
                              std::to_string(rig.camera.height()));
       KeyImage k;
       k.image = r.image.clone();
-      k.features = detectFeatures(k.image, mask, options.features);
+      k.features = r.features.keypoints.empty() ? detectFeatures(k.image, mask, options.features) : r.features;
       k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, memory.descriptor_options);
       if (i > 0) {
         k.odo_from_previous = relativeOdometry(rp.keys[i - 1].odometry, r.odometry);
@@ -182,6 +186,7 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     info.key_images = static_cast<int>(rp.keys.size());
     info.frames = rp.frames;
     info.dk_estimated = estimated;
+    info.hypothesis2_violations = rp.hypothesis2_violations;
     info.length_odometry_m = length;
     rep.paths.push_back(info);
   }

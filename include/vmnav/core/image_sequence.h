@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vmnav/core/drive.h"
 #include "vmnav/core/image_source.h"
 
 namespace vmnav {

@@ -43,6 +43,8 @@ struct RecordedKeyImage {
   double timestamp = 0.0;  ///< (s)
   int frame_index = 0;
   int verified_matches = 0;  ///< verified correspondences with the previous key image (0 for the first)
+  bool hypothesis2 = true;   ///< the selector verified Hypothesis 2 with the previous key image
+  KeyFeatures features;      ///< features detected when it was stored (empty: detect in buildMemory)
 };
 
 /// A recorded visual path.
@@ -50,6 +52,7 @@ struct RecordedPath {
   std::string name;
   std::vector<RecordedKeyImage> keys;
   int frames = 0;  ///< frames seen
+  int hypothesis2_violations = 0;  ///< key images stored without enough verified correspondences
 };
 
 /// Records the key images of one path from a stream of frames and odometry.
@@ -79,6 +82,7 @@ struct TeachReport {
     int key_images = 0;
     int frames = 0;
     int dk_estimated = 0;   ///< key images whose dk was estimated
+    int hypothesis2_violations = 0;  ///< see RecordedPath
     double length_odometry_m = 0.0;
   };
   std::vector<PathInfo> paths;

@@ -1,0 +1,65 @@
+// PathRecorder: key image selection along one taught path, with the odometry of
+// the frames that become key images.
+
+#include <deque>
+
+#include "vmnav/teach/teach_pipeline.h"
+
+namespace vmnav {
+
+struct PathRecorder::Impl {
+  std::unique_ptr<CorrespondenceSource> source;
+  std::unique_ptr<KeyImageSelector> selector;
+  std::deque<std::pair<int, Odometry>> odometry;  // recent frames: index -> odometry
+  RecordedPath path;
+  std::size_t history = 16;
+
+  Odometry odometryOf(int frame_index) const {
+    for (auto it = odometry.rbegin(); it != odometry.rend(); ++it)
+      if (it->first == frame_index) return it->second;
+    return odometry.empty() ? Odometry{} : odometry.back().second;
+  }
+  void keep(const KeyImageDecision& d) {
+    if (!d.store) return;
+    RecordedKeyImage k;
+    k.image = d.image.clone();
+    k.timestamp = d.timestamp;
+    k.frame_index = d.frame_index;
+    k.odometry = odometryOf(d.frame_index);
+    k.verified_matches = d.verified_matches;
+    k.hypothesis2 = d.hypothesis2;
+    k.features = d.features;
+    if (!d.hypothesis2) ++path.hypothesis2_violations;
+    path.keys.push_back(std::move(k));
+  }
+};
+
+PathRecorder::PathRecorder(const CameraRig& rig, const TeachOptions& options, const std::string& name)
+    : impl_(std::make_unique<Impl>()) {
+  options.validate();
+  impl_->source = makeCorrespondenceSource(options.tracker, rig.camera, options.homography.seed);
+  impl_->selector = std::make_unique<KeyImageSelector>(rig.camera, *impl_->source, options.selector);
+  impl_->path.name = name;
+  impl_->history = static_cast<std::size_t>(options.selector.history) + 4;
+}
+
+PathRecorder::~PathRecorder() = default;
+
+bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
+  ++impl_->path.frames;
+  impl_->odometry.emplace_back(frame.index, odometry);
+  while (impl_->odometry.size() > impl_->history) impl_->odometry.pop_front();
+  if (frame.image.empty()) return false;
+  const KeyImageDecision d = impl_->selector->process(frame);
+  impl_->keep(d);
+  return d.store;
+}
+
+RecordedPath PathRecorder::finish() {
+  impl_->keep(impl_->selector->finish());
+  return impl_->path;
+}
+
+int PathRecorder::keyImageCount() const { return static_cast<int>(impl_->path.keys.size()); }
+
+}  // namespace vmnav
