@@ -1,5 +1,9 @@
 #include "vmnav/geometry/planar_state.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <cmath>
 #include <sstream>
 
@@ -34,6 +38,110 @@ bool finitePose(const vpHomogeneousMatrix& m) {
     for (unsigned j = 0; j < 4; ++j)
       if (!std::isfinite(m[i][j])) return false;
   return true;
+}
+
+/// Gauss–Newton iterations of the planar refinement.
+constexpr int kPlanarIterations = 6;
+
+double chordCost(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>& key,
+                 const std::vector<Eigen::Vector3d>& cur) {
+  double c = 0.0;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const Eigen::Vector3d y = h * key[i];
+    const double n = y.norm();
+    c += n > 0.0 ? (y / n - cur[i]).squaredNorm() : 4.0;
+  }
+  return c;
+}
+
+/// Refines a decomposition solution under the planar-motion model: the rotation
+/// is about `a` (unit, camera frame) and the translation orthogonal to it, so
+/// `H = R(theta) R0 + tau n^T` with 5 parameters (angle, 2 for tau, 2 for n),
+/// minimizing the chord distance between `normalize(H k_i)` and `c_i`.
+/// With `fixed_normal` non-zero the normal is kept (3 parameters).
+HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vector3d& a,
+                                const std::vector<Eigen::Vector3d>& key, const std::vector<Eigen::Vector3d>& cur,
+                                const Eigen::Vector3d& fixed_normal) {
+  const bool fix_n = fixed_normal.squaredNorm() > 0.0;
+  // Start: project the solution onto planar motion.
+  const Eigen::Matrix3d skew_a = (Eigen::Matrix3d() << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0).finished();
+  // Yaw of R about a: the rotation of a vector orthogonal to a.
+  const Eigen::Vector3d e1 = a.unitOrthogonal(), e2 = a.cross(e1);
+  const Eigen::Vector3d re1 = s0.cRk * e1;
+  double angle = std::atan2(re1.dot(e2), re1.dot(e1));
+  auto rotation = [&](double th) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(th, a).toRotationMatrix());
+  };
+  Eigen::Vector3d n = s0.nk.normalized();
+  Eigen::Vector3d t0 = s0.ctk_over_d;
+  if (fix_n) {
+    // Best translation for the imposed normal: tau = (H0 - R) n.
+    n = fixed_normal.normalized();
+    t0 = (s0.cRk + s0.ctk_over_d * s0.nk.transpose() - rotation(angle)) * n;
+  }
+  Eigen::Vector2d tau(t0.dot(e1), t0.dot(e2));
+  auto build = [&](double th, const Eigen::Vector2d& t, const Eigen::Vector3d& nn) {
+    return Eigen::Matrix3d(rotation(th) + (t.x() * e1 + t.y() * e2) * nn.transpose());
+  };
+  Eigen::Matrix3d h = build(angle, tau, n);
+  double cost = chordCost(h, key, cur);
+  const double start_cost = cost;
+  for (int it = 0; it < kPlanarIterations; ++it) {
+    const Eigen::Matrix3d r = rotation(angle);
+    const Eigen::Vector3d t = tau.x() * e1 + tau.y() * e2;
+    const Eigen::Vector3d b1 = n.unitOrthogonal(), b2 = n.cross(b1);
+    Eigen::Matrix<double, 5, 5> jtj = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> jtr = Eigen::Matrix<double, 5, 1>::Zero();
+    if (fix_n) {
+      // Only the first 3 parameters move: pin the normal's.
+      jtj(3, 3) = jtj(4, 4) = 1.0;
+    }
+    for (std::size_t i = 0; i < key.size(); ++i) {
+      const Eigen::Vector3d& k = key[i];
+      const Eigen::Vector3d rk = r * k;
+      const double nk = n.dot(k);
+      const Eigen::Vector3d y = rk + t * nk;
+      const double ny = y.norm();
+      if (!(ny > 0.0)) continue;
+      const Eigen::Vector3d u = y / ny;
+      Eigen::Matrix<double, 3, 5> dy;
+      dy.col(0) = skew_a * rk;  // d(R(theta) k)/dtheta = a x (R k)
+      dy.col(1) = e1 * nk;
+      dy.col(2) = e2 * nk;
+      if (fix_n) {
+        dy.col(3).setZero();
+        dy.col(4).setZero();
+      } else {
+        dy.col(3) = t * b1.dot(k);
+        dy.col(4) = t * b2.dot(k);
+      }
+      const Eigen::Matrix<double, 3, 5> j = (dy - u * (u.transpose() * dy)) / ny;
+      const Eigen::Vector3d res = u - cur[i];
+      jtj.noalias() += j.transpose() * j;
+      jtr.noalias() += j.transpose() * res;
+    }
+    jtj.diagonal().array() += 1e-9 * (jtj.diagonal().array() + 1e-12);
+    const Eigen::Matrix<double, 5, 1> delta = jtj.ldlt().solve(-jtr);
+    if (!delta.allFinite()) break;
+    const double angle_n = angle + delta(0);
+    const Eigen::Vector2d tau_n = tau + delta.segment<2>(1);
+    const Eigen::Vector3d n_n = fix_n ? n : Eigen::Vector3d((n + delta(3) * b1 + delta(4) * b2).normalized());
+    const Eigen::Matrix3d h_n = build(angle_n, tau_n, n_n);
+    const double cost_n = chordCost(h_n, key, cur);
+    if (!(cost_n < cost)) break;
+    const bool converged = cost - cost_n < 1e-12 * std::max(cost, 1e-300) || delta.norm() < 1e-12;
+    angle = angle_n;
+    tau = tau_n;
+    n = n_n;
+    cost = cost_n;
+    if (converged) break;
+  }
+  if (!(cost <= start_cost)) return s0;
+  HomographySolution out;
+  out.cRk = rotation(angle);
+  out.ctk_over_d = tau.x() * e1 + tau.y() * e2;
+  out.nk = n;
+  return out;
 }
 
 }  // namespace
@@ -91,15 +199,31 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::v
     out.reason = "no decomposition puts the points in front of both views";
     return out;
   }
-  out.solution = *chosen;
-  const vpHomogeneousMatrix cMk = makePose(chosen->cRk, chosen->ctk_over_d * options.dk);
+  HomographySolution solution = *chosen;
+  out.planar_error = planarMotionError(solution, sel.planar_axis_c);
+  if (options.refine_planar && key_rays.size() == cur_rays.size() && key_rays.size() >= 5) {
+    std::vector<Eigen::Vector3d> key, cur;
+    key.reserve(key_rays.size());
+    cur.reserve(cur_rays.size());
+    for (std::size_t i = 0; i < key_rays.size(); ++i) {
+      if (!key_rays[i].allFinite() || !cur_rays[i].allFinite() || key_rays[i].squaredNorm() == 0.0 ||
+          cur_rays[i].squaredNorm() == 0.0)
+        continue;
+      key.push_back(key_rays[i].normalized());
+      cur.push_back(cur_rays[i].normalized());
+    }
+    const Eigen::Vector3d fixed =
+        options.fix_normal ? Eigen::Vector3d(options.previous_normal_k) : Eigen::Vector3d::Zero();
+    if (key.size() >= 5) solution = refinePlanar(solution, sel.planar_axis_c.normalized(), key, cur, fixed);
+  }
+  out.solution = solution;
+  const vpHomogeneousMatrix cMk = makePose(solution.cRk, solution.ctk_over_d * options.dk);
   out.rkMrc = options.rMc * cMk.inverse() * options.rMc.inverse();
   if (!finitePose(out.rkMrc)) {
     out.reason = "non-finite pose";
     return out;
   }
   out.state = planarStateFromPose(out.rkMrc);
-  out.planar_error = planarMotionError(*chosen, sel.planar_axis_c);
   out.ok = true;
   return out;
 }
@@ -111,6 +235,56 @@ Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpH
   const vpHomogeneousMatrix cMk = (rMc.inverse() * rkMrc * rMc).inverse();
   const Eigen::Vector3d n = nk.normalized();
   return rotationOf(cMk) + translationOf(cMk) * n.transpose() / dk;
+}
+
+PlaneFromMotion estimatePlaneFromMotion(const Eigen::Matrix3d& cHk, const vpHomogeneousMatrix& rkMrc,
+                                        const vpHomogeneousMatrix& rMc) {
+  PlaneFromMotion out;
+  if (!cHk.allFinite() || !finitePose(rkMrc) || !finitePose(rMc)) {
+    out.reason = "non-finite input";
+    return out;
+  }
+  const double det = cHk.determinant();
+  if (!(std::abs(det) > 1e-12)) {
+    out.reason = "singular homography";
+    return out;
+  }
+  const Eigen::Matrix3d h = cHk / std::cbrt(det);
+  const vpHomogeneousMatrix cMk = (rMc.inverse() * rkMrc * rMc).inverse();
+  const Eigen::Matrix3d r = rotationOf(cMk);
+  const Eigen::Vector3d t = translationOf(cMk);
+  if (!(t.norm() > 1e-3)) {
+    out.reason = "translation too small to fix the plane (" + formatValue(t.norm()) + " m)";
+    return out;
+  }
+  // Unknowns x = [lambda, m]: lambda h_ij - t_i m_j = r_ij.
+  Eigen::Matrix<double, 9, 4> a = Eigen::Matrix<double, 9, 4>::Zero();
+  Eigen::Matrix<double, 9, 1> b;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const int row = 3 * i + j;
+      a(row, 0) = h(i, j);
+      a(row, 1 + j) = -t(i);
+      b(row) = r(i, j);
+    }
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 9, 4>> qr(a);
+  if (qr.rank() < 4) {
+    out.reason = "degenerate plane fit";
+    return out;
+  }
+  const Eigen::Vector4d x = qr.solve(b);
+  const Eigen::Vector3d m = x.tail<3>();
+  const double mn = m.norm();
+  if (!x.allFinite() || !(mn > 1e-9)) {
+    out.reason = "plane at infinity";
+    return out;
+  }
+  out.nk = m / mn;
+  out.dk = 1.0 / mn;
+  out.residual = std::sqrt((a * x - b).squaredNorm() / 9.0);
+  out.ok = true;
+  return out;
 }
 
 }  // namespace vmnav

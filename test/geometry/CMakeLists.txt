@@ -1,2 +1,3 @@
 vmnav_add_test(NAME geometry_ray_homography_test SOURCES ray_homography_test.cpp LABELS unit)
 vmnav_add_test(NAME geometry_homography_decomposition_test SOURCES homography_decomposition_test.cpp LABELS unit)
+vmnav_add_test(NAME geometry_planar_state_test SOURCES planar_state_test.cpp LABELS unit)

@@ -28,8 +28,9 @@ struct PlanarStateEstimate {
   PlanarState state;            ///< metric, scaled by dk
   HomographySolution solution;  ///< the decomposition solution used
   vpHomogeneousMatrix rkMrc;    ///< current robot pose in the key robot frame (translation in m)
-  /// planarMotionError() of the solution used about the robot's z axis
-  /// (dimensionless; near 0 when the motion is planar as assumed).
+  /// planarMotionError() of the selected decomposition solution about the
+  /// robot's z axis, before the planar refinement (dimensionless; near 0 when the
+  /// motion is planar as assumed, large when the assumption or the estimate fails).
   double planar_error = 0.0;
   std::string reason;           ///< why not ok
 };
@@ -42,6 +43,18 @@ struct PlanarStateOptions {
   /// Tolerances of the solution choice; its `planar_axis_c` and
   /// `previous_normal_k` are overwritten from `rMc` and `previous_normal_k`.
   SolutionSelectionOptions selection;
+  /// Refine the selected solution under the planar-motion model (rotation about
+  /// the robot's z axis, translation orthogonal to it: 5 parameters instead of 8)
+  /// on the ray pairs, by Gauss–Newton on the angular residual. Much more
+  /// accurate when the unconstrained decomposition is ill-conditioned (driving
+  /// straight at the plane). Needs `key_rays[i] ↔ cur_rays[i]` pairs.
+  bool refine_planar = true;
+  /// With `refine_planar`: keep `previous_normal_k` (when non-zero) as the plane
+  /// normal instead of refining it. Use it when the key image's normal is known
+  /// (e.g. estimated at teach time): driving along the normal makes the yaw and the
+  /// normal's azimuth indistinguishable to first order, and a known normal removes
+  /// that degeneracy.
+  bool fix_normal = false;
   /// Throws InputError on non-finite or non-positive dk, a non-rotation or
   /// non-finite rMc, or a non-finite previous normal.
   void validate() const;
@@ -51,7 +64,9 @@ struct PlanarStateOptions {
 PlanarState planarStateFromPose(const vpHomogeneousMatrix& rkMrc);
 
 /// Decomposes `cHk`, selects the physical solution with the inlier rays (the
-/// robot's z axis as planar-motion axis), and returns the planar state: `rkMrc = (rMc * cMk * rMc^-1)^-1` with the translation
+/// robot's z axis as planar-motion axis; `key_rays[i] ↔ cur_rays[i]` are the
+/// inlier pairs), optionally refines it under planar motion, and returns the
+/// planar state: `rkMrc = (rMc * cMk * rMc^-1)^-1` with the translation
 /// multiplied by `dk`; `s = x`, `y = y`, `theta = yaw` of `rkMrc`.
 PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk,
                                         const std::vector<Eigen::Vector3d>& key_rays,
@@ -64,5 +79,23 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk,
 /// `dk` is not finite and positive.
 Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpHomogeneousMatrix& rMc,
                                      const Eigen::Vector3d& nk, double dk);
+
+/// Result of estimatePlaneFromMotion().
+struct PlaneFromMotion {
+  bool ok = false;
+  Eigen::Vector3d nk = Eigen::Vector3d::UnitZ();  ///< unit plane normal in the key camera frame
+  double dk = 0.0;                                ///< plane distance to the key camera (m)
+  double residual = 0.0;  ///< RMS of `lambda cHk - cRk - ctk m^T` (dimensionless, for a unit-det cHk)
+  std::string reason;     ///< why not ok
+};
+
+/// The plane (`nk`, `dk`) of a homography when the motion between the two views
+/// is known (e.g. from odometry at teach time): solves `lambda cHk = cRk + ctk m^T`
+/// linearly for `lambda` and `m = nk / dk`, with `cMk` from `rkMrc` and `rMc`.
+/// Gives the metric scale `dk` of DESIGN §2.3 and a normal that does not suffer
+/// from the yaw / normal ambiguity of the decomposition when driving along the
+/// normal. Not ok when the translation is below 1 mm or the fit is singular.
+PlaneFromMotion estimatePlaneFromMotion(const Eigen::Matrix3d& cHk, const vpHomogeneousMatrix& rkMrc,
+                                        const vpHomogeneousMatrix& rMc);
 
 }  // namespace vmnav
