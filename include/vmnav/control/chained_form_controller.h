@@ -39,8 +39,20 @@ struct ControlOutput {
 /// Law (4): `omega = -V cos^3(theta) Kp y - |V cos^3(theta)| Kd tan(theta)`, with
 /// the state measured relative to the target key image. With `final_target`, the
 /// speed follows a profile that slows into the key image and stops on it.
+///
+/// - Speed: `speed`, or on the final target within `decel_distance` the constant
+///   deceleration profile profileSpeed() down to `min_speed`; then the change of
+///   speed per call is limited to `max_accel * dt` (the robot starts from rest
+///   after construction or reset()).
+/// - Stop: on the final target when `s >= -stop_tolerance` (from `min_speed`, at
+///   once) with `goal_reached`; on a non-finite state or a negative or non-finite
+///   `dt`, with `reason`. A stop resets the speed memory.
+/// - Beyond |theta| > 80 deg, where the chained form is singular, the robot turns
+///   back toward the line at `max_omega`.
+/// - `|omega| <= max_omega` always (`saturated` when clipped).
 class ChainedFormController {
  public:
+  /// Validates `options` (throws InputError).
   explicit ChainedFormController(const ChainedFormControllerOptions& options = {});
   /// @param state        robot state in the target key frame (s < 0 before it)
   /// @param final_target the target is the last key image of the route
@@ -48,6 +60,12 @@ class ChainedFormController {
   ControlOutput compute(const PlanarState& state, bool final_target, double dt);
   /// Resets the speed memory (after a stop).
   void reset();
+  /// Speed (m/s) of the approach profile at `distance_to_go` (m) from the final
+  /// key image: `speed` beyond `decel_distance`, then constant deceleration to
+  /// `min_speed` at `stop_tolerance` from it, where the robot stops.
+  double profileSpeed(double distance_to_go) const;
+  /// Speed of the previous command (m/s).
+  double lastSpeed() const { return last_v_; }
   const ChainedFormControllerOptions& options() const { return options_; }
   double kp() const { return kp_; }  ///< (1/m^2)
   double kd() const { return kd_; }  ///< (1/m)

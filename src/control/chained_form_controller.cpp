@@ -1,0 +1,101 @@
+#include "vmnav/control/chained_form_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "vmnav/core/error.h"
+
+namespace vmnav {
+namespace {
+
+/// Beyond this |theta| (rad) the chained form is not used (it is singular at
+/// pi/2): the robot turns back toward the line at full rate.
+constexpr double kMaxChainedHeading = 80.0 * 3.14159265358979323846 / 180.0;
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+void ChainedFormControllerOptions::validate() const {
+  std::ostringstream bad;
+  auto add = [&bad](const std::string& field, double value, const std::string& what) {
+    if (bad.tellp() > 0) bad << "; ";
+    bad << "field '" << field << "' " << what << ", got " << formatValue(value);
+  };
+  if (!finite(convergence_distance) || convergence_distance <= 0.0)
+    add("convergence_distance", convergence_distance, "must be finite and > 0 m");
+  if (!finite(speed) || speed <= 0.0) add("speed", speed, "must be finite and > 0 m/s");
+  if (!finite(max_omega) || max_omega <= 0.0) add("max_omega", max_omega, "must be finite and > 0 rad/s");
+  if (!finite(max_accel) || max_accel <= 0.0) add("max_accel", max_accel, "must be finite and > 0 m/s^2");
+  if (!finite(decel_distance) || decel_distance < 0.0)
+    add("decel_distance", decel_distance, "must be finite and >= 0 m");
+  if (!finite(min_speed) || min_speed <= 0.0 || (finite(speed) && min_speed > speed))
+    add("min_speed", min_speed, "must be finite, > 0 and <= speed (" + formatValue(speed) + ") m/s");
+  if (!finite(stop_tolerance) || stop_tolerance < 0.0)
+    add("stop_tolerance", stop_tolerance, "must be finite and >= 0 m");
+  if (bad.tellp() > 0) throw InputError("ChainedFormControllerOptions: " + bad.str());
+}
+
+ChainedFormController::ChainedFormController(const ChainedFormControllerOptions& options) : options_(options) {
+  options_.validate();
+  kp_ = 1.0 / (options_.convergence_distance * options_.convergence_distance);
+  kd_ = 2.0 / options_.convergence_distance;
+}
+
+void ChainedFormController::reset() { last_v_ = 0.0; }
+
+double ChainedFormController::profileSpeed(double distance_to_go) const {
+  const ChainedFormControllerOptions& o = options_;
+  if (distance_to_go >= o.decel_distance || o.decel_distance <= o.stop_tolerance) return o.speed;
+  // Constant deceleration from `speed` at decel_distance to `min_speed` where the
+  // robot stops (stop_tolerance before the key image).
+  const double f = std::max(0.0, distance_to_go - o.stop_tolerance) / (o.decel_distance - o.stop_tolerance);
+  return std::sqrt(o.min_speed * o.min_speed + (o.speed * o.speed - o.min_speed * o.min_speed) * f);
+}
+
+ControlOutput ChainedFormController::compute(const PlanarState& state, bool final_target, double dt) {
+  ControlOutput out;
+  auto stop = [&](const std::string& why, bool goal) {
+    out.command = VelocityCommand{};
+    out.stopped = true;
+    out.goal_reached = goal;
+    out.reason = why;
+    last_v_ = 0.0;
+    return out;
+  };
+  if (!finite(state.s) || !finite(state.y) || !finite(state.theta)) return stop("non-finite state", false);
+  if (!finite(dt) || dt < 0.0) return stop("invalid time step dt = " + formatValue(dt) + " s", false);
+
+  const ChainedFormControllerOptions& o = options_;
+  double v_des = o.speed;
+  if (final_target) {
+    if (state.s >= -o.stop_tolerance) return stop("goal reached", true);
+    v_des = profileSpeed(-state.s);
+  }
+  // Acceleration limit.
+  const double dv = o.max_accel * dt;
+  const double v = std::clamp(v_des, std::max(0.0, last_v_ - dv), last_v_ + dv);
+
+  // Law (4), with |v cos^3| tan(theta) written as |v| cos^2 sin sign(cos) to stay
+  // finite for every theta.
+  const double th = std::remainder(state.theta, 2.0 * 3.14159265358979323846);
+  double omega;
+  if (std::abs(th) <= kMaxChainedHeading) {
+    const double c = std::cos(th), sn = std::sin(th);
+    omega = -v * c * c * c * kp_ * state.y - std::abs(v) * kd_ * sn * c * std::abs(c);
+  } else {
+    omega = th > 0.0 ? -o.max_omega : o.max_omega;
+  }
+  if (std::isnan(omega)) return stop("non-finite command", false);  // only with absurd |y|
+  if (std::abs(omega) > o.max_omega) {
+    omega = std::copysign(o.max_omega, omega);
+    out.saturated = true;
+  }
+  out.command.v = v;
+  out.command.omega = omega;
+  last_v_ = v;
+  return out;
+}
+
+}  // namespace vmnav

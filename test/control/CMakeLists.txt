@@ -1,0 +1,1 @@
+vmnav_add_test(NAME control_chained_form_controller_test SOURCES chained_form_controller_test.cpp LABELS unit)
