@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <opencv2/core/persistence.hpp>
+#include <visp3/core/vpException.h>
 #include <visp3/core/vpXmlParserCamera.h>
 
 #include "core/yaml_reader_internal.h"
@@ -179,7 +180,14 @@ CentralCamera loadVispXmlCamera(const std::string& path, const std::string& came
   for (auto model : {vpCameraParameters::perspectiveProjWithDistortion,
                      vpCameraParameters::perspectiveProjWithoutDistortion}) {
     vpXmlParserCamera p;
-    if (p.parse(cam, path, name, model, 0, 0) == vpXmlParserCamera::SEQUENCE_OK) {
+    int status = vpXmlParserCamera::SEQUENCE_ERROR;
+    try {
+      status = p.parse(cam, path, name, model, 0, 0);
+    } catch (const vpException& e) {
+      // ViSP rejects some values itself (e.g. px = 0) by throwing.
+      throw InputError(path, "camera", std::string("invalid ViSP camera: ") + e.getMessage());
+    }
+    if (status == vpXmlParserCamera::SEQUENCE_OK) {
       parser.setWidth(p.getWidth());
       parser.setHeight(p.getHeight());
       ok = true;

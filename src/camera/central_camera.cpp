@@ -86,28 +86,40 @@ Eigen::Vector2d CentralCamera::distort(const Eigen::Vector2d& m) const {
 std::optional<Eigen::Vector2d> CentralCamera::undistort(const Eigen::Vector2d& md) const {
   const Distortion& d = p_.distortion;
   if (d.isZero()) return md;
-  // Fixed-point iteration (as OpenCV's undistortPoints), then a Newton polish.
-  Eigen::Vector2d m = md;
-  for (int it = 0; it < 30; ++it) {
+  // Newton iterations with the analytic Jacobian and step halving: converges
+  // wherever the distortion is locally invertible (a plain fixed-point iteration
+  // diverges near the border of wide-angle images).
+  auto jacobian = [&d](const Eigen::Vector2d& m) {
     const double x = m.x(), y = m.y();
     const double r2 = x * x + y * y;
     const double radial = 1.0 + d.k1 * r2 + d.k2 * r2 * r2;
-    if (std::abs(radial) < 1e-9) return std::nullopt;
-    const Eigen::Vector2d tangential(2 * d.p1 * x * y + d.p2 * (r2 + 2 * x * x),
-                                     d.p1 * (r2 + 2 * y * y) + 2 * d.p2 * x * y);
-    m = (md - tangential) / radial;
+    const double dr = 2.0 * d.k1 + 4.0 * d.k2 * r2;  // d(radial)/d(r2) * 2
+    Eigen::Matrix2d j;
+    j(0, 0) = radial + x * dr * x + 2 * d.p1 * y + 6 * d.p2 * x;
+    j(0, 1) = x * dr * y + 2 * d.p1 * x + 2 * d.p2 * y;
+    j(1, 0) = y * dr * x + 2 * d.p1 * x + 2 * d.p2 * y;
+    j(1, 1) = radial + y * dr * y + 6 * d.p1 * y + 2 * d.p2 * x;
+    return j;
+  };
+  Eigen::Vector2d m = md;
+  double err = (distort(m) - md).norm();
+  for (int it = 0; it < 50 && err > 1e-15 * (1.0 + md.norm()); ++it) {
+    const Eigen::Matrix2d j = jacobian(m);
+    if (!(std::abs(j.determinant()) > 1e-12)) return std::nullopt;
+    const Eigen::Vector2d step = j.inverse() * (distort(m) - md);
+    double t = 1.0;
+    Eigen::Vector2d next = m - step;
+    double next_err = (distort(next) - md).norm();
+    while (!(next_err < err) && t > 1e-6) {
+      t *= 0.5;
+      next = m - t * step;
+      next_err = (distort(next) - md).norm();
+    }
+    if (!(next_err < err)) break;
+    m = next;
+    err = next_err;
   }
-  for (int it = 0; it < 5; ++it) {
-    const Eigen::Vector2d err = distort(m) - md;
-    if (err.norm() < 1e-15) break;
-    const double h = 1e-7;
-    Eigen::Matrix2d J;
-    J.col(0) = (distort(m + Eigen::Vector2d(h, 0)) - distort(m - Eigen::Vector2d(h, 0))) / (2 * h);
-    J.col(1) = (distort(m + Eigen::Vector2d(0, h)) - distort(m - Eigen::Vector2d(0, h))) / (2 * h);
-    if (std::abs(J.determinant()) < 1e-12) return std::nullopt;
-    m -= J.inverse() * err;
-  }
-  if (!m.allFinite() || (distort(m) - md).norm() > 1e-9 * (1.0 + md.norm())) return std::nullopt;
+  if (!m.allFinite() || err > 1e-9 * (1.0 + md.norm())) return std::nullopt;
   return m;
 }
 
