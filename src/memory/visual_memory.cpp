@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -451,10 +452,11 @@ Route VisualMemory::planRoute(int start_id, int goal_id) const {
         graph_->g, s,
         boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, graph_->g)))
             .distance_map(boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, graph_->g)))
+            .distance_inf(std::numeric_limits<double>::infinity())
             .visitor(StopAtGoal(t)));
   } catch (const GoalReached&) {
   }
-  if (!std::isfinite(dist[t])) {
+  if (!(dist[t] < std::numeric_limits<double>::max())) {
     const KeyImage& a = keys_[s];
     const KeyImage& b = keys_[t];
     route.reason = "goal key image " + std::to_string(goal_id) + " (path " + std::to_string(b.path_id) + " index " +
@@ -467,7 +469,10 @@ Route VisualMemory::planRoute(int start_id, int goal_id) const {
   for (std::size_t v = t;; v = pred[v]) {
     chain.push_back(v);
     if (v == s) break;
-    assert(pred[v] != v);
+    if (pred[v] == v || chain.size() > n) {  // cannot happen: the goal was settled
+      route.reason = "internal error: broken predecessor chain";
+      return route;
+    }
   }
   std::reverse(chain.begin(), chain.end());
   route.found = true;
