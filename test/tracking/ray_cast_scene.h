@@ -54,7 +54,9 @@ struct TexturedQuad {
     if (texels > 1.0) level = std::min(static_cast<int>(mips.size()) - 1,
                                        static_cast<int>(std::floor(std::log2(texels))));
     const cv::Mat& t = mips[static_cast<std::size_t>(level)];
-    const double x = a * (t.cols - 1), y = b * (t.rows - 1);
+    // pyrDown: level-L pixel i sits on level-0 pixel i * 2^L.
+    const double f = std::ldexp(1.0, -level);
+    const double x = a * (mips[0].cols - 1) * f, y = b * (mips[0].rows - 1) * f;
     const int x0 = std::clamp(static_cast<int>(x), 0, t.cols - 2);
     const int y0 = std::clamp(static_cast<int>(y), 0, t.rows - 2);
     const double ax = x - x0, ay = y - y0;

@@ -1,0 +1,117 @@
+#pragma once
+/// @file
+/// Point-feature correspondences with a key image: descriptor matching when the
+/// target changes or the tracked set thins, pyramidal KLT in between, outliers
+/// removed through the ray homography (DESIGN §2.9, issue 5).
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vmnav/camera/central_camera.h"
+#include "vmnav/geometry/ray_homography.h"
+#include "vmnav/tracking/correspondences.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/feature_matcher.h"
+
+namespace vmnav {
+
+/// Options of FeatureCorrespondenceSource. Defaults suit 640×480 images.
+struct FeatureCorrespondenceOptions {
+  FeatureDetectorOptions detector;  ///< detection in the current image on (re)matching
+  FeatureMatchOptions matcher;      ///< descriptor matching key → current
+  RayHomographyOptions homography;  ///< outlier rejection
+  int klt_window = 21;              ///< KLT window side (px, odd, >= 5)
+  int klt_levels = 3;               ///< KLT pyramid levels above full resolution (count, 0..6)
+  int klt_iterations = 20;          ///< KLT iterations per level (count)
+  double klt_epsilon = 0.03;        ///< KLT convergence (px)
+  double klt_min_eigen = 1e-4;      ///< KLT minimum eigenvalue threshold (OpenCV units)
+  /// Every this many frames (and after every re-match) the tracked points are
+  /// re-aligned on the key image: its patch, warped by the local affine map of the
+  /// current homography, is aligned to the current image (Lucas-Kanade), which
+  /// removes the drift of frame-to-frame KLT (frames, 0 = never).
+  int anchor_interval = 4;
+  /// An anchoring that moves a point more than this is rejected (px).
+  double anchor_max_shift = 2.0;
+  int max_tracked = 300;            ///< pairs kept after matching, well spread (count)
+  /// Re-detect and re-match when fewer pairs than this survive tracking (count).
+  int min_tracked = 60;
+  /// ... or when fewer than this fraction of the pairs of the last match survive.
+  double min_tracked_fraction = 0.5;
+  /// Fewer verified pairs than this after re-matching: the target is lost (count, >= 4).
+  int min_verified = 12;
+  /// Points closer than this to the image border or the edge of the field-of-view
+  /// mask are dropped (px).
+  double border_margin = 4.0;
+  /// Throws InputError naming every bad field and value (nested options included).
+  void validate() const;
+};
+
+/// Extra information about the last update(), for logging and tests.
+struct FeatureTrackingStats {
+  int tracked_before = 0;   ///< pairs carried from the previous frame
+  int klt_survivors = 0;    ///< after KLT and the mask check
+  int matched = 0;          ///< descriptor matches on re-matching (0 when none happened)
+  int verified = 0;         ///< after the homography check
+  int anchored = 0;         ///< points re-aligned on the key image this frame
+  int key_features = 0;     ///< features of the target key image
+  RayHomographyResult homography;  ///< last homography estimate (current ← key)
+};
+
+/// CorrespondenceSource over point features: the target's stored ORB features are
+/// matched to features detected in the current image on the first update() after
+/// setTarget() (and whenever the tracked set thins), refined to sub-pixel by KLT
+/// from the key image, then tracked frame to frame with pyramidal KLT. Every frame
+/// the pairs are lifted to rays and verified through estimateRayHomography(); only
+/// inliers are returned and carried on. Works for any CentralCamera: points outside
+/// its field-of-view mask are dropped.
+class FeatureCorrespondenceSource : public CorrespondenceSource {
+ public:
+  /// Throws InputError on bad options.
+  explicit FeatureCorrespondenceSource(const CentralCamera& camera,
+                                       const FeatureCorrespondenceOptions& options = {});
+
+  /// Sets the target; when `target.features` is empty they are detected in
+  /// `target.image` (which must then be given). Throws InputError when neither is.
+  void setTarget(const TrackingTarget& target) override;
+  /// Processes the current image (CV_8UC1, the camera's size). An empty image
+  /// (dropped frame) returns `lost` with a reason and keeps the state.
+  CorrespondenceResult update(const cv::Mat& image) override;
+
+  /// Details of the last update().
+  const FeatureTrackingStats& stats() const { return stats_; }
+  /// The field-of-view mask used (the camera's, CV_8UC1).
+  const cv::Mat& mask() const { return mask_; }
+  /// The options.
+  const FeatureCorrespondenceOptions& options() const { return options_; }
+
+ private:
+  struct Track {
+    int key_idx;        // index into the target's keypoints
+    cv::Point2f cur;    // position in the current (last) image (px)
+  };
+  std::vector<Track> matchFromScratch(const cv::Mat& image);
+  bool insideMask(const cv::Point2f& p) const;
+  // Lifts and verifies; keeps only the inliers in `tracks`. True when verified.
+  bool verify(std::vector<Track>& tracks);
+  // Re-aligns the tracks on the key image through the last homography.
+  void anchor(std::vector<Track>& tracks, const cv::Mat& image);
+  // Fills the result's pairs from the tracks.
+  void output(const std::vector<Track>& tracks, CorrespondenceResult& out) const;
+
+  CentralCamera camera_;
+  FeatureCorrespondenceOptions options_;
+  cv::Mat mask_, inner_mask_;
+  TrackingTarget target_;
+  std::vector<Eigen::Vector3d> key_rays_;
+  std::vector<char> key_ray_ok_;
+  std::vector<cv::Mat> prev_pyr_;
+  std::vector<Track> tracks_;
+  bool has_target_ = false;
+  bool need_match_ = true;
+  int ref_count_ = 0;
+  int frames_since_anchor_ = 0;
+  FeatureTrackingStats stats_;
+};
+
+}  // namespace vmnav
