@@ -72,7 +72,9 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
   if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) finite_ = false;
   max_v_ = std::max(max_v_, std::abs(report.command.v));
   max_omega_ = std::max(max_omega_, std::abs(report.command.omega));
-  if (report.switched) first_reached_ = true;
+  // The start transient (converging from the start offset) ends when the route's
+  // second key image is reached, i.e. the target advances to route position 2.
+  if (report.switched && report.route_position >= 2) first_reached_ = true;
   if (last_odo_) distance_odo_ += std::hypot(odometry.x - last_odo_->x, odometry.y - last_odo_->y);
   last_odo_ = odometry;
   if (wPr) {

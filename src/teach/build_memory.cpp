@@ -102,7 +102,7 @@ void TeachOptions::validate() const {
 std::string TeachReport::text() const {
   std::ostringstream os;
   os << "teach: " << paths.size() << " visual paths\n";
-  for (const PathInfo& p : paths)
+  for (const PathInfo& p : paths) {
     os << "  path " << p.path_id << " '" << p.name << "': " << p.key_images << " key images from " << p.frames
        << " frames, " << std::fixed << std::setprecision(2) << p.length_odometry_m << " m (odometry), dk estimated for "
        << p.dk_estimated;
@@ -110,6 +110,7 @@ std::string TeachReport::text() const {
       os << ", WARNING: " << p.hypothesis2_violations << " key images without enough verified correspondences "
          << "(Hypothesis 2) - drive slower or in a richer scene";
     os << "\n";
+  }
   os << "  junctions: " << junctions << "\n";
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
   if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
@@ -190,7 +191,7 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     info.length_odometry_m = length;
     rep.paths.push_back(info);
   }
-  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions).size());
+  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions).added.size());
   rep.connectivity = memory.connectivity();
   if (report) *report = rep;
   return memory;

@@ -30,7 +30,9 @@ struct MissionSummary {
   double final_heading_error_deg = 0.0;
   double final_longitudinal_error_m = 0.0;  ///< along the goal heading (signed, + = past it)
   double final_lateral_error_m = 0.0;       ///< across it (signed, + = left)
-  double max_lateral_error_m = 0.0;     ///< to the taught path, after the first key image is reached
+  /// Distance to the taught path, once the start transient is over (from the moment
+  /// the route's second key image is reached) (m).
+  double max_lateral_error_m = 0.0;
   double rms_lateral_error_m = 0.0;     ///< same frames
   double max_lateral_error_including_start_m = 0.0;  ///< every frame
   double mean_frame_ms = 0.0;           ///< navigator step time
