@@ -19,6 +19,8 @@ struct GlApi {
   X(void, ClearDepth, (GLdouble))                                                 \
   X(void, Clear, (GLbitfield))                                                    \
   X(void, DepthFunc, (GLenum))                                                    \
+  X(void, CullFace, (GLenum))                                                     \
+  X(void, FrontFace, (GLenum))                                                    \
   X(void, MatrixMode, (GLenum))                                                   \
   X(void, LoadMatrixd, (const GLdouble*))                                         \
   X(void, GenTextures, (GLsizei, GLuint*))                                        \

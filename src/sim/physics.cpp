@@ -101,7 +101,9 @@ struct RobotPhysics::Impl {
       dGeomSetBody(geom, body);
       dGeomSetData(geom, tag(kWheel));
       hinge = dJointCreateHinge(world, nullptr);
-      dJointAttach(hinge, chassis, body);
+      // Wheel first: the hinge rate is then the wheel's spin relative to the chassis
+      // about +y_r, positive when rolling forward.
+      dJointAttach(hinge, body, chassis);
       dJointSetHingeAnchor(hinge, w[0], w[1], w[2]);
       dJointSetHingeAxis(hinge, -s, c, 0);
       dJointSetHingeParam(hinge, dParamFMax, opt.motor_max_torque);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/gl_internal.h"
@@ -100,6 +101,7 @@ void RendererOptions::validate() const {
   if (cube_face_size != 0 && (cube_face_size < 16 || cube_face_size > 4096)) add("cube_face_size", cube_face_size);
   if (!(cube_resolution_scale > 0.1 && cube_resolution_scale <= 4)) add("cube_resolution_scale", cube_resolution_scale);
   if (anisotropy < 1 || anisotropy > 16) add("anisotropy", anisotropy);
+  if (!(lighting_cell >= 0.05 && lighting_cell <= 10)) add("lighting_cell", lighting_cell);
   if (!(surface_gain_sigma >= 0 && surface_gain_sigma < 1)) add("surface_gain_sigma", surface_gain_sigma);
   if (!bad.empty()) throw InputError("RendererOptions", "", "bad values: " + bad);
 }
@@ -113,8 +115,50 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> buffer;  // BGRA
   int buf_w = 0, buf_h = 0;
   std::vector<GLuint> textures;      // per world texture
-  std::vector<GLuint> lists;         // display list per texture (0 when unused), walls etc.
-  std::vector<GLuint> poster_lists;  // display list per texture for posters (drawn with offset)
+  /// A piece of static geometry with one texture, culled and sorted per view.
+  struct Item {
+    int texture = 0;
+    GLuint list = 0;
+    bool poster = false;
+    Vec3 lo, hi;  // bounding box in the world (m)
+  };
+  std::vector<Item> items;
+  std::vector<std::pair<double, int>> order;  // per-frame draw order (distance, item)
+  std::vector<char> occluded;                 // per item, for the current camera centre
+
+  /// True when the segment from c to p crosses the centre plane of a wall
+  /// (within its length and height) strictly before p.
+  static bool blocked(const Wall& w, const Vec3& c, const Vec3& p) {
+    const Eigen::Vector2d c2(c.x(), c.y()), d2(p.x() - c.x(), p.y() - c.y()), e = w.b - w.a;
+    const double den = d2.x() * e.y() - d2.y() * e.x();
+    if (std::abs(den) < 1e-12) return false;
+    const Eigen::Vector2d ac = w.a - c2;
+    const double t = (ac.x() * e.y() - ac.y() * e.x()) / den;   // along c -> p
+    const double u = (ac.x() * d2.y() - ac.y() * d2.x()) / den;  // along a -> b
+    if (!(t > 1e-6 && t < 1.0 - 1e-6 && u > 1e-6 && u < 1.0 - 1e-6)) return false;
+    const double z = c.z() + t * (p.z() - c.z());
+    return z > 1e-6 && z < w.height - 1e-6;
+  }
+
+  /// Marks the items hidden behind a single wall as seen from `wtc` (conservative:
+  /// the rays to all 8 corners of the item's box cross the same wall rectangle).
+  void updateOcclusion(const Vec3& wtc) {
+    occluded.assign(items.size(), 0);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Item& it = items[i];
+      for (const Wall& w : world.walls) {
+        bool all = true;
+        for (int k = 0; k < 8 && all; ++k) {
+          const Vec3 p((k & 1) ? it.hi.x() : it.lo.x(), (k & 2) ? it.hi.y() : it.lo.y(), (k & 4) ? it.hi.z() : it.lo.z());
+          all = blocked(w, wtc, p);
+        }
+        if (all) {
+          occluded[i] = 1;
+          break;
+        }
+      }
+    }
+  }
   GLuint pattern = 0;                // texture of extra boxes
   cv::RNG gain_rng;
   // Cube map resampling (catadioptric or distorted cameras).
@@ -135,10 +179,8 @@ struct Renderer::Impl {
   ~Impl() {
     if (!ctx) return;
     makeCurrent();
-    for (GLuint l : lists)
-      if (l) gl.DeleteLists(l, 1);
-    for (GLuint l : poster_lists)
-      if (l) gl.DeleteLists(l, 1);
+    for (const Item& it : items)
+      if (it.list) gl.DeleteLists(it.list, 1);
     if (!textures.empty()) gl.DeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
     if (pattern) gl.DeleteTextures(1, &pattern);
     OSMesaDestroyContext(ctx);
@@ -171,7 +213,8 @@ struct Renderer::Impl {
   /// Adds a rectangle with bottom-left corner `o`, right and up unit vectors,
   /// size w x h (m), texture repeats (tw, th) (m), subdivided for the lighting.
   void addFace(std::vector<Vertex>& out, const Vec3& o, const Vec3& R, const Vec3& U, double w, double h,
-               double tw, double th, double gain, double cell = 0.5) {
+               double tw, double th, double gain, double cell = -1.0) {
+    if (cell <= 0) cell = opt.lighting_cell;
     const Vec3 n = R.cross(U).normalized();
     const int nu = std::max(1, static_cast<int>(std::ceil(w / cell)));
     const int nv = std::max(1, static_cast<int>(std::ceil(h / cell)));
@@ -188,6 +231,19 @@ struct Renderer::Impl {
         const Vertex v00 = vert(i, j), v10 = vert(i + 1, j), v11 = vert(i + 1, j + 1), v01 = vert(i, j + 1);
         out.insert(out.end(), {v00, v10, v11, v00, v11, v01});
       }
+  }
+
+  /// addFace with the texture coordinates offset by (s0, t0) metres along R and
+  /// down U, so that adjacent pieces of one surface join seamlessly.
+  void addFaceTex(std::vector<Vertex>& out, const Vec3& o, const Vec3& R, const Vec3& U, double w, double h,
+                  double tw, double th, double gain, double s0, double t0 = 0.0) {
+    const std::size_t first = out.size();
+    addFace(out, o, R, U, w, h, tw, th, gain);
+    const float ds = static_cast<float>(s0 / tw), dt = static_cast<float>(t0 / th);
+    for (std::size_t i = first; i < out.size(); ++i) {
+      out[i].s += ds;
+      out[i].t += dt;
+    }
   }
 
   /// The faces of a box standing on the floor (no bottom face).
@@ -223,12 +279,15 @@ struct Renderer::Impl {
   }
 
   GLuint upload(const cv::Mat& bgr, bool repeat, GLint anisotropy) {
-    cv::Mat img = bgr.isContinuous() ? bgr : bgr.clone();
+    // Uploaded as 4-byte texels: the software rasterizer samples those much
+    // faster than packed 3-byte ones.
+    cv::Mat img;
+    cv::cvtColor(bgr, img, cv::COLOR_BGR2BGRA);
     GLuint id = 0;
     gl.GenTextures(1, &id);
     gl.BindTexture(GL_TEXTURE_2D, id);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.cols, img.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, img.data);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.cols, img.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, img.data);
     gl.GenerateMipmap(GL_TEXTURE_2D);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -245,57 +304,101 @@ struct Renderer::Impl {
     throw InputError(world.source, "texture", "unknown texture '" + name + "'");
   }
 
+  void addItem(std::vector<Vertex>& v, int texture, bool poster) {
+    if (v.empty()) return;
+    Item it;
+    it.texture = texture;
+    it.poster = poster;
+    it.lo = Vec3::Constant(1e300);
+    it.hi = Vec3::Constant(-1e300);
+    for (const Vertex& x : v) {
+      const Vec3 p(x.x, x.y, x.z);
+      it.lo = it.lo.cwiseMin(p);
+      it.hi = it.hi.cwiseMax(p);
+    }
+    it.list = compile(v);
+    items.push_back(it);
+    v.clear();
+  }
+
   void buildScene() {
     const std::size_t nt = world.textures.size();
-    std::vector<std::vector<Vertex>> geo(nt), poster_geo(nt);
-    std::vector<bool> tiled(nt, false);
+    std::vector<bool> tiled(nt, false), used(nt, false);
     const Vec3 ez(0, 0, 1);
+    textures.assign(nt, 0);
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl.EnableClientState(GL_COLOR_ARRAY);
+    // Geometry first (the texture indices it uses), textures uploaded after.
+    std::vector<Vertex> g;
     for (const auto& w : world.walls) {
       const int ti = textureIndex(w.material.texture);
-      tiled[ti] = true;
+      tiled[ti] = used[ti] = true;
       const double gain = w.material.brightness * surfaceGain();
       const Vec3 a(w.a.x(), w.a.y(), 0), b(w.b.x(), w.b.y(), 0);
       const double len = (b - a).norm();
       const Vec3 d = (b - a) / len;
       const Vec3 nl(-d.y(), d.x(), 0);
       const double t = w.thickness / 2;
-      auto& g = geo[ti];
       const double tw = w.material.tile_width, th = w.material.tile_height;
-      addFace(g, b + nl * t, -d, ez, len, w.height, tw, th, gain);         // left face
-      addFace(g, a - nl * t, d, ez, len, w.height, tw, th, gain);          // right face
-      addFace(g, a + nl * t, -nl, ez, w.thickness, w.height, tw, th, gain);  // end cap at a (normal -d)
-      addFace(g, b - nl * t, nl, ez, w.thickness, w.height, tw, th, gain);   // end cap at b (normal +d)
-      addFace(g, a - nl * t + ez * w.height, d, nl, len, w.thickness, tw, th, gain);  // top
+      // Long walls are split so that culling and sorting stay effective.
+      const int pieces = std::max(1, static_cast<int>(std::ceil(len / 2.5)));
+      for (int k = 0; k < pieces; ++k) {
+        const double l0 = len * k / pieces, l1 = len * (k + 1) / pieces;
+        const Vec3 pa = a + d * l0, pb = a + d * l1;
+        // Left face (normal nl): texture runs from b towards a, like the right face from a to b.
+        addFaceTex(g, pb + nl * t, -d, ez, l1 - l0, w.height, tw, th, gain, len - l1);
+        addFaceTex(g, pa - nl * t, d, ez, l1 - l0, w.height, tw, th, gain, l0);
+        addFaceTex(g, pa - nl * t + ez * w.height, d, nl, l1 - l0, w.thickness, tw, th, gain, l0);  // top
+        if (k == 0) addFace(g, a + nl * t, -nl, ez, w.thickness, w.height, tw, th, gain);  // cap at a (normal -d)
+        if (k == pieces - 1) addFace(g, b - nl * t, nl, ez, w.thickness, w.height, tw, th, gain);  // cap at b
+        addItem(g, ti, false);
+      }
     }
     auto horizontal = [&](const HorizontalSurface& s, bool up) {
       const int ti = textureIndex(s.material.texture);
-      tiled[ti] = true;
+      tiled[ti] = used[ti] = true;
       const double gain = s.material.brightness * surfaceGain();
-      const double w = s.max.x() - s.min.x(), h = s.max.y() - s.min.y();
-      if (up)
-        addFace(geo[ti], Vec3(s.min.x(), s.min.y(), s.z), Vec3(1, 0, 0), Vec3(0, 1, 0), w, h,
-                s.material.tile_width, s.material.tile_height, gain);
-      else
-        addFace(geo[ti], Vec3(s.min.x(), s.max.y(), s.z), Vec3(1, 0, 0), Vec3(0, -1, 0), w, h,
-                s.material.tile_width, s.material.tile_height, gain);
+      const double chunk = 2.0;
+      const int nx = std::max(1, static_cast<int>(std::ceil((s.max.x() - s.min.x()) / chunk)));
+      const int ny = std::max(1, static_cast<int>(std::ceil((s.max.y() - s.min.y()) / chunk)));
+      const double tw = s.material.tile_width, th = s.material.tile_height;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const double x0 = s.min.x() + (s.max.x() - s.min.x()) * i / nx;
+          const double x1 = s.min.x() + (s.max.x() - s.min.x()) * (i + 1) / nx;
+          const double y0 = s.min.y() + (s.max.y() - s.min.y()) * j / ny;
+          const double y1 = s.min.y() + (s.max.y() - s.min.y()) * (j + 1) / ny;
+          // Texture coordinates follow the world x, y so that chunks join seamlessly.
+          if (up)
+            addFaceTex(g, Vec3(x0, y0, s.z), Vec3(1, 0, 0), Vec3(0, 1, 0), x1 - x0, y1 - y0, tw, th, gain,
+                       x0 - s.min.x(), s.max.y() - y1);
+          else
+            addFaceTex(g, Vec3(x0, y1, s.z), Vec3(1, 0, 0), Vec3(0, -1, 0), x1 - x0, y1 - y0, tw, th, gain,
+                       x0 - s.min.x(), y0 - s.min.y());
+          addItem(g, ti, false);
+        }
     };
     horizontal(world.floor, true);
     if (world.has_ceiling) horizontal(world.ceiling, false);
     for (const auto& bx : world.boxes) {
       const int ti = textureIndex(bx.material.texture);
-      tiled[ti] = true;
+      tiled[ti] = used[ti] = true;
       const double gain = bx.material.brightness * surfaceGain();
       const Vec3 ex(std::cos(bx.yaw), std::sin(bx.yaw), 0), ey(-std::sin(bx.yaw), std::cos(bx.yaw), 0);
-      addBox(geo[ti], Vec3(bx.center.x(), bx.center.y(), 0), ex, ey, bx.size, bx.material.tile_width,
+      addBox(g, Vec3(bx.center.x(), bx.center.y(), 0), ex, ey, bx.size, bx.material.tile_width,
              bx.material.tile_height, gain);
+      addItem(g, ti, false);
     }
     for (const auto& p : world.posters) {
       const int ti = textureIndex(p.material.texture);
+      used[ti] = true;
       const double gain = p.material.brightness * surfaceGain();
       const Vec3 n(std::cos(p.facing), std::sin(p.facing), 0);
       const Vec3 R = ez.cross(n);
       const Vec3 o = p.center - R * (p.width / 2) - ez * (p.height / 2);
-      addFace(poster_geo[ti], o, R, ez, p.width, p.height, p.width, p.height, gain, 0.25);
+      addFace(g, o, R, ez, p.width, p.height, p.width, p.height, gain);
+      addItem(g, ti, true);
     }
     GLint max_aniso = 1;
     const char* ext = reinterpret_cast<const char*>(gl.GetString(GL_EXTENSIONS));
@@ -303,18 +406,8 @@ struct Renderer::Impl {
       gl.GetIntegerv(kMaxAnisotropyQuery, &max_aniso);
     }
     const GLint aniso = std::min<GLint>(opt.anisotropy, std::max<GLint>(1, max_aniso));
-    textures.assign(nt, 0);
-    lists.assign(nt, 0);
-    poster_lists.assign(nt, 0);
-    gl.EnableClientState(GL_VERTEX_ARRAY);
-    gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl.EnableClientState(GL_COLOR_ARRAY);
-    for (std::size_t i = 0; i < nt; ++i) {
-      if (geo[i].empty() && poster_geo[i].empty()) continue;
-      textures[i] = upload(textureImage(world.textures[i]), tiled[i], aniso);
-      lists[i] = compile(geo[i]);
-      poster_lists[i] = compile(poster_geo[i]);
-    }
+    for (std::size_t i = 0; i < nt; ++i)
+      if (used[i]) textures[i] = upload(textureImage(world.textures[i]), tiled[i], aniso);
     // A coarse gray pattern for extra boxes (occluders).
     cv::Mat pat(64, 64, CV_8UC3);
     cv::RNG rng(99);
@@ -329,7 +422,12 @@ struct Renderer::Impl {
   void setupState() {
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
-    gl.Disable(GL_CULL_FACE);
+    // Back faces are culled. The projection draws the image upside down (row v of
+    // the bottom-up buffer is image row v), which turns counter-clockwise front
+    // faces clockwise on screen.
+    gl.Enable(GL_CULL_FACE);
+    gl.CullFace(GL_BACK);
+    gl.FrontFace(GL_CW);
     gl.Disable(GL_DITHER);
     gl.Disable(GL_LIGHTING);
     gl.Enable(GL_TEXTURE_2D);
@@ -340,24 +438,60 @@ struct Renderer::Impl {
     gl.ClearDepth(1.0);
   }
 
-  /// Draws the scene in the current viewport with camera K (a w x h image) at cMw.
-  void drawView(const std::array<double, 16>& proj, const vpHomogeneousMatrix& cMw,
+  /// Draws the scene in the current viewport with the projection `proj` of a
+  /// pinhole camera whose normalized image spans |x| <= xmax, |y| <= ymax, at cMw.
+  void drawView(const std::array<double, 16>& proj, const vpHomogeneousMatrix& cMw, double xmax, double ymax,
                 const std::vector<RenderBox>& extra) {
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadMatrixd(proj.data());
     gl.MatrixMode(GL_MODELVIEW);
     gl.LoadMatrixd(columnMajor(cMw).data());
-    for (std::size_t i = 0; i < lists.size(); ++i) {
-      if (!lists[i]) continue;
-      gl.BindTexture(GL_TEXTURE_2D, textures[i]);
-      gl.CallList(lists[i]);
+    // Frustum culling of the items' boxes, then front-to-back order (early depth
+    // rejection makes hidden surfaces cheap in the software rasterizer).
+    Eigen::Matrix3d cRw;
+    Vec3 ctw;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) cRw(r, c) = cMw[r][c];
+      ctw[r] = cMw[r][3];
     }
-    gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(-1.0f, -4.0f);
-    for (std::size_t i = 0; i < poster_lists.size(); ++i) {
-      if (!poster_lists[i]) continue;
-      gl.BindTexture(GL_TEXTURE_2D, textures[i]);
-      gl.CallList(poster_lists[i]);
+    const Vec3 wtc = -cRw.transpose() * ctw;
+    order.clear();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Item& it = items[i];
+      if (occluded[i]) continue;
+      int out_l = 0, out_r = 0, out_t = 0, out_b = 0, out_n = 0;
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 w((k & 1) ? it.hi.x() : it.lo.x(), (k & 2) ? it.hi.y() : it.lo.y(), (k & 4) ? it.hi.z() : it.lo.z());
+        const Vec3 c = cRw * w + ctw;
+        out_n += c.z() < opt.near_clip;
+        out_l += c.x() < -xmax * c.z();
+        out_r += c.x() > xmax * c.z();
+        out_t += c.y() < -ymax * c.z();
+        out_b += c.y() > ymax * c.z();
+      }
+      if (out_n == 8 || out_l == 8 || out_r == 8 || out_t == 8 || out_b == 8) continue;
+      const Vec3 closest = wtc.cwiseMax(it.lo).cwiseMin(it.hi);
+      order.emplace_back((closest - wtc).squaredNorm(), static_cast<int>(i));
+    }
+    std::sort(order.begin(), order.end());
+    int bound = -1;
+    bool offset = false;
+    for (const auto& [dist, i] : order) {
+      const Item& it = items[i];
+      if (it.poster != offset) {
+        offset = it.poster;
+        if (offset) {
+          gl.Enable(GL_POLYGON_OFFSET_FILL);
+          gl.PolygonOffset(-1.0f, -4.0f);
+        } else {
+          gl.Disable(GL_POLYGON_OFFSET_FILL);
+        }
+      }
+      if (it.texture != bound) {
+        gl.BindTexture(GL_TEXTURE_2D, textures[it.texture]);
+        bound = it.texture;
+      }
+      gl.CallList(it.list);
     }
     gl.Disable(GL_POLYGON_OFFSET_FILL);
     if (!extra.empty()) {
@@ -403,19 +537,30 @@ struct Renderer::Impl {
         rays[v * W + u] = r->normalized();
         valid[v * W + u] = 1;
       }
-    // Finest angular resolution -> face size.
-    double alpha_min = 1e9;
+    // Face size: the finest spacing of neighbouring image pixels on the faces'
+    // normalized planes gives the face focal at which one face pixel is no larger
+    // than one image pixel anywhere.
+    auto normalizedOnFace = [&](const Vec3& r, int fi) {
+      const Vec3 rf = cRf[fi].transpose() * r;
+      return Eigen::Vector2d(rf.x() / rf.z(), rf.y() / rf.z());
+    };
+    double spacing_min = 1e9;
     for (int v = 0; v + 1 < H; ++v)
       for (int u = 0; u + 1 < W; ++u) {
         const std::size_t k = v * W + u;
         if (!valid[k]) continue;
-        if (valid[k + 1]) alpha_min = std::min(alpha_min, std::acos(std::clamp(rays[k].dot(rays[k + 1]), -1.0, 1.0)));
-        if (valid[k + W]) alpha_min = std::min(alpha_min, std::acos(std::clamp(rays[k].dot(rays[k + W]), -1.0, 1.0)));
+        const int fi = faceOf(rays[k]);
+        const Eigen::Vector2d m = normalizedOnFace(rays[k], fi);
+        for (const std::size_t n : {k + 1, k + W}) {
+          if (!valid[n] || faceOf(rays[n]) != fi) continue;
+          const double sp = (normalizedOnFace(rays[n], fi) - m).norm();
+          spacing_min = std::min(spacing_min, sp);
+        }
       }
     if (opt.cube_face_size > 0) {
       face = opt.cube_face_size;
     } else {
-      const double f = opt.cube_resolution_scale / std::max(alpha_min, 1e-4);
+      const double f = opt.cube_resolution_scale / std::max(spacing_min, 1e-4);
       face = std::clamp(static_cast<int>(std::ceil(2 * f + 2)), 64, 2048);
       face = (face + 3) / 4 * 4;
     }
@@ -482,7 +627,7 @@ struct Renderer::Impl {
       vpHomogeneousMatrix fMc;
       for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) fMc[r][k] = cRf[i](k, r);  // transpose
-      drawView(proj, fMc * cMw, extra);
+      drawView(proj, fMc * cMw, 1.05, 1.05, extra);
     }
     gl.Disable(GL_SCISSOR_TEST);
     gl.Finish();
@@ -518,22 +663,28 @@ struct Renderer::Impl {
     return out;
   }
 
-  cv::Mat render(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
-    makeCurrent();
+  /// Renders; `gray` selects 8-bit gray (else BGR) output.
+  cv::Mat render(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra, bool gray) {
+    if (OSMesaGetCurrentContext() != ctx) makeCurrent();
+    updateOcclusion(Vec3(wMc[0][3], wMc[1][3], wMc[2][3]));
+    cv::Mat out;
     if (use_cube) {
       renderCube(wMc, extra);
-      return resample();
+      out = resample();
+      if (gray) cv::cvtColor(out, out, cv::COLOR_BGR2GRAY);
+      return out;
     }
     const auto& p = camera.parameters();
     gl.Viewport(0, 0, buf_w, buf_h);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const double xmax = 1.05 * (std::max(p.u0 + 0.5, buf_w - 0.5 - p.u0) + std::abs(p.s)) / p.gx;
+    const double ymax = 1.05 * std::max(p.v0 + 0.5, buf_h - 0.5 - p.v0) / p.gy;
     drawView(projectionFromK(p.gx, p.gy, p.s, p.u0, p.v0, buf_w, buf_h, opt.near_clip, opt.far_clip),
-             wMc.inverse(), extra);
+             wMc.inverse(), xmax, ymax, extra);
     gl.Finish();
-    cv::Mat bgra(buf_h, buf_w, CV_8UC4, buffer.data());
-    cv::Mat bgr;
-    cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
-    return bgr;
+    const cv::Mat bgra(buf_h, buf_w, CV_8UC4, buffer.data());
+    cv::cvtColor(bgra, out, gray ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGRA2BGR);
+    return out;
   }
 };
 
@@ -567,14 +718,11 @@ Renderer::Renderer(const World& world, const CentralCamera& camera, const Render
 Renderer::~Renderer() = default;
 
 cv::Mat Renderer::renderBgr(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
-  return impl_->render(wMc, extra);
+  return impl_->render(wMc, extra, false);
 }
 
 cv::Mat Renderer::renderGray(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
-  cv::Mat bgr = impl_->render(wMc, extra);
-  cv::Mat gray;
-  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
-  return gray;
+  return impl_->render(wMc, extra, true);
 }
 
 const CentralCamera& Renderer::camera() const { return impl_->camera; }

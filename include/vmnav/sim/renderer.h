@@ -22,8 +22,14 @@ struct RendererOptions {
   /// Side of each cube-map face (px) for catadioptric or distorted cameras;
   /// 0 chooses it from the camera's finest angular resolution.
   int cube_face_size = 0;
-  double cube_resolution_scale = 1.0;  ///< scales the automatic face size (dimensionless)
-  int anisotropy = 4;        ///< maximum anisotropic texture filtering (1 = off)
+  /// Scales the automatic face size (dimensionless). At 1 no face pixel is larger
+  /// than an image pixel anywhere; the default trades a little sharpness at the
+  /// finest part of the image (a catadioptric image's rim) for speed.
+  double cube_resolution_scale = 0.75;
+  /// Maximum anisotropic texture filtering (1 = off). Sharper floors at grazing
+  /// angles, but about 3x the rendering time in the software rasterizer.
+  int anisotropy = 1;
+  double lighting_cell = 1.0; ///< surfaces are subdivided into cells this size for the baked lighting (m)
   /// Relative standard deviation of a per-surface brightness factor (lighting
   /// that differs from surface to surface, drawn once from `appearance_seed`).
   double surface_gain_sigma = 0.0;

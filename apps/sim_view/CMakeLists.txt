@@ -1,0 +1,1 @@
+vmnav_add_app(vmnav-sim-view SOURCES main.cpp SIM)

@@ -1,0 +1,6 @@
+vmnav_add_test(NAME sim_world_test SOURCES world_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
+vmnav_add_test(NAME sim_paths_test SOURCES paths_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
+vmnav_add_test(NAME sim_render_test SOURCES render_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+vmnav_add_test(NAME sim_physics_test SOURCES physics_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+vmnav_add_test(NAME sim_determinism_test SOURCES determinism_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+vmnav_add_test(NAME sim_driver_test SOURCES driver_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
