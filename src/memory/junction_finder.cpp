@@ -121,7 +121,7 @@ JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to,
   return f.evaluate(from, to);
 }
 
-JunctionSearchReport findJunctions(VisualMemory& memory, const JunctionFinderOptions& o) {
+std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOptions& o, JunctionSearchReport* out) {
   o.validate();
   if (memory.rig.camera.width() <= 0) throw InputError("", "camera", "the memory has no valid camera");
   JunctionSearchReport report;
@@ -176,7 +176,9 @@ JunctionSearchReport findJunctions(VisualMemory& memory, const JunctionFinderOpt
   report.pairs_tested = f.pairs_tested;
   for (const auto& c : chosen)
     if (memory.addJunction(c.junction)) report.added.push_back(c.junction);
-  return report;
+  std::vector<Junction> added = report.added;
+  if (out) *out = std::move(report);
+  return added;
 }
 
 }  // namespace vmnav

@@ -1,2 +1,7 @@
 vmnav_add_test(NAME memory_route_test SOURCES visual_route_test.cpp LABELS unit)
 vmnav_add_test(NAME memory_storage_test SOURCES memory_storage_test.cpp LABELS unit LIBS ${VMNAV_YAML_TARGET})
+vmnav_add_test(NAME memory_graph_export_test SOURCES graph_export_test.cpp LABELS unit)
+if(TARGET vmnav-memory)
+  target_compile_definitions(memory_graph_export_test PRIVATE VMNAV_MEMORY_APP="$<TARGET_FILE:vmnav-memory>")
+  add_dependencies(memory_graph_export_test vmnav-memory)
+endif()

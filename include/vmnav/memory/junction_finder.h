@@ -73,8 +73,10 @@ JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to,
                                    const JunctionFinderOptions& options = {});
 
 /// Finds junctions between the memory's paths and adds them (existing junctions
-/// are kept; duplicates are not added twice). Throws InputError on invalid
-/// options or a memory without a valid camera.
-JunctionSearchReport findJunctions(VisualMemory& memory, const JunctionFinderOptions& options = {});
+/// are kept; duplicates are not added twice). Returns the junctions added; with
+/// `report`, also every candidate examined and why it was rejected. Throws
+/// InputError on invalid options or a memory without a valid camera.
+std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOptions& options = {},
+                                    JunctionSearchReport* report = nullptr);
 
 }  // namespace vmnav
