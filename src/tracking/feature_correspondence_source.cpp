@@ -104,7 +104,7 @@ std::vector<FeatureCorrespondenceSource::Track> FeatureCorrespondenceSource::mat
   return out;
 }
 
-bool FeatureCorrespondenceSource::verify(std::vector<Track>& tracks) {
+int FeatureCorrespondenceSource::verify(std::vector<Track>& tracks) {
   std::vector<Eigen::Vector3d> cur_rays, key_rays;
   std::vector<Track> lifted;
   cur_rays.reserve(tracks.size());
@@ -118,12 +118,19 @@ bool FeatureCorrespondenceSource::verify(std::vector<Track>& tracks) {
   }
   stats_.homography = RayHomographyResult{};
   tracks.clear();
-  if (static_cast<int>(lifted.size()) < 4) return false;
+  if (static_cast<int>(lifted.size()) < 4) {
+    if (options_.keep_unverified) tracks = std::move(lifted);
+    return -1;
+  }
   stats_.homography = estimateRayHomography(cur_rays, key_rays, options_.homography);
   const RayHomographyResult& h = stats_.homography;
-  for (std::size_t i = 0; i < lifted.size(); ++i)
-    if (!h.ok || h.inliers[i]) tracks.push_back(lifted[i]);
-  return h.ok;
+  int inliers = 0;
+  for (std::size_t i = 0; i < lifted.size(); ++i) {
+    lifted[i].inlier = !h.ok || h.inliers[i];
+    inliers += lifted[i].inlier;
+    if (lifted[i].inlier || options_.keep_unverified) tracks.push_back(lifted[i]);
+  }
+  return h.ok ? inliers : -1;
 }
 
 void FeatureCorrespondenceSource::anchor(std::vector<Track>& tracks, const cv::Mat& image) {
@@ -191,7 +198,7 @@ void FeatureCorrespondenceSource::anchor(std::vector<Track>& tracks, const cv::M
   }
   std::vector<Track> kept;
   for (std::size_t i = 0; i < nt; ++i)
-    if (moved[i].x >= 0.f) kept.push_back({tracks[i].key_idx, moved[i]});
+    if (moved[i].x >= 0.f) kept.push_back({tracks[i].key_idx, moved[i], tracks[i].inlier});
   tracks.swap(kept);
   stats_.anchored = n;
   frames_since_anchor_ = 0;
@@ -201,7 +208,10 @@ void FeatureCorrespondenceSource::output(const std::vector<Track>& tracks,
                                          CorrespondenceResult& out) const {
   Correspondences& c = out.pairs;
   c = Correspondences{};
+  out.tracked_px.clear();
   for (const auto& t : tracks) {
+    out.tracked_px.push_back(t.cur);
+    if (!t.inlier) continue;
     auto r = camera_.lift(Eigen::Vector2d(t.cur.x, t.cur.y));
     if (!r) continue;
     c.key_px.push_back(target_.features.keypoints[static_cast<std::size_t>(t.key_idx)].pt);
@@ -271,11 +281,11 @@ CorrespondenceResult FeatureCorrespondenceSource::update(const cv::Mat& image) {
     std::vector<Track> kept;
     kept.reserve(tracks_.size());
     for (std::size_t i = 0; i < tracks_.size(); ++i)
-      if (st[i] && insideMask(next[i])) kept.push_back({tracks_[i].key_idx, next[i]});
+      if (st[i] && insideMask(next[i])) kept.push_back({tracks_[i].key_idx, next[i], true});
     stats_.klt_survivors = static_cast<int>(kept.size());
-    verified = verify(kept);
+    const int n = verify(kept);
+    verified = n >= 0;
     tracks_ = std::move(kept);
-    const int n = static_cast<int>(tracks_.size());
     rematch = !verified || n < options_.min_tracked ||
               n < options_.min_tracked_fraction * ref_count_;
     if (!rematch && options_.anchor_interval > 0 &&
@@ -290,10 +300,11 @@ CorrespondenceResult FeatureCorrespondenceSource::update(const cv::Mat& image) {
     for (const auto& f : fresh)
       if (!have[static_cast<std::size_t>(f.key_idx)] && insideMask(f.cur)) tracks_.push_back(f);
     capSpread(tracks_, options_.max_tracked, image.cols, image.rows);
-    verified = verify(tracks_);
+    const int n = verify(tracks_);
+    verified = n >= 0;
     if (verified && options_.anchor_interval > 0) anchor(tracks_, image);
     out.reinitialized = true;
-    ref_count_ = static_cast<int>(tracks_.size());
+    ref_count_ = std::max(0, n);
     need_match_ = false;
   }
   output(tracks_, out);

@@ -125,6 +125,8 @@ CorrespondenceResult PatternCorrespondenceSource::update(const cv::Mat& image) {
   for (std::size_t p = 0; p < trackers_.size(); ++p) {
     if (results_[p].lost) continue;
     ++tracked;
+    for (int j = 0; j < static_cast<int>(trackers_[p].model().points.size()); ++j)
+      out.tracked_px.push_back(trackers_[p].transform(results_[p].state, j));
     for (int j : chosen_points_[p]) {
       const cv::Point2f k = trackers_[p].model().keyPoint(j);
       const cv::Point2f c = trackers_[p].transform(results_[p].state, j);

@@ -37,6 +37,10 @@ struct CorrespondenceResult {
   bool lost = false;      ///< the source cannot see the target any more
   bool reinitialized = false; ///< a full re-detection / re-match happened this frame
   std::string reason;     ///< why lost
+  /// Current positions (px) of everything the source still tracks from the
+  /// target, verified or not (e.g. points off the homography's plane, pattern
+  /// points): what key image selection watches leave the image.
+  std::vector<cv::Point2f> tracked_px;
 };
 
 /// A source of correspondences with a target key image. Call setTarget() when the

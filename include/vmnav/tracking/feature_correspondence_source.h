@@ -40,6 +40,10 @@ struct FeatureCorrespondenceOptions {
   double min_tracked_fraction = 0.5;
   /// Fewer verified pairs than this after re-matching: the target is lost (count, >= 4).
   int min_verified = 12;
+  /// Keep tracking the points that fail the homography check (off its plane, or
+  /// not yet separable) instead of dropping them; only inliers are returned as
+  /// pairs, all are reported in `tracked_px`.
+  bool keep_unverified = true;
   /// Points closer than this to the image border or the edge of the field-of-view
   /// mask are dropped (px).
   double border_margin = 4.0;
@@ -89,11 +93,13 @@ class FeatureCorrespondenceSource : public CorrespondenceSource {
   struct Track {
     int key_idx;        // index into the target's keypoints
     cv::Point2f cur;    // position in the current (last) image (px)
+    bool inlier = true; // passed the last homography check
   };
   std::vector<Track> matchFromScratch(const cv::Mat& image);
   bool insideMask(const cv::Point2f& p) const;
-  // Lifts and verifies; keeps only the inliers in `tracks`. True when verified.
-  bool verify(std::vector<Track>& tracks);
+  // Lifts and verifies; marks the inliers (and drops the outliers unless
+  // keep_unverified). Returns the number of inliers, -1 when not verified.
+  int verify(std::vector<Track>& tracks);
   // Re-aligns the tracks on the key image through the last homography.
   void anchor(std::vector<Track>& tracks, const cv::Mat& image);
   // Fills the result's pairs from the tracks.

@@ -1,0 +1,131 @@
+#pragma once
+/// @file
+/// Choice of the key images of a visual path during teach (paper Hypothesis 2,
+/// DESIGN §2.6): a new key image is stored when what has been tracked since the
+/// last one is about to leave the image; the stored frame is the last one that
+/// still shares enough verified correspondences with the previous key image.
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vmnav/camera/central_camera.h"
+#include "vmnav/core/image_source.h"
+#include "vmnav/geometry/ray_homography.h"
+#include "vmnav/tracking/correspondences.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/feature_matcher.h"
+
+namespace vmnav {
+
+/// Options of KeyImageSelector.
+struct KeyImageSelectorOptions {
+  /// A new key image is due when the points still tracked from the last key
+  /// image (CorrespondenceResult::tracked_px, inside the border margin) fall under
+  /// this fraction of those tracked right after it (dimensionless, [0, 1]) ...
+  double min_surviving_fraction = 0.5;
+  /// ... or when they, or the homography-verified pairs, fall under this count;
+  /// it is also the number of verified correspondences with the previous key
+  /// image that a stored frame must have (Hypothesis 2) (count, >= 4).
+  int min_count = 50;
+  /// Pairs closer than this to the image border or to the edge of the
+  /// field-of-view mask do not count as surviving: they are about to leave (px).
+  double border_margin = 20.0;
+  /// Verify frames by matching their features against the previous key image's
+  /// from scratch (as navigate will have to when it switches targets), every
+  /// `verify_interval` frames and before storing; otherwise the tracked,
+  /// homography-verified count is used.
+  bool verify_by_matching = true;
+  /// Frames between two matching verifications while tracking is good; a failed
+  /// verification makes the last verified frame the next key image (frames, >= 1).
+  int verify_interval = 5;
+  FeatureDetectorOptions detector;   ///< features of the stored key images
+  FeatureMatchOptions matcher;       ///< verification matching
+  RayHomographyOptions homography;   ///< verification homography
+  /// Throws InputError naming every bad field and value (nested options included).
+  void validate() const;
+};
+
+/// What KeyImageSelector decided for one frame.
+struct KeyImageDecision {
+  bool store = false;        ///< a key image is to be stored
+  cv::Mat image;             ///< the frame to store (may be an earlier frame than the one processed)
+  int frame_index = -1;      ///< its index in the stream
+  double timestamp = 0.0;    ///< its time stamp (s)
+  KeyFeatures features;      ///< its features, to store with the memory
+  /// Verified correspondences between it and the previous key image (0 for the
+  /// first key image of a path).
+  int verified_matches = 0;
+  /// False when even the best remembered frame had fewer than min_count verified
+  /// correspondences with the previous key image: Hypothesis 2 does not hold
+  /// there (the path moved too fast or the view was poor). The frame is still
+  /// stored so that the path goes on; teach should report it.
+  bool hypothesis2 = true;
+};
+
+/// Per-frame tracking figures of the last process() call (for logs and tests).
+struct KeyImageSelectorStatus {
+  int verified = 0;      ///< homography-verified pairs with the last key image
+  int surviving = 0;     ///< points still tracked from it, inside the border margin
+  int reference = 0;     ///< surviving points right after the last key image
+  int matched = -1;      ///< verified matches of a matching verification this frame (-1: none)
+  bool lost = false;     ///< the source lost the last key image
+};
+
+/// Selects key images along one taught path. Feed every frame to process() in
+/// order, then call finish() once at the end of the path. The given
+/// CorrespondenceSource (features or patterns) is retargeted by the selector.
+class KeyImageSelector {
+ public:
+  /// `source` must outlive the selector. Throws InputError on bad options.
+  KeyImageSelector(const CentralCamera& camera, CorrespondenceSource& source,
+                   const KeyImageSelectorOptions& options = {});
+
+  /// Processes one teach frame. The first valid frame is always stored.
+  /// Dropped frames (empty image) are ignored.
+  KeyImageDecision process(const Frame& frame);
+  /// Ends the path: stores the last processed frame as its final key image
+  /// (nothing when it already is the last key image). When that frame does not
+  /// verify against the previous key image, the newest frame in between that does
+  /// is stored first: zero, one or two decisions, in path order.
+  std::vector<KeyImageDecision> finish();
+
+  /// Key images stored so far.
+  int keyImageCount() const { return count_; }
+  /// Figures of the last process() call.
+  const KeyImageSelectorStatus& status() const { return status_; }
+
+ private:
+  struct Candidate {
+    Frame frame;
+    int verified = 0;       // tracked and homography-verified pairs
+    int matched = -1;       // matching verification (-1: not done)
+    KeyFeatures features;   // detected when matched
+  };
+  KeyImageDecision storeKey(const Frame& frame, int verified, bool hypothesis2, KeyFeatures features);
+  int verifyAgainstKey(const Frame& frame, int tracked, KeyFeatures* features) const;
+  int surviving(const CorrespondenceResult& r) const;
+  KeyImageDecision chooseAndStore(const Frame& current);
+  void track(const Frame& frame);
+
+  CentralCamera camera_;
+  CorrespondenceSource& source_;
+  KeyImageSelectorOptions options_;
+  cv::Mat inner_mask_;
+  std::deque<Candidate> history_;  // good frames since the last verified one, newest first
+  std::optional<Candidate> verified_;  // newest frame that passed matching verification
+  int since_verify_ = 0;
+  Frame key_frame_;
+  KeyFeatures key_features_;
+  Frame last_frame_;
+  bool has_key_ = false;
+  bool last_is_key_ = false;
+  int reference_ = -1;
+  int count_ = 0;
+  KeyImageSelectorStatus status_;
+};
+
+}  // namespace vmnav

@@ -1,0 +1,1 @@
+vmnav_add_test(NAME teach_key_image_selector_test SOURCES key_image_selector_test.cpp LABELS unit)
