@@ -1,6 +1,6 @@
 # Finds every third-party package vmnav uses. All come from Debian 12 packages
 # (see scripts/setup.sh).
-find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_io)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_io visp_klt visp_tt)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video ccalib highgui videoio)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)

@@ -82,4 +82,36 @@ inline RayCastScene texturedCorridor() {
   return s;
 }
 
+// A poster on a wall 2 m in front of a perspective camera; the camera slides
+// parallel to the wall, rolls and approaches: the pattern's image motion is a
+// similarity, so the tracked centre has exact ground truth.
+struct PosterSequence {
+  CentralCamera cam = CentralCamera::pinhole(640, 480, 421.5);
+  RayCastScene scene;
+  std::vector<vpHomogeneousMatrix> poses;
+  std::vector<cv::Mat> images;
+  cv::Rect2f window{270.f, 190.f, 100.f, 100.f};
+
+  PosterSequence() {
+    cv::Mat tex = vispImage("Solvay/Solvay_conference_1927_Version2_1024x705.png");
+    scene.quads.emplace_back(Eigen::Vector3d(2, 1.5, 2.0), Eigen::Vector3d(0, -3.0, 0),
+                             Eigen::Vector3d(0, 0, -2.0), tex);
+    RayCastRenderer r(cam, 1);
+    for (int k = 0; k < 100; ++k) {
+      const double t = k / 99.0;
+      const Eigen::Vector3d pos(0.25 * t, 0.35 * std::sin(M_PI * t), 1.0 + 0.12 * t);
+      vpHomogeneousMatrix M = lookAlong(pos, Eigen::Vector3d(1, 0, 0));
+      vpHomogeneousMatrix roll(0, 0, 0, 0, 0, 0.12 * t);
+      poses.push_back(M * roll);
+      images.push_back(r.render(scene, poses.back()));
+    }
+  }
+  // True image position of the key pattern centre in frame k.
+  Eigen::Vector2d truth(int k, cv::Point2f key_px) const {
+    auto p = transfer(scene, cam, poses[0], poses[static_cast<std::size_t>(k)],
+                      Eigen::Vector2d(key_px.x, key_px.y));
+    return p ? *p : Eigen::Vector2d(-1e6, -1e6);
+  }
+};
+
 }  // namespace vmnav::test
