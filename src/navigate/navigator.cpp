@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "vmnav/core/error.h"
+#include "vmnav/navigate/key_state_estimator.h"
 
 namespace vmnav {
 
@@ -81,17 +82,25 @@ struct Navigator::Impl {
   std::unique_ptr<CorrespondenceSource> source;
   std::unique_ptr<Localizer> localizer;
   ChainedFormController controller;
-  Eigen::Vector3d previous_normal = Eigen::Vector3d::Zero();
+  KeyStateEstimator estimator;
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
-  explicit Impl(const ChainedFormControllerOptions& c) : controller(c) {}
+  Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
+      : controller(c), estimator(rig, e) {}
 };
 
 Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options)
     : memory_(memory), rig_(rig), options_(options) {
   options_.validate();
   if (memory_.empty()) throw InputError("memory", "", "the visual memory holds no key image");
-  impl_ = std::make_unique<Impl>(options_.control);
+  KeyStateEstimatorOptions eo;
+  eo.homography = options_.homography;
+  eo.min_inliers = options_.min_correspondences;
+  eo.prefer_floor_plane = options_.prefer_floor_plane;
+  eo.floor_min_depression = options_.floor_min_depression;
+  eo.floor_max_tilt = options_.floor_max_tilt;
+  eo.nominal_dk = options_.nominal_dk;
+  impl_ = std::make_unique<Impl>(options_.control, rig_, eo);
   impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed);
   impl_->localizer = std::make_unique<Localizer>(memory_, options_.localizer);
 }
@@ -125,7 +134,7 @@ void Navigator::setTarget(int route_position) {
   target.image = key.image;
   target.features = key.features;
   impl_->source->setTarget(target);
-  impl_->previous_normal.setZero();
+  impl_->estimator.reset();
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
 }
 
@@ -161,86 +170,20 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   impl_->bearing_ok = false;
   if (corr.lost || static_cast<int>(corr.pairs.size()) < options_.min_correspondences) return false;
 
-  RayHomographyOptions hopt = options_.homography;
-  hopt.seed = options_.homography.seed + static_cast<std::uint64_t>(report.frame_index);
-  const vpRotationMatrix rRc_vp = rig_.rMc.getRotationMatrix();
-  Eigen::Matrix3d rRc;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) rRc(i, j) = rRc_vp[i][j];
-  const double camera_height = rig_.rMc[2][3];
-
-  // Candidate subsets: the floor first (when asked), then every correspondence.
-  std::vector<std::vector<std::size_t>> subsets;
-  if (options_.prefer_floor_plane && camera_height > 0.05) {
-    std::vector<std::size_t> floor;
-    const double sin_dep = std::sin(options_.floor_min_depression);
-    for (std::size_t i = 0; i < corr.pairs.size(); ++i)
-      if ((rRc * corr.pairs.key_rays[i]).z() < -sin_dep) floor.push_back(i);
-    if (static_cast<int>(floor.size()) >= options_.min_correspondences) subsets.push_back(std::move(floor));
+  const KeyStateEstimate est = impl_->estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
+                                                         static_cast<std::uint64_t>(report.frame_index));
+  if (!est.ok) return false;
+  report.inliers = est.inliers;
+  for (std::size_t i : est.inlier_indices) {
+    report.cur_points.push_back(corr.pairs.cur_px[i]);
+    report.key_points.push_back(corr.pairs.key_px[i]);
   }
-  {
-    std::vector<std::size_t> all(corr.pairs.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    subsets.push_back(std::move(all));
-  }
-
-  for (std::size_t attempt = 0; attempt < subsets.size(); ++attempt) {
-    const std::vector<std::size_t>& idx = subsets[attempt];
-    const bool floor_attempt = options_.prefer_floor_plane && attempt + 1 < subsets.size();
-    std::vector<Eigen::Vector3d> cur, keyr;
-    cur.reserve(idx.size());
-    keyr.reserve(idx.size());
-    for (std::size_t i : idx) {
-      cur.push_back(corr.pairs.cur_rays[i]);
-      keyr.push_back(corr.pairs.key_rays[i]);
-    }
-    const RayHomographyResult H = estimateRayHomography(cur, keyr, hopt);
-    if (!H.ok || H.num_inliers < options_.min_correspondences) continue;
-    std::vector<Eigen::Vector3d> key_in, cur_in;
-    std::vector<std::size_t> in_idx;
-    for (std::size_t j = 0; j < idx.size(); ++j) {
-      if (!H.inliers[j]) continue;
-      key_in.push_back(keyr[j]);
-      cur_in.push_back(cur[j]);
-      in_idx.push_back(idx[j]);
-    }
-    PlanarStateOptions sopt;
-    sopt.rMc = rig_.rMc;
-    sopt.dk = key.dk_estimated ? key.dk : options_.nominal_dk;
-    sopt.previous_normal_k = impl_->previous_normal;
-    PlanarStateEstimate est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
-    if (!est.ok) continue;
-    // Is the plane the floor? n_k points from the key camera to the plane.
-    const Eigen::Vector3d n_r = rRc * est.solution.nk;
-    const bool is_floor = -n_r.z() > std::cos(options_.floor_max_tilt);
-    if (floor_attempt && !is_floor) continue;
-    if (is_floor && camera_height > 0.05) {
-      sopt.dk = camera_height;
-      sopt.previous_normal_k = est.solution.nk;
-      est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
-      if (!est.ok) continue;
-    }
-    if (!std::isfinite(est.state.s) || !std::isfinite(est.state.y) || !std::isfinite(est.state.theta)) continue;
-    report.inliers = H.num_inliers;
-    std::vector<double> bearings;
-    for (std::size_t i : in_idx) {
-      report.cur_points.push_back(corr.pairs.cur_px[i]);
-      report.key_points.push_back(corr.pairs.key_px[i]);
-      const Eigen::Vector3d rc = rRc * corr.pairs.cur_rays[i], rk = rRc * corr.pairs.key_rays[i];
-      bearings.push_back(wrapAngle(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
-    }
-    if (!bearings.empty()) {
-      std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
-      impl_->median_bearing = bearings[bearings.size() / 2];
-      impl_->bearing_ok = true;
-    }
-    impl_->previous_normal = est.solution.nk;
-    report.state = est.state;
-    report.estimate_ok = true;
-    report.floor_plane = is_floor;
-    return true;
-  }
-  return false;
+  impl_->median_bearing = est.median_bearing;
+  impl_->bearing_ok = true;
+  report.state = est.state;
+  report.estimate_ok = true;
+  report.floor_plane = est.floor_plane;
+  return true;
 }
 
 VelocityCommand Navigator::bearingCommand(const NavigationStepReport& report, const Odometry& odometry,

@@ -191,7 +191,7 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     info.length_odometry_m = length;
     rep.paths.push_back(info);
   }
-  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions).added.size());
+  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions).size());
   rep.connectivity = memory.connectivity();
   if (report) *report = rep;
   return memory;

@@ -10,9 +10,8 @@ namespace vmnav {
 struct PathRecorder::Impl {
   std::unique_ptr<CorrespondenceSource> source;
   std::unique_ptr<KeyImageSelector> selector;
-  std::deque<std::pair<int, Odometry>> odometry;  // recent frames: index -> odometry
+  std::deque<std::pair<int, Odometry>> odometry;  // frames of the path: index -> odometry
   RecordedPath path;
-  std::size_t history = 16;
 
   Odometry odometryOf(int frame_index) const {
     for (auto it = odometry.rbegin(); it != odometry.rend(); ++it)
@@ -40,7 +39,6 @@ PathRecorder::PathRecorder(const CameraRig& rig, const TeachOptions& options, co
   impl_->source = makeCorrespondenceSource(options.tracker, rig.camera, options.homography.seed);
   impl_->selector = std::make_unique<KeyImageSelector>(rig.camera, *impl_->source, options.selector);
   impl_->path.name = name;
-  impl_->history = static_cast<std::size_t>(options.selector.history) + 4;
 }
 
 PathRecorder::~PathRecorder() = default;
@@ -48,7 +46,6 @@ PathRecorder::~PathRecorder() = default;
 bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
   ++impl_->path.frames;
   impl_->odometry.emplace_back(frame.index, odometry);
-  while (impl_->odometry.size() > impl_->history) impl_->odometry.pop_front();
   if (frame.image.empty()) return false;
   const KeyImageDecision d = impl_->selector->process(frame);
   impl_->keep(d);
@@ -56,7 +53,7 @@ bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
 }
 
 RecordedPath PathRecorder::finish() {
-  impl_->keep(impl_->selector->finish());
+  for (const KeyImageDecision& d : impl_->selector->finish()) impl_->keep(d);
   return impl_->path;
 }
 

@@ -1,0 +1,127 @@
+#include "vmnav/navigate/key_state_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "vmnav/core/error.h"
+
+namespace vmnav {
+namespace {
+double wrapPi(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+}  // namespace
+
+void KeyStateEstimatorOptions::validate() const {
+  std::vector<std::string> bad;
+  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
+    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
+  };
+  check(min_inliers >= 4, "min_inliers", min_inliers, "must be >= 4");
+  check(std::isfinite(floor_min_depression) && floor_min_depression >= 0 && floor_min_depression < 1.5,
+        "floor_min_depression", floor_min_depression, "must be in [0, 1.5) rad");
+  check(std::isfinite(floor_max_tilt) && floor_max_tilt > 0 && floor_max_tilt < 1.5, "floor_max_tilt",
+        floor_max_tilt, "must be in (0, 1.5) rad");
+  check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
+  if (!bad.empty()) {
+    std::ostringstream os;
+    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
+    throw InputError("key state estimator options", "", os.str());
+  }
+  homography.validate();
+}
+
+KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options)
+    : rig_(rig), options_(options) {
+  options_.validate();
+  const vpRotationMatrix R = rig_.rMc.getRotationMatrix();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rRc_(i, j) = R[i][j];
+}
+
+KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, double dk, bool dk_estimated,
+                                             std::uint64_t seed_offset) {
+  KeyStateEstimate out;
+  if (static_cast<int>(pairs.size()) < options_.min_inliers) return out;
+  RayHomographyOptions hopt = options_.homography;
+  hopt.seed = options_.homography.seed + seed_offset;
+  const double camera_height = rig_.rMc[2][3];
+
+  // Candidate subsets: the floor first (when asked), then every correspondence.
+  std::vector<std::vector<std::size_t>> subsets;
+  if (options_.prefer_floor_plane && camera_height > 0.05) {
+    std::vector<std::size_t> floor;
+    const double sin_dep = std::sin(options_.floor_min_depression);
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if ((rRc_ * pairs.key_rays[i]).z() < -sin_dep) floor.push_back(i);
+    if (static_cast<int>(floor.size()) >= options_.min_inliers) subsets.push_back(std::move(floor));
+  }
+  {
+    std::vector<std::size_t> all(pairs.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    subsets.push_back(std::move(all));
+  }
+
+  for (std::size_t attempt = 0; attempt < subsets.size(); ++attempt) {
+    const std::vector<std::size_t>& idx = subsets[attempt];
+    const bool floor_attempt = options_.prefer_floor_plane && attempt + 1 < subsets.size();
+    std::vector<Eigen::Vector3d> cur, key;
+    cur.reserve(idx.size());
+    key.reserve(idx.size());
+    for (std::size_t i : idx) {
+      cur.push_back(pairs.cur_rays[i]);
+      key.push_back(pairs.key_rays[i]);
+    }
+    const RayHomographyResult H = estimateRayHomography(cur, key, hopt);
+    if (!H.ok || H.num_inliers < options_.min_inliers) continue;
+    std::vector<Eigen::Vector3d> key_in, cur_in;
+    std::vector<std::size_t> in_idx;
+    for (std::size_t j = 0; j < idx.size(); ++j) {
+      if (!H.inliers[j]) continue;
+      key_in.push_back(key[j]);
+      cur_in.push_back(cur[j]);
+      in_idx.push_back(idx[j]);
+    }
+    PlanarStateOptions sopt;
+    sopt.rMc = rig_.rMc;
+    sopt.dk = dk_estimated && dk > 0 ? dk : options_.nominal_dk;
+    sopt.previous_normal_k = previous_normal_;
+    PlanarStateEstimate est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
+    if (!est.ok) continue;
+    // Is the plane the floor? n_k points from the key camera to the plane.
+    const Eigen::Vector3d n_r = rRc_ * est.solution.nk;
+    const bool is_floor = -n_r.z() > std::cos(options_.floor_max_tilt);
+    if (floor_attempt && !is_floor) continue;
+    if (is_floor && camera_height > 0.05) {
+      sopt.dk = camera_height;
+      sopt.previous_normal_k = est.solution.nk;
+      est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
+      if (!est.ok) continue;
+    }
+    if (!std::isfinite(est.state.s) || !std::isfinite(est.state.y) || !std::isfinite(est.state.theta)) continue;
+    out.ok = true;
+    out.state = est.state;
+    out.inliers = H.num_inliers;
+    out.floor_plane = is_floor;
+    out.dk_used = sopt.dk;
+    out.inlier_indices = in_idx;
+    std::vector<double> bearings;
+    bearings.reserve(in_idx.size());
+    for (std::size_t i : in_idx) {
+      const Eigen::Vector3d rc = rRc_ * pairs.cur_rays[i], rk = rRc_ * pairs.key_rays[i];
+      bearings.push_back(wrapPi(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
+    }
+    if (!bearings.empty()) {
+      std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
+      out.median_bearing = bearings[bearings.size() / 2];
+    }
+    previous_normal_ = est.solution.nk;
+    return out;
+  }
+  return out;
+}
+
+}  // namespace vmnav
