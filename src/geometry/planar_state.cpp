@@ -42,6 +42,9 @@ bool finitePose(const vpHomogeneousMatrix& m) {
 
 /// Gauss–Newton iterations of the planar refinement.
 constexpr int kPlanarIterations = 6;
+/// Convergence: relative cost decrease, and parameter step (rad, dimensionless).
+constexpr double kPlanarRelTol = 1e-7;
+constexpr double kPlanarStepTol = 1e-5;
 
 double chordCost(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>& key,
                  const std::vector<Eigen::Vector3d>& cur) {
@@ -64,7 +67,6 @@ HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vecto
                                 const Eigen::Vector3d& fixed_normal) {
   const bool fix_n = fixed_normal.squaredNorm() > 0.0;
   // Start: project the solution onto planar motion.
-  const Eigen::Matrix3d skew_a = (Eigen::Matrix3d() << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0).finished();
   // Yaw of R about a: the rotation of a vector orthogonal to a.
   const Eigen::Vector3d e1 = a.unitOrthogonal(), e2 = a.cross(e1);
   const Eigen::Vector3d re1 = s0.cRk * e1;
@@ -96,29 +98,47 @@ HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vecto
       // Only the first 3 parameters move: pin the normal's.
       jtj(3, 3) = jtj(4, 4) = 1.0;
     }
+    // Per point, with P = (I - u u^T) / |y| and r = u - c:
+    //   J = [P (a x Rk), (n.k) P e1, (n.k) P e2, (b1.k) P t, (b2.k) P t].
+    // Only four projected vectors are needed; J^T J and J^T r follow from their
+    // dot products (scalar code: fixed 3x5 products vectorize poorly).
+    double a_jtj[5][5] = {};
+    double a_jtr[5] = {};
     for (std::size_t i = 0; i < key.size(); ++i) {
       const Eigen::Vector3d& k = key[i];
       const Eigen::Vector3d rk = r * k;
       const double nk = n.dot(k);
       const Eigen::Vector3d y = rk + t * nk;
-      const double ny = y.norm();
-      if (!(ny > 0.0)) continue;
-      const Eigen::Vector3d u = y / ny;
-      Eigen::Matrix<double, 3, 5> dy;
-      dy.col(0) = skew_a * rk;  // d(R(theta) k)/dtheta = a x (R k)
-      dy.col(1) = e1 * nk;
-      dy.col(2) = e2 * nk;
-      if (fix_n) {
-        dy.col(3).setZero();
-        dy.col(4).setZero();
-      } else {
-        dy.col(3) = t * b1.dot(k);
-        dy.col(4) = t * b2.dot(k);
-      }
-      const Eigen::Matrix<double, 3, 5> j = (dy - u * (u.transpose() * dy)) / ny;
+      const double ny2 = y.squaredNorm();
+      if (!(ny2 > 0.0)) continue;
+      const double inv = 1.0 / std::sqrt(ny2);
+      const Eigen::Vector3d u = y * inv;
       const Eigen::Vector3d res = u - cur[i];
-      jtj.noalias() += j.transpose() * j;
-      jtr.noalias() += j.transpose() * res;
+      const Eigen::Vector3d v0 = a.cross(rk);
+      auto proj = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d((v - u * u.dot(v)) * inv); };
+      const Eigen::Vector3d p0 = proj(v0), p1 = proj(e1), p2 = proj(e2);
+      double c[5] = {1.0, nk, nk, 0.0, 0.0};
+      const Eigen::Vector3d* col[5] = {&p0, &p1, &p2, nullptr, nullptr};
+      Eigen::Vector3d p3;
+      int np = 3;
+      if (!fix_n) {
+        p3 = proj(t);
+        c[3] = b1.dot(k);
+        c[4] = b2.dot(k);
+        col[3] = col[4] = &p3;
+        np = 5;
+      }
+      for (int q = 0; q < np; ++q) {
+        a_jtr[q] += c[q] * col[q]->dot(res);
+        for (int w = q; w < np; ++w) a_jtj[q][w] += c[q] * c[w] * col[q]->dot(*col[w]);
+      }
+    }
+    for (int q = 0; q < 5; ++q) {
+      jtr(q) += a_jtr[q];
+      for (int w = q; w < 5; ++w) {
+        jtj(q, w) += a_jtj[q][w];
+        if (w != q) jtj(w, q) += a_jtj[q][w];
+      }
     }
     jtj.diagonal().array() += 1e-9 * (jtj.diagonal().array() + 1e-12);
     const Eigen::Matrix<double, 5, 1> delta = jtj.ldlt().solve(-jtr);
@@ -129,7 +149,7 @@ HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vecto
     const Eigen::Matrix3d h_n = build(angle_n, tau_n, n_n);
     const double cost_n = chordCost(h_n, key, cur);
     if (!(cost_n < cost)) break;
-    const bool converged = cost - cost_n < 1e-12 * std::max(cost, 1e-300) || delta.norm() < 1e-12;
+    const bool converged = cost - cost_n < kPlanarRelTol * cost || delta.norm() < kPlanarStepTol;
     angle = angle_n;
     tau = tau_n;
     n = n_n;

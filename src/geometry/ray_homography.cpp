@@ -20,7 +20,6 @@ constexpr double kPi = 3.14159265358979323846;
 /// parallelepiped): below, the three rays are nearly on one great circle.
 constexpr double kMinSampleVolume = 1e-4;
 /// Relative rank threshold of the 8x9 minimal system.
-constexpr double kMinimalRankThreshold = 1e-9;
 /// Samples that may be rejected as degenerate, per allowed iteration.
 constexpr int kMaxDegenerateFactor = 10;
 /// Inlier re-selection rounds of the refinement.
@@ -31,7 +30,6 @@ constexpr int kLmIterations = 6;
 /// conditioned DLT normal matrix) for a well-conditioned estimate.
 constexpr double kMinNullGap = 1e-7;
 
-using Mat39 = Eigen::Matrix<double, 3, 9>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
@@ -68,17 +66,13 @@ Conditioner makeConditioner(const std::vector<Eigen::Vector3d>& rays, const std:
   return c;
 }
 
-/// Adds the rows of `c × (H k) = 0` (h row-major) to an accumulator.
-/// Row 0: [0, -c3 k, c2 k], row 1: [c3 k, 0, -c1 k], row 2: [-c2 k, c1 k, 0].
-inline Mat39 crossRows(const Eigen::Vector3d& c, const Eigen::Vector3d& k) {
-  Mat39 a = Mat39::Zero();
-  a.block<1, 3>(0, 3) = -c(2) * k.transpose();
-  a.block<1, 3>(0, 6) = c(1) * k.transpose();
-  a.block<1, 3>(1, 0) = c(2) * k.transpose();
-  a.block<1, 3>(1, 6) = -c(0) * k.transpose();
-  a.block<1, 3>(2, 0) = -c(1) * k.transpose();
-  a.block<1, 3>(2, 3) = c(0) * k.transpose();
-  return a;
+/// Adds `m ⊗ (k k^T)` to a 9x9 accumulator (row-major vec(H) ordering): the
+/// structure of both the DLT normal matrix, `([c]x^T [c]x) ⊗ (k k^T)`, and the
+/// Gauss–Newton matrix of the angular refinement.
+inline void addKronecker(Mat9& acc, const Eigen::Matrix3d& m, const Eigen::Vector3d& k) {
+  const Eigen::Matrix3d kk = k * k.transpose();
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) acc.block<3, 3>(3 * a, 3 * b).noalias() += m(a, b) * kk;
 }
 
 Eigen::Matrix3d fromVec(const Vec9& h) {
@@ -87,67 +81,97 @@ Eigen::Matrix3d fromVec(const Vec9& h) {
   return m;
 }
 
-/// Minimal solver on 4 conditioned (unit) pairs; false on a degenerate sample.
+/// Minimal solver on 4 conditioned (unit) pairs by the projective-basis
+/// construction: `B_k = [k1 k2 k3] diag(lambda)` with `lambda = [k1 k2 k3]^-1 k4`
+/// maps the canonical frame onto the key rays, `B_c` likewise, `H = B_c B_k^-1`.
+/// Rejects samples with three rays nearly on one great circle (collinear image
+/// points: a small triple volume) and samples whose rays cannot all map with the
+/// same orientation. `h_cond` maps key to current rays with positive scales.
 bool solveMinimal(const std::array<Eigen::Vector3d, 4>& cc, const std::array<Eigen::Vector3d, 4>& kk,
                   Eigen::Matrix3d& h_cond) {
-  // Reject samples with three rays nearly on one great circle (collinear image points).
-  static constexpr int kTriples[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
-  for (const auto& t : kTriples) {
-    const double vk = std::abs(kk[t[0]].dot(kk[t[1]].cross(kk[t[2]])));
-    const double vc = std::abs(cc[t[0]].dot(cc[t[1]].cross(cc[t[2]])));
-    if (!(vk > kMinSampleVolume) || !(vc > kMinSampleVolume)) return false;
+  // Triple volumes: v[i] = det of the three rays other than i (sign included).
+  auto volumes = [](const std::array<Eigen::Vector3d, 4>& r, double v[4]) {
+    v[3] = r[0].dot(r[1].cross(r[2]));
+    v[0] = r[3].dot(r[1].cross(r[2]));  // det(r3, r1, r2) = det(r1, r2, r3 -> r0 replaced by r3)
+    v[1] = r[0].dot(r[3].cross(r[2]));
+    v[2] = r[0].dot(r[1].cross(r[3]));
+  };
+  double vk[4], vc[4];
+  volumes(kk, vk);
+  volumes(cc, vc);
+  for (int i = 0; i < 4; ++i)
+    if (!(std::abs(vk[i]) > kMinSampleVolume) || !(std::abs(vc[i]) > kMinSampleVolume)) return false;
+  // lambda_i = v[i] / v[3] (Cramer); H k_i = (mu_i / lambda_i) c_i, H k4 = c4.
+  Eigen::Matrix3d bk, bc;
+  for (int i = 0; i < 3; ++i) {
+    const double lk = vk[i] / vk[3], lc = vc[i] / vc[3];
+    if (!(lc / lk > 0.0)) return false;  // orientations inconsistent: no oriented homography
+    bk.col(i) = lk * kk[i];
+    bc.col(i) = lc * cc[i];
   }
-  Eigen::Matrix<double, 8, 9> a;
-  for (int i = 0; i < 4; ++i) {
-    const Mat39 rows = crossRows(cc[i], kk[i]);
-    // Drop the row of the largest |c_j| component: its coefficients are the smallest.
-    int drop = 0;
-    cc[i].cwiseAbs().maxCoeff(&drop);
-    int r = 0;
-    for (int j = 0; j < 3; ++j) {
-      if (j == drop) continue;
-      a.row(2 * i + r) = rows.row(j);
-      ++r;
-    }
-  }
-  Eigen::FullPivLU<Eigen::Matrix<double, 8, 9>> lu(a);
-  lu.setThreshold(kMinimalRankThreshold);
-  if (lu.rank() < 8) return false;
-  const Eigen::MatrixXd ker = lu.kernel();
-  if (ker.cols() != 1) return false;
-  Vec9 h = ker.col(0);
-  const double n = h.norm();
-  if (!(n > 0.0) || !h.allFinite()) return false;
-  h_cond = fromVec(h / n);
+  // bk^-1 from its adjugate.
+  Eigen::Matrix3d adj;
+  adj.row(0) = bk.col(1).cross(bk.col(2));
+  adj.row(1) = bk.col(2).cross(bk.col(0));
+  adj.row(2) = bk.col(0).cross(bk.col(1));
+  const double det = bk.col(0).dot(adj.row(0));
+  if (!(std::abs(det) > 0.0)) return false;
+  h_cond = bc * adj / det;
+  const double n = h_cond.norm();
+  if (!(n > 0.0) || !h_cond.allFinite()) return false;
+  h_cond /= n;
   return true;
 }
 
+/// The valid pairs packed as structure-of-arrays for fast scoring.
+struct PackedRays {
+  std::vector<double> kx, ky, kz, cx, cy, cz;
+  explicit PackedRays(const std::vector<Eigen::Vector3d>& cur, const std::vector<Eigen::Vector3d>& key,
+                      const std::vector<int>& valid) {
+    const std::size_t n = valid.size();
+    for (auto* v : {&kx, &ky, &kz, &cx, &cy, &cz}) v->resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const Eigen::Vector3d& k = key[valid[j]];
+      const Eigen::Vector3d& c = cur[valid[j]];
+      kx[j] = k.x();
+      ky[j] = k.y();
+      kz[j] = k.z();
+      cx[j] = c.x();
+      cy[j] = c.y();
+      cz[j] = c.z();
+    }
+  }
+};
+
 /// Scores a hypothesis (MSAC, truncated at the threshold) for both signs of H.
-/// Returns the cost of the better sign and sets `sign` (+1/-1) and the inlier count.
-double scoreHypothesis(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>& cur,
-                       const std::vector<Eigen::Vector3d>& key, const std::vector<int>& valid,
-                       double sin2_thr, double cos2_thr, int& sign, int& num_inliers) {
+/// Returns the cost of the better sign and sets `sign` (+1/-1) and the inlier
+/// count. Stops early (returning +inf) once both signs exceed `bail_cost`.
+double scoreHypothesis(const Eigen::Matrix3d& h, const PackedRays& p, double sin2_thr, double cos2_thr, int& sign,
+                       int& num_inliers, double bail_cost = std::numeric_limits<double>::infinity()) {
   double cost_pos = 0.0, cost_neg = 0.0;
   int n_pos = 0, n_neg = 0;
-  for (int i : valid) {
-    const Eigen::Vector3d y = h * key[i];
-    const double c = cur[i].dot(y);
-    const double n2 = y.squaredNorm();
+  const double h00 = h(0, 0), h01 = h(0, 1), h02 = h(0, 2), h10 = h(1, 0), h11 = h(1, 1), h12 = h(1, 2),
+               h20 = h(2, 0), h21 = h(2, 1), h22 = h(2, 2);
+  const std::size_t n = p.kx.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double kx = p.kx[j], ky = p.ky[j], kz = p.kz[j];
+    const double y0 = h00 * kx + h01 * ky + h02 * kz;
+    const double y1 = h10 * kx + h11 * ky + h12 * kz;
+    const double y2 = h20 * kx + h21 * ky + h22 * kz;
+    const double c = p.cx[j] * y0 + p.cy[j] * y1 + p.cz[j] * y2;
+    const double n2 = y0 * y0 + y1 * y1 + y2 * y2;
     const double c2 = c * c;
-    if (n2 > 0.0 && c2 > cos2_thr * n2) {
-      const double s2 = std::max(0.0, 1.0 - c2 / n2);
-      if (c > 0.0) {
-        cost_pos += s2;
-        cost_neg += sin2_thr;
-        ++n_pos;
-      } else {
-        cost_neg += s2;
-        cost_pos += sin2_thr;
-        ++n_neg;
-      }
-    } else {
-      cost_pos += sin2_thr;
-      cost_neg += sin2_thr;
+    const bool in = c2 > cos2_thr * n2 && n2 > 0.0;
+    const double s2 = in ? std::max(0.0, 1.0 - c2 / n2) : sin2_thr;
+    const bool pos = in && c > 0.0, neg = in && c < 0.0;
+    cost_pos += pos ? s2 : sin2_thr;
+    cost_neg += neg ? s2 : sin2_thr;
+    n_pos += pos;
+    n_neg += neg;
+    if ((j & 15) == 15 && cost_pos > bail_cost && cost_neg > bail_cost) {
+      sign = 1;
+      num_inliers = 0;
+      return std::numeric_limits<double>::infinity();
     }
   }
   if (n_pos >= n_neg) {
@@ -186,8 +210,8 @@ bool dltOnSet(const std::vector<Eigen::Vector3d>& cur, const std::vector<Eigen::
   for (int i : idx) {
     const Eigen::Vector3d c = (cc.T * cur[i]).normalized();
     const Eigen::Vector3d k = (ck.T * key[i]).normalized();
-    const Mat39 a = crossRows(c, k);
-    ata.noalias() += a.transpose() * a;
+    // Rows of c x (H k) = ([c]x ⊗ k^T) vec(H): normal matrix (I - c c^T) ⊗ k k^T.
+    addKronecker(ata, Eigen::Matrix3d::Identity() - c * c.transpose(), k);
   }
   Eigen::SelfAdjointEigenSolver<Mat9> es(ata);
   if (es.info() != Eigen::Success) return false;
@@ -240,18 +264,17 @@ Eigen::Matrix3d refineLm(const Eigen::Matrix3d& h0, const std::vector<Eigen::Vec
     for (int i : idx) {
       const Eigen::Vector3d& k = key[i];
       const Eigen::Vector3d y = h * k;
-      const double n = y.norm();
-      if (!(n > 0.0)) continue;
+      const double n2 = y.squaredNorm();
+      if (!(n2 > 0.0)) continue;
+      const double n = std::sqrt(n2);
       const Eigen::Vector3d u = y / n;
       const Eigen::Vector3d r = u - cur[i];
-      const Eigen::Matrix3d du = (Eigen::Matrix3d::Identity() - u * u.transpose()) / n;
-      Mat39 dy = Mat39::Zero();
-      dy.block<1, 3>(0, 0) = k.transpose();
-      dy.block<1, 3>(1, 3) = k.transpose();
-      dy.block<1, 3>(2, 6) = k.transpose();
-      const Mat39 j = du * dy;
-      jtj.noalias() += j.transpose() * j;
-      jtr.noalias() += j.transpose() * r;
+      // J = P (I3 ⊗ k^T) with P = (I - u u^T) / |y| symmetric idempotent up to
+      // scale: J^T J = (P^T P) ⊗ k k^T, J^T r = (P r) ⊗ k.
+      const Eigen::Matrix3d ptp = (Eigen::Matrix3d::Identity() - u * u.transpose()) / n2;
+      addKronecker(jtj, ptp, k);
+      const Eigen::Vector3d pr = (r - u * u.dot(r)) / n;
+      for (int a = 0; a < 3; ++a) jtr.segment<3>(3 * a).noalias() += pr(a) * k;
     }
     // The scale direction (h itself) is a null direction of J; pin it.
     Vec9 hv;
@@ -280,7 +303,7 @@ Eigen::Matrix3d refineLm(const Eigen::Matrix3d& h0, const std::vector<Eigen::Vec
         cost = cn;
         lambda = std::max(lambda * 0.1, 1e-9);
         improved = true;
-        if (rel < 1e-10) it = kLmIterations;  // converged
+        if (rel < 1e-8) it = kLmIterations;  // converged
         break;
       }
       lambda *= 10.0;
@@ -389,6 +412,7 @@ RayHomographyResult estimateRayHomography(const std::vector<Eigen::Vector3d>& cu
     key_c[i] = (ck.T * key[i]).normalized();
   }
 
+  const PackedRays packed(cur, key, valid);
   std::mt19937_64 rng(options.seed);
   const std::uint64_t nv = valid.size();
   Eigen::Matrix3d best_h = Eigen::Matrix3d::Zero();
@@ -427,7 +451,7 @@ RayHomographyResult estimateRayHomography(const std::vector<Eigen::Vector3d>& cu
     if (pos != 0 && pos != kSampleSize) continue;
     if (pos == 0) h = -h;
     int sign = 1, inl = 0;
-    const double cost = scoreHypothesis(h, cur, key, valid, sin2_thr, cos2_thr, sign, inl);
+    const double cost = scoreHypothesis(h, packed, sin2_thr, cos2_thr, sign, inl, best_cost);
     if (cost < best_cost) {
       best_cost = cost;
       best_h = sign > 0 ? h : Eigen::Matrix3d(-h);
@@ -447,16 +471,27 @@ RayHomographyResult estimateRayHomography(const std::vector<Eigen::Vector3d>& cu
   Eigen::Matrix3d h = best_h / best_h.norm();
   std::vector<int> inl = selectInliers(h, cur, key, valid, cos2_thr);
   int sign_unused = 1, count_unused = 0;
-  double cost = scoreHypothesis(h, cur, key, valid, sin2_thr, cos2_thr, sign_unused, count_unused);
+  double cost = scoreHypothesis(h, packed, sin2_thr, cos2_thr, sign_unused, count_unused);
+  // Null-space gap of the DLT on `gap_set` (reused when the final inliers are that set).
+  double gap = 0.0;
+  bool have_gap = false;
+  std::vector<int> gap_set;
   if (options.refine) {
     for (int round = 0; round < kRefineRounds && inl.size() >= static_cast<std::size_t>(kSampleSize); ++round) {
-      Eigen::Matrix3d hr;
-      double gap = 0.0;
-      if (!dltOnSet(cur, key, inl, hr, gap)) break;
-      orientSign(hr, cur, key, inl);
+      // First round: normalized DLT on the RANSAC inliers; later rounds continue
+      // the angular refinement from the current estimate on the re-selected set.
+      Eigen::Matrix3d hr = h;
+      if (round == 0) {
+        double round_gap = 0.0;
+        if (!dltOnSet(cur, key, inl, hr, round_gap)) break;
+        gap = round_gap;
+        gap_set = inl;
+        have_gap = true;
+        orientSign(hr, cur, key, inl);
+      }
       hr = refineLm(hr, cur, key, inl);
       int sign = 1, count = 0;
-      const double c = scoreHypothesis(hr, cur, key, valid, sin2_thr, cos2_thr, sign, count);
+      const double c = scoreHypothesis(hr, packed, sin2_thr, cos2_thr, sign, count);
       if (sign < 0) hr = -hr;
       if (!(c <= cost) || !hr.allFinite()) break;  // not better: keep the previous estimate
       h = hr;
@@ -485,9 +520,11 @@ RayHomographyResult estimateRayHomography(const std::vector<Eigen::Vector3d>& cu
   }
   res.rms_angle = inl.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(inl.size()));
   res.spread = std::min(raySpread(cur, inl), raySpread(key, inl));
-  double gap = 0.0;
-  Eigen::Matrix3d unused;
-  const bool gap_ok = dltOnSet(cur, key, inl, unused, gap) && gap >= kMinNullGap;
+  if (!have_gap || gap_set != inl) {
+    Eigen::Matrix3d unused;
+    have_gap = dltOnSet(cur, key, inl, unused, gap);
+  }
+  const bool gap_ok = have_gap && gap >= kMinNullGap;
   res.well_conditioned = res.num_inliers >= options.min_inliers && res.spread >= options.min_spread && gap_ok;
   if (res.num_inliers < options.min_inliers) {
     res.reason = "too few inliers: " + std::to_string(res.num_inliers) + " < " + std::to_string(options.min_inliers);
