@@ -184,6 +184,11 @@ void PlanarStateOptions::validate() const {
   if (!previous_normal_k.allFinite())
     add("field 'previous_normal_k' must be finite, got (" + formatValue(previous_normal_k.x()) + ", " +
         formatValue(previous_normal_k.y()) + ", " + formatValue(previous_normal_k.z()) + ")");
+  try {
+    selection.validate();
+  } catch (const InputError& e) {
+    add(std::string("selection: ") + e.what());
+  }
   if (bad.tellp() > 0) throw InputError("PlanarStateOptions: " + bad.str());
 }
 

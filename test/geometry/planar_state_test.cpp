@@ -8,6 +8,7 @@
 #include <random>
 
 #include "support/synthetic_scene.h"
+#include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
 #include "vmnav/geometry/ray_homography.h"
 
@@ -264,6 +265,7 @@ TEST(PlanarState, OptionsValidation) {
   PlanarStateOptions b;
   b.rMc[0][0] = 2.0;  // not a rotation
   b.previous_normal_k = Eigen::Vector3d(INFINITY, 0, 0);
+  b.selection.max_behind_fraction = 0.9;
   try {
     b.validate();
     FAIL();
@@ -271,9 +273,20 @@ TEST(PlanarState, OptionsValidation) {
     const std::string m = e.what();
     EXPECT_NE(m.find("rMc"), std::string::npos) << m;
     EXPECT_NE(m.find("previous_normal_k"), std::string::npos) << m;
+    EXPECT_NE(m.find("max_behind_fraction"), std::string::npos) << m;
   }
   EXPECT_THROW(homographyFromMotion(vpHomogeneousMatrix(), vpHomogeneousMatrix(), Eigen::Vector3d::UnitZ(), 0.0),
                InputError);
+}
+
+TEST(PlanarState, TestRigsAreTheDefaultHandEye) {
+  // The scenes above use the hand-eye transforms documented for defaultHandEye().
+  for (bool cata : {false, true}) {
+    const vpHomogeneousMatrix expected = defaultHandEye(cata);
+    const vpHomogeneousMatrix ours = toVisp(cata ? test::catadioptricHandEye() : test::perspectiveHandEye());
+    for (unsigned i = 0; i < 3; ++i)
+      for (unsigned j = 0; j < 4; ++j) EXPECT_DOUBLE_EQ(ours[i][j], expected[i][j]) << cata << " " << i << j;
+  }
 }
 
 TEST(PlanarState, StateFromPose) {

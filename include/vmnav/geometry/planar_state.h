@@ -24,7 +24,7 @@ struct PlanarState {
 
 /// Result of estimatePlanarState().
 struct PlanarStateEstimate {
-  bool ok = false;
+  bool ok = false;              ///< a physical solution was found and the state is valid
   PlanarState state;            ///< metric, scaled by dk
   HomographySolution solution;  ///< the decomposition solution used
   vpHomogeneousMatrix rkMrc;    ///< current robot pose in the key robot frame (translation in m)
@@ -82,7 +82,7 @@ Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpH
 
 /// Result of estimatePlaneFromMotion().
 struct PlaneFromMotion {
-  bool ok = false;
+  bool ok = false;                                ///< the plane was determined
   Eigen::Vector3d nk = Eigen::Vector3d::UnitZ();  ///< unit plane normal in the key camera frame
   double dk = 0.0;                                ///< plane distance to the key camera (m)
   double residual = 0.0;  ///< RMS of `lambda cHk - cRk - ctk m^T` (dimensionless, for a unit-det cHk)

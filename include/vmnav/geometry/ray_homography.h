@@ -35,7 +35,7 @@ struct RayHomographyResult {
   bool ok = false;                   ///< a homography with >= min_inliers inliers was found
   Eigen::Matrix3d cHk = Eigen::Matrix3d::Identity();  ///< maps key rays to current rays, det normalized to 1
   std::vector<std::uint8_t> inliers; ///< 1 for each inlier correspondence
-  int num_inliers = 0;
+  int num_inliers = 0;               ///< number of 1 in `inliers`
   double rms_angle = 0.0;            ///< RMS angular residual of the inliers (rad)
   int iterations = 0;                ///< RANSAC samples drawn
   bool well_conditioned = false;     ///< inliers spread enough for a stable estimate

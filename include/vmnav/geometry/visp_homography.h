@@ -20,7 +20,7 @@ enum class VispHomographyMethod {
 
 /// Options of estimateHomographyVisp().
 struct VispHomographyOptions {
-  VispHomographyMethod method = VispHomographyMethod::kRansac;
+  VispHomographyMethod method = VispHomographyMethod::kRansac;  ///< estimator
   /// Inlier threshold on the normalized image plane (dimensionless, i.e. px / f).
   double threshold = 0.006;
   /// RANSAC: consensus size at which it stops (0: 60 % of the pairs).
@@ -34,7 +34,7 @@ struct VispHomographyResult {
   bool ok = false;                                    ///< a homography was found
   Eigen::Matrix3d cHk = Eigen::Matrix3d::Identity();  ///< `cur_m ∝ cHk key_m`, det normalized to 1
   std::vector<std::uint8_t> inliers;                  ///< 1 per inlier pair (all 1 for kDlt)
-  int num_inliers = 0;
+  int num_inliers = 0;    ///< number of 1 in `inliers`
   double residual = 0.0;  ///< ViSP's residual (normalized plane units)
   std::string reason;     ///< why not ok
 };
