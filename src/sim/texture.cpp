@@ -94,8 +94,9 @@ cv::Mat genNoise(const TextureSpec& s, cv::RNG& rng) {
 
 cv::Mat genBrick(const TextureSpec& s, cv::RNG& rng) {
   const int w = s.width, h = s.height;
-  const int cols = std::max(1, static_cast<int>(std::lround(4 / s.feature_scale)));
-  const int rows = std::max(2, static_cast<int>(std::lround(12 / s.feature_scale)) / 2 * 2);
+  // Bricks of about 256 x 85 px at scale 1, a whole number per row (tileable).
+  const int cols = std::max(1, static_cast<int>(std::lround(w / (256.0 * s.feature_scale))));
+  const int rows = std::max(2, static_cast<int>(std::lround(h / (85.0 * s.feature_scale))) / 2 * 2);
   const double bw = static_cast<double>(w) / cols, bh = static_cast<double>(h) / rows;
   const double mortar = std::max(2.0, bh * 0.12);
   cv::Mat out(h, w, CV_8UC3, toBgr(s.color_b));
@@ -129,7 +130,7 @@ cv::Mat genBrick(const TextureSpec& s, cv::RNG& rng) {
 
 cv::Mat genWood(const TextureSpec& s, cv::RNG& rng) {
   const int w = s.width, h = s.height;
-  const int planks = std::max(1, static_cast<int>(std::lround(6 / s.feature_scale)));
+  const int planks = std::max(1, static_cast<int>(std::lround(w / (170.0 * s.feature_scale))));
   cv::Mat warp = fractalNoise(rng, w, h, 64, 4);
   cv::Mat t(h, w, CV_32F);
   std::vector<double> shade(planks), freq(planks), phase(planks);
@@ -165,7 +166,7 @@ cv::Mat genShapes(const TextureSpec& s, cv::RNG& rng) {
   cv::Mat base = fractalNoise(rng, w, h, 96 * s.feature_scale, 4);
   cv::Mat out = blend(base * 0.5 + 0.25, s.color_a, s.color_b);
   const double area = static_cast<double>(w) * h;
-  const double size0 = 0.06 * std::sqrt(area) * s.feature_scale;
+  const double size0 = 61.0 * s.feature_scale;  // typical shape size (px)
   const int count = static_cast<int>(area / (size0 * size0) * 1.2);
   for (int i = 0; i < count; ++i) {
     const cv::Point c(rng.uniform(0, w), rng.uniform(0, h));
@@ -223,31 +224,50 @@ cv::Mat genShapes(const TextureSpec& s, cv::RNG& rng) {
 }
 
 cv::Mat genTiles(const TextureSpec& s, cv::RNG& rng) {
+  // Terrazzo-like tiles: each tile has its own shade and cloudiness, sprinkled
+  // with stone chips of many sizes and shades, between dark grout lines.
   const int w = s.width, h = s.height;
-  const int n = std::max(1, static_cast<int>(std::lround(4 / s.feature_scale)));
-  const double tw = static_cast<double>(w) / n, th = static_cast<double>(h) / n;
-  const double grout = std::max(2.0, tw * 0.04);
-  cv::Mat speck = fractalNoise(rng, w, h, 16, 1, 0.7);
-  cv::Mat cloud = fractalNoise(rng, w, h, 64, 8);
+  const int n = std::max(1, static_cast<int>(std::lround(w / (256.0 * s.feature_scale))));
+  const int m_rows = std::max(1, static_cast<int>(std::lround(h / (256.0 * s.feature_scale))));
+  const double tw = static_cast<double>(w) / n, th = static_cast<double>(h) / m_rows;
+  const double grout = std::max(2.0, tw * 0.03);
+  cv::Mat cloud = fractalNoise(rng, w, h, 64, 4);
   cv::Mat t(h, w, CV_32F);
-  std::vector<double> shade(n * n);
-  for (auto& v : shade) v = rng.uniform(0.55, 1.0);
+  std::vector<double> shade(n * m_rows);
+  for (auto& v : shade) v = rng.uniform(0.5, 0.95);
   for (int y = 0; y < h; ++y) {
     float* tp = t.ptr<float>(y);
-    const float* sp = speck.ptr<float>(y);
     const float* cp = cloud.ptr<float>(y);
-    const int ty = std::min(n - 1, static_cast<int>(y / th));
-    const double yl = y - ty * th;
+    const int ty = std::min(m_rows - 1, static_cast<int>(y / th));
     for (int x = 0; x < w; ++x) {
       const int tx = std::min(n - 1, static_cast<int>(x / tw));
-      const double xl = x - tx * tw;
-      double v = shade[ty * n + tx] * (0.6 + 0.25 * cp[x]) + (sp[x] > 0.8f ? -0.35 : 0.0) +
-                 (sp[x] < 0.12f ? 0.25 : 0.0);
-      if (xl < grout / 2 || xl > tw - grout / 2 || yl < grout / 2 || yl > th - grout / 2) v = 0.15;
-      tp[x] = static_cast<float>(std::clamp(v, 0.0, 1.0));
+      tp[x] = static_cast<float>(shade[ty * n + tx] * (0.65 + 0.35 * cp[x]));
     }
   }
-  return blend(t, s.color_a, s.color_b);
+  cv::Mat out = blend(t, s.color_a, s.color_b);
+  const int chips = static_cast<int>(static_cast<double>(w) * h / 90.0);
+  for (int i = 0; i < chips; ++i) {
+    const cv::Point c(rng.uniform(0, w), rng.uniform(0, h));
+    const int r = std::max(1, static_cast<int>(std::exp(rng.uniform(0.0, 1.0) * rng.uniform(0.0, 2.2))));
+    const double k = rng.uniform(0.0, 1.0) < 0.5 ? rng.uniform(0.1, 0.45) : rng.uniform(1.15, 1.6);
+    std::array<double, 3> mix;
+    const double m = rng.uniform(0.0, 1.0);
+    for (int q = 0; q < 3; ++q) mix[q] = s.color_a[q] * m + s.color_b[q] * (1 - m);
+    const cv::Scalar col = toBgr(mix, k);
+    drawWrapped(w, h, [&](cv::Point o) { cv::circle(out, c + o, r, col, cv::FILLED, cv::LINE_AA); });
+  }
+  // Grout lines on top.
+  const cv::Scalar g = toBgr(s.color_b, 0.8);
+  const int half = static_cast<int>(grout / 2);
+  for (int k = 0; k <= n; ++k) {
+    const int x = static_cast<int>(std::lround(k * tw));
+    cv::rectangle(out, cv::Point(x - half, 0), cv::Point(x + half, h - 1), g, cv::FILLED);
+  }
+  for (int k = 0; k <= m_rows; ++k) {
+    const int y = static_cast<int>(std::lround(k * th));
+    cv::rectangle(out, cv::Point(0, y - half), cv::Point(w - 1, y + half), g, cv::FILLED);
+  }
+  return out;
 }
 
 cv::Mat genChecker(const TextureSpec& s, cv::RNG&) {

@@ -25,7 +25,10 @@ struct TextureSpec {
   std::uint64_t seed = 1; ///< generator seed
   std::array<double, 3> color_a{{180, 170, 150}};  ///< main colour, RGB 0-255
   std::array<double, 3> color_b{{60, 55, 50}};     ///< second colour, RGB 0-255
-  double feature_scale = 1.0;  ///< relative size of the generated pattern (1 = default)
+  /// Size of the generated pattern relative to the default (dimensionless): at 1,
+  /// bricks of 256 x 85 px, tiles of 256 px, planks of 170 px, shapes of about
+  /// 61 px, noise blobs of 128 px.
+  double feature_scale = 1.0;
   int cells = 8;          ///< checker: number of squares along the width (and height)
 };
 
