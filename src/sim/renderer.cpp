@@ -163,8 +163,12 @@ struct Renderer::Impl {
   cv::RNG gain_rng;
   // Cube map resampling (catadioptric or distorted cameras).
   bool use_cube = false;
-  int face = 0;  // face side (px)
+  int face = 0;  // largest face side (px)
   std::array<bool, 6> face_used{};
+  std::array<int, 6> face_size{};   // side of each face (px), 0 when unused
+  std::array<int, 6> face_off{};    // first buffer row of each face
+  std::array<cv::Rect, 6> face_rect;// part of each face read by the lookup table (px)
+  int buf_stride = 0, buf_rows = 0;  // cube buffer layout (px)
   std::array<Eigen::Matrix3d, 6> cRf;
   struct Tap {
     std::int32_t offset;  // pixel index of the top-left bilinear neighbour in the cube buffer
@@ -172,6 +176,7 @@ struct Renderer::Impl {
   };
   std::vector<std::int32_t> tap_start;  // per output pixel, size W*H+1
   std::vector<Tap> taps;
+  cv::Mat gray_faces;  // gray copy of the cube buffer
 
   Impl(const World& w, const CentralCamera& c, const RendererOptions& o)
       : world(w), camera(c), opt(o), gain_rng(o.appearance_seed * 2654435761ULL + 7) {}
@@ -515,12 +520,12 @@ struct Renderer::Impl {
 
   // ---- cube map lookup table ----
 
-  /// Pixel coordinates in face i of a camera-frame ray.
-  Eigen::Vector2d facePixel(int i, const Vec3& r) const {
+  /// Normalized coordinates of a camera-frame ray on the plane of face i.
+  Eigen::Vector2d onFace(int i, const Vec3& r) const {
     const Vec3 rf = cRf[i].transpose() * r;
-    const double f = (face - 2) / 2.0, c = (face - 1) / 2.0;
-    return {f * rf.x() / rf.z() + c, f * rf.y() / rf.z() + c};
+    return {rf.x() / rf.z(), rf.y() / rf.z()};
   }
+  double faceFocal(int i) const { return (face_size[i] - 2) / 2.0; }
 
   void buildCubeTable() {
     const int W = camera.width(), H = camera.height();
@@ -528,71 +533,95 @@ struct Renderer::Impl {
     // Rays of the pixel centres.
     std::vector<Vec3> rays(static_cast<std::size_t>(W) * H, Vec3::Zero());
     std::vector<char> valid(rays.size(), 0);
+    std::vector<signed char> fid(rays.size(), -1);
+    std::vector<Eigen::Vector2d> m(rays.size(), Eigen::Vector2d::Zero());
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
+        const std::size_t k = static_cast<std::size_t>(v) * W + u;
         const Eigen::Vector2d px(u, v);
         if (!camera.isVisible(px)) continue;
         const auto r = camera.lift(px);
         if (!r) continue;
-        rays[v * W + u] = r->normalized();
-        valid[v * W + u] = 1;
+        rays[k] = r->normalized();
+        valid[k] = 1;
+        fid[k] = static_cast<signed char>(faceOf(rays[k]));
+        m[k] = onFace(fid[k], rays[k]);
       }
-    // Face size: the finest spacing of neighbouring image pixels on the faces'
-    // normalized planes gives the face focal at which one face pixel is no larger
-    // than one image pixel anywhere.
-    auto normalizedOnFace = [&](const Vec3& r, int fi) {
-      const Vec3 rf = cRf[fi].transpose() * r;
-      return Eigen::Vector2d(rf.x() / rf.z(), rf.y() / rf.z());
-    };
-    double spacing_min = 1e9;
-    for (int v = 0; v + 1 < H; ++v)
-      for (int u = 0; u + 1 < W; ++u) {
-        const std::size_t k = v * W + u;
+    // Spacing of neighbouring pixels on their face's normalized plane.
+    std::vector<double> spacing(rays.size(), 0.0);
+    std::array<double, 6> spacing_min;
+    spacing_min.fill(1e9);
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const std::size_t k = static_cast<std::size_t>(v) * W + u;
         if (!valid[k]) continue;
-        const int fi = faceOf(rays[k]);
-        const Eigen::Vector2d m = normalizedOnFace(rays[k], fi);
+        double sp = 0.0;
         for (const std::size_t n : {k + 1, k + W}) {
-          if (!valid[n] || faceOf(rays[n]) != fi) continue;
-          const double sp = (normalizedOnFace(rays[n], fi) - m).norm();
-          spacing_min = std::min(spacing_min, sp);
+          if ((n == k + 1 && u + 1 >= W) || (n == k + W && v + 1 >= H)) continue;
+          if (!valid[n]) continue;
+          const double d = fid[n] == fid[k] ? (m[n] - m[k]).norm()
+                                            : std::acos(std::clamp(rays[k].dot(rays[n]), -1.0, 1.0));
+          sp = std::max(sp, d);
+          if (fid[n] == fid[k]) spacing_min[fid[k]] = std::min(spacing_min[fid[k]], d);
         }
+        spacing[k] = sp;
       }
-    if (opt.cube_face_size > 0) {
-      face = opt.cube_face_size;
-    } else {
-      const double f = opt.cube_resolution_scale / std::max(spacing_min, 1e-4);
-      face = std::clamp(static_cast<int>(std::ceil(2 * f + 2)), 64, 2048);
-      face = (face + 3) / 4 * 4;
-    }
-    // Per-pixel footprint in face pixels decides the number of taps (anti-aliasing).
+    // Each face gets the focal at which one face pixel is no larger than one image
+    // pixel anywhere on it (times the resolution scale).
     face_used.fill(false);
-    tap_start.assign(static_cast<std::size_t>(W) * H + 1, 0);
+    for (std::size_t k = 0; k < rays.size(); ++k)
+      if (valid[k]) face_used[fid[k]] = true;
+    int offset = 0;
+    buf_stride = 0;
+    for (int i = 0; i < 6; ++i) {
+      if (!face_used[i]) {
+        face_size[i] = 0;
+        face_off[i] = offset;
+        continue;
+      }
+      int n = opt.cube_face_size;
+      if (n == 0) {
+        const double f = opt.cube_resolution_scale / std::max(spacing_min[i], 1e-4);
+        n = std::clamp(static_cast<int>(std::ceil(2 * f + 2)), 16, 2048);
+        n = (n + 3) / 4 * 4;
+      }
+      face_size[i] = n;
+      face_off[i] = offset;
+      offset += n;
+      buf_stride = std::max(buf_stride, n);
+    }
+    buf_rows = offset;
+    face = *std::max_element(face_size.begin(), face_size.end());
+    std::array<cv::Rect, 6> used_rect;
+    std::array<bool, 6> any{};
+    // Taps: bilinear samples, several per pixel where a pixel covers many face
+    // pixels (anti-aliasing).
+    tap_start.assign(rays.size() + 1, 0);
     taps.clear();
-    taps.reserve(rays.size());
+    taps.reserve(rays.size() * 2);
     auto addTap = [&](const Vec3& r) {
       const int fi = faceOf(r);
-      face_used[fi] = true;
-      const Eigen::Vector2d p = facePixel(fi, r);
-      const double x = std::clamp(p.x(), 0.0, face - 1.001), y = std::clamp(p.y(), 0.0, face - 1.001);
+      const Eigen::Vector2d q = onFace(fi, r);
+      const double f = faceFocal(fi), c = (face_size[fi] - 1) / 2.0;
+      const double x = std::clamp(f * q.x() + c, 0.0, face_size[fi] - 1.001);
+      const double y = std::clamp(f * q.y() + c, 0.0, face_size[fi] - 1.001);
       const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+      const cv::Rect px(x0, y0, 2, 2);
+      used_rect[fi] = any[fi] ? (used_rect[fi] | px) : px;
+      any[fi] = true;
       Tap t;
-      t.offset = (fi * face + y0) * face + x0;
+      t.offset = (face_off[fi] + y0) * buf_stride + x0;
       t.fx = static_cast<std::uint16_t>(std::lround((x - x0) * 256));
       t.fy = static_cast<std::uint16_t>(std::lround((y - y0) * 256));
       taps.push_back(t);
     };
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
-        const std::size_t k = v * W + u;
+        const std::size_t k = static_cast<std::size_t>(v) * W + u;
         tap_start[k] = static_cast<std::int32_t>(taps.size());
         if (!valid[k]) continue;
-        // Footprint: angle to the neighbours times the face focal.
-        double foot = 0.0;
-        const double f = (face - 2) / 2.0;
-        if (u + 1 < W && valid[k + 1]) foot = std::max(foot, std::acos(std::clamp(rays[k].dot(rays[k + 1]), -1.0, 1.0)));
-        if (v + 1 < H && valid[k + W]) foot = std::max(foot, std::acos(std::clamp(rays[k].dot(rays[k + W]), -1.0, 1.0)));
-        foot *= f;  // face pixels at the face centre (upper bound elsewhere up to 2x)
-        const int n = std::clamp(static_cast<int>(std::ceil(foot / 1.25)), 1, 3);
+        const double foot = spacing[k] * faceFocal(fid[k]);  // face pixels per image pixel
+        const int n = std::clamp(static_cast<int>(std::ceil(foot / 2.0)), 1, 3);
         if (n == 1) {
           addTap(rays[k]);
           continue;
@@ -601,8 +630,7 @@ struct Renderer::Impl {
         const std::size_t before = taps.size();
         for (int j = 0; j < n && ok; ++j)
           for (int i = 0; i < n && ok; ++i) {
-            const Eigen::Vector2d px(u + (i + 0.5) / n - 0.5, v + (j + 0.5) / n - 0.5);
-            const auto r = camera.lift(px);
+            const auto r = camera.lift(Eigen::Vector2d(u + (i + 0.5) / n - 0.5, v + (j + 0.5) / n - 0.5));
             if (!r) ok = false;
             else addTap(r->normalized());
           }
@@ -612,52 +640,73 @@ struct Renderer::Impl {
         }
       }
     tap_start[rays.size()] = static_cast<std::int32_t>(taps.size());
+    for (int i = 0; i < 6; ++i) {
+      face_used[i] = any[i];
+      face_rect[i] = any[i] ? (used_rect[i] & cv::Rect(0, 0, face_size[i], face_size[i])) : cv::Rect();
+    }
+
   }
 
   void renderCube(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
-    const double f = (face - 2) / 2.0, c = (face - 1) / 2.0;
-    const auto proj = projectionFromK(f, f, 0.0, c, c, face, face, opt.near_clip, opt.far_clip);
     const vpHomogeneousMatrix cMw = wMc.inverse();
     gl.Enable(GL_SCISSOR_TEST);
     for (int i = 0; i < 6; ++i) {
       if (!face_used[i]) continue;
-      gl.Viewport(0, i * face, face, face);
-      gl.Scissor(0, i * face, face, face);
+      const int n = face_size[i];
+      const double f = faceFocal(i), c = (n - 1) / 2.0;
+      const auto proj = projectionFromK(f, f, 0.0, c, c, n, n, opt.near_clip, opt.far_clip);
+      gl.Viewport(0, face_off[i], n, n);
+      // Only the part of the face that the lookup table reads.
+      const cv::Rect& r = face_rect[i];
+      gl.Scissor(r.x, face_off[i] + r.y, r.width, r.height);
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       vpHomogeneousMatrix fMc;
-      for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k) fMc[r][k] = cRf[i](k, r);  // transpose
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) fMc[a][b] = cRf[i](b, a);  // transpose
       drawView(proj, fMc * cMw, 1.05, 1.05, extra);
     }
     gl.Disable(GL_SCISSOR_TEST);
     gl.Finish();
   }
 
-  cv::Mat resample() const {
+  /// Resamples the cube buffer (BGRA) through the lookup table: BGR output, or
+  /// gray output from a gray copy of the faces (one channel to interpolate).
+  cv::Mat resample(bool gray) {
     const int W = camera.width(), H = camera.height();
-    cv::Mat out(H, W, CV_8UC3, cv::Scalar(0, 0, 0));
     const std::uint8_t* src = buffer.data();
-    const int row = face * 4;
+    int channels = 3, pixel = 4;
+    if (gray) {
+      const cv::Mat bgra(buf_h, buf_w, CV_8UC4, buffer.data());
+      cv::cvtColor(bgra, gray_faces, cv::COLOR_BGRA2GRAY);
+      src = gray_faces.data;
+      channels = 1;
+      pixel = 1;
+    }
+    cv::Mat out(H, W, gray ? CV_8UC1 : CV_8UC3);
+    const int row = buf_stride * pixel;
     for (int v = 0; v < H; ++v) {
       std::uint8_t* o = out.ptr<std::uint8_t>(v);
-      for (int u = 0; u < W; ++u, o += 3) {
+      for (int u = 0; u < W; ++u, o += channels) {
         const std::size_t k = static_cast<std::size_t>(v) * W + u;
         const int b = tap_start[k], e = tap_start[k + 1];
-        if (b == e) continue;
+        if (b == e) {
+          for (int ch = 0; ch < channels; ++ch) o[ch] = 0;
+          continue;
+        }
         std::uint32_t acc[3] = {0, 0, 0};
         for (int t = b; t < e; ++t) {
           const Tap& tp = taps[t];
-          const std::uint8_t* p = src + static_cast<std::size_t>(tp.offset) * 4;
+          const std::uint8_t* p = src + static_cast<std::size_t>(tp.offset) * pixel;
           const std::uint32_t fx = tp.fx, fy = tp.fy, gx = 256 - fx, gy = 256 - fy;
-          for (int ch = 0; ch < 3; ++ch) {
-            const std::uint32_t top = p[ch] * gx + p[ch + 4] * fx;
-            const std::uint32_t bot = p[row + ch] * gx + p[row + ch + 4] * fx;
+          for (int ch = 0; ch < channels; ++ch) {
+            const std::uint32_t top = p[ch] * gx + p[ch + pixel] * fx;
+            const std::uint32_t bot = p[row + ch] * gx + p[row + ch + pixel] * fx;
             acc[ch] += top * gy + bot * fy;
           }
         }
         const std::uint32_t n = static_cast<std::uint32_t>(e - b);
         const std::uint32_t half = n * 32768u;
-        for (int ch = 0; ch < 3; ++ch) o[ch] = static_cast<std::uint8_t>((acc[ch] + half) / (n * 65536u));
+        for (int ch = 0; ch < channels; ++ch) o[ch] = static_cast<std::uint8_t>((acc[ch] + half) / (n * 65536u));
       }
     }
     return out;
@@ -670,9 +719,7 @@ struct Renderer::Impl {
     cv::Mat out;
     if (use_cube) {
       renderCube(wMc, extra);
-      out = resample();
-      if (gray) cv::cvtColor(out, out, cv::COLOR_BGR2GRAY);
-      return out;
+      return resample(gray);
     }
     const auto& p = camera.parameters();
     gl.Viewport(0, 0, buf_w, buf_h);
@@ -698,8 +745,8 @@ Renderer::Renderer(const World& world, const CentralCamera& camera, const Render
   m.use_cube = !(camera.isPerspective() && camera.parameters().distortion.isZero());
   if (m.use_cube) {
     m.buildCubeTable();
-    m.buf_w = m.face;
-    m.buf_h = 6 * m.face;
+    m.buf_w = m.buf_stride;
+    m.buf_h = m.buf_rows;
   } else {
     m.buf_w = camera.width();
     m.buf_h = camera.height();

@@ -76,7 +76,8 @@ class Renderer {
   const CentralCamera& camera() const;
   /// The options in use.
   const RendererOptions& options() const;
-  /// Side of the cube-map faces (px), 0 for a direct perspective render.
+  /// Side of the largest cube-map face (px; faces are sized to the image resolution
+  /// they serve), 0 for a direct perspective render.
   int cubeFaceSize() const;
   /// Number of cube faces rendered per frame (0 for a direct perspective render).
   int cubeFacesUsed() const;
