@@ -16,6 +16,7 @@ void ScriptedDriver::Options::validate() const {
   check("speed", speed, speed > 0 && speed <= 2);
   check("max_curvature", max_curvature, max_curvature > 0);
   check("max_accel", max_accel, max_accel > 0);
+  check("lookahead", lookahead, lookahead >= 0 && lookahead <= 2);
   check("lateral_gain", lateral_gain, lateral_gain >= 0);
   check("heading_gain", heading_gain, heading_gain >= 0);
   check("stop_distance", stop_distance, stop_distance >= 0);
@@ -100,7 +101,10 @@ VelocityCommand ScriptedDriver::command(const Pose2D& wPr, double t) {
     std::normal_distribution<double> n01(0.0, 1.0);
     noise_ = a * noise_ + options_.steering_noise * std::sqrt(1 - a * a) * n01(rng_);
   }
-  double kappa = r.curvature * std::cos(theta) / std::max(0.2, 1.0 - r.curvature * y) -
+  std::size_t ahead = index_;
+  while (ahead + 1 < ref_.size() && ref_[ahead].s < r.s + options_.lookahead) ++ahead;
+  const double kappa_ref = ref_[ahead].curvature;
+  double kappa = kappa_ref * std::cos(theta) / std::max(0.2, 1.0 - kappa_ref * y) -
                  options_.lateral_gain * y - options_.heading_gain * std::sin(theta) + noise_;
   kappa = std::clamp(kappa, -options_.max_curvature, options_.max_curvature);
   return {v, v * kappa};

@@ -1,6 +1,8 @@
 // The scripted human driver follows each default path forward only, within 5 cm.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "sim_test_util.h"
 #include "vmnav/core/error.h"
 #include "vmnav/sim/keyboard_driver.h"
@@ -49,6 +51,8 @@ TEST(ScriptedDriver, FollowsEveryDefaultPathWithinFiveCentimetres) {
   const World world = test::withPlainTextures(loadWorld("default"));
   for (const auto& path : loadPaths("default")) {
     const DriveResult r = follow(world, path, ScriptedDriver::Options());
+    std::printf("%s: %.2f m, max lateral error %.1f mm, end error %.1f mm\n", path.name.c_str(), pathLength(path),
+                1000 * r.max_lateral, 1000 * r.end_error);
     EXPECT_TRUE(r.finished) << path.name;
     EXPECT_FALSE(r.collided) << path.name;
     EXPECT_LE(r.max_lateral, 0.05) << path.name;

@@ -24,6 +24,7 @@ class ScriptedDriver {
     double speed = 0.2;          ///< speed when the path sets none (m/s)
     double max_curvature = 2.0;  ///< |omega / V| bound (1/m)
     double max_accel = 0.3;      ///< speed change limit (m/s^2)
+    double lookahead = 0.0;      ///< the curvature feed-forward is read this far ahead along the path (m)
     double lateral_gain = 4.0;   ///< feedback on the lateral error (1/m^2)
     double heading_gain = 4.0;   ///< feedback on the heading error (1/m)
     double stop_distance = 0.5;  ///< slow down over this distance before the end (m)

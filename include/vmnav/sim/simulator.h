@@ -35,7 +35,9 @@ class Simulator {
     std::uint64_t seed = 1;       ///< seeds every random effect
     ImageEffects effects;         ///< noise, exposure, blur, drops, occluders
     RobotOptions robot;           ///< robot geometry, motors, friction, odometry errors
-    RendererOptions renderer;     ///< rendering options (its surface seed is derived from `seed`)
+    /// Rendering options; its `surface_gain_sigma` is replaced by
+    /// `effects.surface_gain_sigma` and its `appearance_seed` is derived from `seed`.
+    RendererOptions renderer;
     /// Throws InputError naming every bad field and value.
     void validate() const;
   };
