@@ -9,6 +9,8 @@
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
+#include "vmnav/sim/keyboard_driver.h"
+#include "vmnav/sim/sim_image_source.h"
 #include "vmnav/sim/simulator.h"
 #include "vmnav/sim/world.h"
 
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Renders one camera view of a vmnav simulated world."};
   std::string world_file = "default", camera_file = "perspective", pose_text, out = "view.png";
   std::uint64_t seed = 1;
-  bool color = false, effects = false;
+  bool color = false, effects = false, interactive = false;
   app.add_option("--world", world_file, "scene file or name in share/worlds")->capture_default_str();
   app.add_option("--camera", camera_file, "camera file or preset (perspective, catadioptric)")->capture_default_str();
   app.add_option("--pose", pose_text, "robot pose x,y,yaw_deg (m, m, deg); default: the world's spawn pose");
@@ -39,7 +41,14 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the image effects")->capture_default_str();
   app.add_flag("--color", color, "write the colour image instead of the 8-bit gray one");
   app.add_flag("--noise", effects, "add the default sensor noise (2 gray levels)");
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("--interactive", interactive,
+               "drive with the arrow keys in a window (needs a display); q quits and writes the last view");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help or the message
+    return code == 0 ? 0 : 2;
+  }
   try {
     const vmnav::World world = vmnav::loadWorld(world_file);
     const vmnav::CameraRig rig = vmnav::loadCameraRig(camera_file);
@@ -48,6 +57,20 @@ int main(int argc, char** argv) {
     if (effects) options.effects.noise_sigma = 2.0;
     vmnav::Simulator sim(world, rig, options);
     sim.reset(pose_text.empty() ? world.spawn : parsePose(pose_text));
+    if (interactive) {
+      if (!vmnav::KeyboardDriver::available())
+        throw vmnav::InputError("--interactive", "", "no display (DISPLAY is not set)");
+      vmnav::SimImageSource source(sim);
+      vmnav::SimDrive drive(sim);
+      vmnav::KeyboardDriver keyboard;
+      while (!keyboard.quit()) {
+        const auto frame = source.next();
+        if (!frame) break;
+        drive.send(keyboard.update(frame->image, 15));
+      }
+      const vmnav::Pose2D p = sim.groundTruthPose();
+      std::cout << "final pose " << p.x << "," << p.y << "," << p.yaw * 180 / M_PI << "\n";
+    }
     const cv::Mat image = color ? sim.renderRgb() : sim.renderGray();
     if (!cv::imwrite(out, image)) throw vmnav::InputError(out, "--out", "cannot write the image");
     std::cout << out << "\n";
