@@ -27,16 +27,19 @@ struct FeatureCorrespondenceOptions {
   double klt_epsilon = 0.03;        ///< KLT convergence (px)
   double klt_min_eigen = 1e-4;      ///< KLT minimum eigenvalue threshold (OpenCV units)
   /// Every this many frames (and after every re-match) the tracked points are
-  /// re-aligned on the key image: its patch, warped by the local affine map of the
-  /// current homography, is aligned to the current image (Lucas-Kanade), which
-  /// removes the drift of frame-to-frame KLT (frames, 0 = never).
+  /// re-aligned on the key image: its patch, warped by the local affine map
+  /// fitted to the neighbouring pairs (or derived from the current homography), is
+  /// aligned to the current image (Lucas-Kanade with gain and bias), which removes
+  /// the drift of frame-to-frame KLT; points that cannot be re-aligned are
+  /// dropped (frames, 0 = never).
   int anchor_interval = 4;
   /// An anchoring that moves a point more than this is rejected (px).
   double anchor_max_shift = 2.0;
-  int max_tracked = 300;            ///< pairs kept after matching, well spread (count)
-  /// Re-detect and re-match when fewer pairs than this survive tracking (count).
+  int max_tracked = 300;            ///< points kept after matching, well spread (count)
+  /// Re-detect and re-match when fewer verified pairs than this survive (count).
   int min_tracked = 60;
-  /// ... or when fewer than this fraction of the pairs of the last match survive.
+  /// ... or fewer than this fraction of the verified pairs of the last match
+  /// (dimensionless, [0, 1]).
   double min_tracked_fraction = 0.5;
   /// Fewer verified pairs than this after re-matching: the target is lost (count, >= 4).
   int min_verified = 12;
@@ -64,11 +67,12 @@ struct FeatureTrackingStats {
 
 /// CorrespondenceSource over point features: the target's stored ORB features are
 /// matched to features detected in the current image on the first update() after
-/// setTarget() (and whenever the tracked set thins), refined to sub-pixel by KLT
-/// from the key image, then tracked frame to frame with pyramidal KLT. Every frame
-/// the pairs are lifted to rays and verified through estimateRayHomography(); only
-/// inliers are returned and carried on. Works for any CentralCamera: points outside
-/// its field-of-view mask are dropped.
+/// setTarget() (and whenever the verified set thins), re-aligned to sub-pixel on
+/// the key image, then tracked frame to frame with pyramidal KLT (re-aligned on
+/// the key image every `anchor_interval` frames). Every frame the pairs are lifted
+/// to rays and verified through estimateRayHomography(); only inliers are returned
+/// as pairs (the others are kept tracking when `keep_unverified`). Works for any
+/// CentralCamera: points leaving its field-of-view mask are dropped.
 class FeatureCorrespondenceSource : public CorrespondenceSource {
  public:
   /// Throws InputError on bad options.
