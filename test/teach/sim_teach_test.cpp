@@ -26,17 +26,18 @@ int verifiedBetween(const CentralCamera& cam, const KeyFeatures& a, const KeyFea
   return h.ok ? h.num_inliers : 0;
 }
 
-// Straight 10 m drive along y = 4 m from room A through the corridor into room B,
-// 4 cm per frame (0.2 m/s at 5 frames/s).
-std::vector<KeyImageDecision> straightDrive(const std::string& camera, const KeyImageSelectorOptions& o) {
-  const World world = loadWorld("default");
+// Straight 10 m drive from (x0, y) along +x, 4 cm per frame (0.2 m/s at 5
+// frames/s), rendered by the simulator.
+std::vector<KeyImageDecision> straightDrive(const std::string& world_name, const std::string& camera,
+                                            double x0, double y, const KeyImageSelectorOptions& o) {
+  const World world = loadWorld(world_name);
   const CameraRig rig = loadCameraRig(camera);
   Renderer renderer(world, rig.camera);
   FeatureCorrespondenceSource src(rig.camera);
   KeyImageSelector sel(rig.camera, src, o);
   std::vector<KeyImageDecision> keys;
   for (int k = 0; k <= 250; ++k) {
-    const vpHomogeneousMatrix wMr(0.8 + 0.04 * k, 4.0, 0.0, 0.0, 0.0, 0.0);
+    const vpHomogeneousMatrix wMr(x0 + 0.04 * k, y, 0.0, 0.0, 0.0, 0.0);
     Frame f{k, 0.2 * k, renderer.renderGray(wMr * rig.rMc)};
     KeyImageDecision d = sel.process(f);
     if (d.store) keys.push_back(d);
@@ -45,12 +46,12 @@ std::vector<KeyImageDecision> straightDrive(const std::string& camera, const Key
   return keys;
 }
 
-void checkDrive(const std::string& camera, const std::vector<KeyImageDecision>& keys,
+void checkDrive(const std::string& what, const std::vector<KeyImageDecision>& keys,
                 const KeyImageSelectorOptions& o, const CentralCamera& cam) {
   ASSERT_GE(keys.size(), 2u);
   EXPECT_EQ(keys.front().frame_index, 0);
   EXPECT_EQ(keys.back().frame_index, 250);
-  std::printf("simulated straight 10 m drive, %s camera: %zu key images at frames", camera.c_str(),
+  std::printf("simulated straight 10 m drive, %s: %zu key images at frames", what.c_str(),
               keys.size());
   for (const auto& k : keys) std::printf(" %d", k.frame_index);
   std::printf("\n  verified matches with the previous key image:");
@@ -64,19 +65,21 @@ void checkDrive(const std::string& camera, const std::vector<KeyImageDecision>& 
   std::printf("\n");
 }
 
-TEST(SimTeach, StraightDrivePerspective) {
+// The long corridor world (14 m × 2.2 m), along its middle line.
+TEST(SimTeach, StraightCorridorPerspective) {
   KeyImageSelectorOptions o;
-  const auto keys = straightDrive("perspective", o);
-  checkDrive("perspective", keys, o, loadCameraRig("perspective").camera);
+  const auto keys = straightDrive("long_corridor", "perspective", 1.5, 1.1, o);
+  checkDrive("long corridor, perspective camera", keys, o, loadCameraRig("perspective").camera);
   // The paper stored 15 key images over about 10 m.
   EXPECT_GE(keys.size(), 5u);
   EXPECT_LE(keys.size(), 50u);
 }
 
-TEST(SimTeach, StraightDriveCatadioptric) {
+// The default world, from room A through the corridor into room B (y = 4 m).
+TEST(SimTeach, StraightDriveThroughRoomsCatadioptric) {
   KeyImageSelectorOptions o;
-  const auto keys = straightDrive("catadioptric", o);
-  checkDrive("catadioptric", keys, o, loadCameraRig("catadioptric").camera);
+  const auto keys = straightDrive("default", "catadioptric", 0.8, 4.0, o);
+  checkDrive("rooms and corridor, catadioptric camera", keys, o, loadCameraRig("catadioptric").camera);
   EXPECT_GE(keys.size(), 2u);
   EXPECT_LE(keys.size(), 50u);
 }
