@@ -1,6 +1,8 @@
 #include "vmnav/navigate/key_state_estimator.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -88,16 +90,25 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     PlanarStateOptions sopt;
     sopt.rMc = rig_.rMc;
     sopt.dk = dk_estimated && dk > 0 ? dk : options_.nominal_dk;
-    sopt.previous_normal_k = previous_normal_;
+    // On the floor subset, prefer the decomposition whose normal is the floor's.
+    const Eigen::Vector3d floor_normal_c = rRc_.transpose() * Eigen::Vector3d(0, 0, -1);
+    sopt.previous_normal_k = floor_attempt ? floor_normal_c : previous_normal_;
     PlanarStateEstimate est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
     if (!est.ok) continue;
     // Is the plane the floor? n_k points from the key camera to the plane.
     const Eigen::Vector3d n_r = rRc_ * est.solution.nk;
     const bool is_floor = -n_r.z() > std::cos(options_.floor_max_tilt);
+    if (std::getenv("VMNAV_DEBUG_EST"))
+      std::fprintf(stderr, "attempt %zu subset %zu inliers %d n_r %.3f %.3f %.3f floor %d\n", attempt, idx.size(),
+                   H.num_inliers, n_r.x(), n_r.y(), n_r.z(), is_floor);
     if (floor_attempt && !is_floor) continue;
     if (is_floor && camera_height > 0.05) {
+      // The floor's normal and distance are known from rMc: refine the planar
+      // motion (yaw, x, y) with them fixed.
       sopt.dk = camera_height;
-      sopt.previous_normal_k = est.solution.nk;
+      sopt.previous_normal_k = floor_normal_c;
+      sopt.refine_planar = true;
+      sopt.fix_normal = true;
       est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
       if (!est.ok) continue;
     }

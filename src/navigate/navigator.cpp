@@ -11,11 +11,6 @@
 namespace vmnav {
 
 namespace {
-double wrapAngle(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
 VelocityCommand stopCommand() { return {0.0, 0.0}; }
 }  // namespace
 
@@ -101,7 +96,8 @@ Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const Nav
   eo.floor_max_tilt = options_.floor_max_tilt;
   eo.nominal_dk = options_.nominal_dk;
   impl_ = std::make_unique<Impl>(options_.control, rig_, eo);
-  impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed);
+  impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed,
+                                            /*all_tracked=*/options_.prefer_floor_plane);
   impl_->localizer = std::make_unique<Localizer>(memory_, options_.localizer);
 }
 

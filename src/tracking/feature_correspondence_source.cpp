@@ -211,7 +211,7 @@ void FeatureCorrespondenceSource::output(const std::vector<Track>& tracks,
   out.tracked_px.clear();
   for (const auto& t : tracks) {
     out.tracked_px.push_back(t.cur);
-    if (!t.inlier) continue;
+    if (!t.inlier && !options_.output_all_tracked) continue;
     auto r = camera_.lift(Eigen::Vector2d(t.cur.x, t.cur.y));
     if (!r) continue;
     c.key_px.push_back(target_.features.keypoints[static_cast<std::size_t>(t.key_idx)].pt);

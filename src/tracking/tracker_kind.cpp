@@ -15,7 +15,7 @@ TrackerKind parseTrackerKind(const std::string& text, const std::string& option)
 std::string toString(TrackerKind kind) { return kind == TrackerKind::kPattern ? "pattern" : "features"; }
 
 std::unique_ptr<CorrespondenceSource> makeCorrespondenceSource(TrackerKind kind, const CentralCamera& camera,
-                                                               std::uint64_t seed) {
+                                                               std::uint64_t seed, bool all_tracked) {
   if (kind == TrackerKind::kPattern) {
     PatternCorrespondenceOptions o;
     o.tracker.seed = seed;
@@ -24,6 +24,7 @@ std::unique_ptr<CorrespondenceSource> makeCorrespondenceSource(TrackerKind kind,
   }
   FeatureCorrespondenceOptions o;
   o.homography.seed = seed;
+  o.output_all_tracked = all_tracked;
   return std::make_unique<FeatureCorrespondenceSource>(camera, o);
 }
 

@@ -47,6 +47,10 @@ struct FeatureCorrespondenceOptions {
   /// not yet separable) instead of dropping them; only inliers are returned as
   /// pairs, all are reported in `tracked_px`.
   bool keep_unverified = true;
+  /// Return every tracked pair, not only the inliers of the verification
+  /// homography (whose plane is the dominant one): for consumers that fit their
+  /// own plane, e.g. the floor (the result is then not `verified`).
+  bool output_all_tracked = false;
   /// Points closer than this to the image border or the edge of the field-of-view
   /// mask are dropped (px).
   double border_margin = 4.0;

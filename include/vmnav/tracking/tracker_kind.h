@@ -22,8 +22,10 @@ TrackerKind parseTrackerKind(const std::string& text, const std::string& option 
 std::string toString(TrackerKind kind);
 
 /// A correspondence source of the given kind with default options, lifting
-/// points with `camera`; `seed` seeds its random parts.
+/// points with `camera`; `seed` seeds its random parts. With `all_tracked`, the
+/// feature source returns every tracked pair, not only those on the dominant
+/// plane (for navigation, which fits the floor itself).
 std::unique_ptr<CorrespondenceSource> makeCorrespondenceSource(TrackerKind kind, const CentralCamera& camera,
-                                                               std::uint64_t seed = 1);
+                                                               std::uint64_t seed = 1, bool all_tracked = false);
 
 }  // namespace vmnav

@@ -1,0 +1,77 @@
+// The state (s, y, theta) against a key image, measured on views rendered by the
+// simulator at known offsets, compared with the ground truth.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/core/data_dir.h"
+#include "vmnav/navigate/key_state_estimator.h"
+#include "vmnav/sim/renderer.h"
+#include "vmnav/sim/world.h"
+#include "vmnav/tracking/feature_correspondence_source.h"
+#include "vmnav/tracking/feature_detector.h"
+
+using namespace vmnav;
+
+namespace {
+
+struct Offset {
+  double s, y, theta_deg;
+};
+
+void checkCamera(const std::string& preset, double tol_pos_m, double tol_rel, double tol_theta_deg) {
+  const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
+  const CameraRig rig = loadCameraRig(preset);
+  Renderer renderer(world, rig.camera);
+  KeyStateEstimator estimator(rig);
+  // Key poses along the default paths (room A, corridor, room B).
+  const Pose2D keys[] = {{3.4, 2.4, M_PI / 2}, {6.0, 3.8, 0.0}, {9.5, 5.2, M_PI / 2}};
+  const Offset offsets[] = {{-0.8, 0.0, 0.0},  {-0.5, 0.2, 10.0},  {-0.5, -0.2, -10.0}, {-0.3, 0.1, 15.0},
+                            {-1.0, -0.3, 5.0}, {-0.1, 0.05, -3.0}, {0.05, -0.02, 2.0},  {-0.6, 0.0, -15.0}};
+  int n = 0;
+  double worst_pos = 0, worst_theta = 0;
+  for (const Pose2D& k : keys) {
+    const vpHomogeneousMatrix wMk = toHomogeneous(k);
+    const cv::Mat key_img = renderer.renderGray(wMk * rig.rMc);
+    TrackingTarget target;
+    target.key_id = 0;
+    target.image = key_img;
+    target.features = detectFeatures(key_img, rig.camera.fieldOfViewMask());
+    for (const Offset& o : offsets) {
+      const double c = std::cos(k.yaw), s = std::sin(k.yaw);
+      const Pose2D cur{k.x + c * o.s - s * o.y, k.y + s * o.s + c * o.y, k.yaw + o.theta_deg * M_PI / 180};
+      const cv::Mat cur_img = renderer.renderGray(toHomogeneous(cur) * rig.rMc);
+      FeatureCorrespondenceOptions fo;
+      fo.output_all_tracked = true;
+      FeatureCorrespondenceSource source(rig.camera, fo);
+      source.setTarget(target);
+      const CorrespondenceResult corr = source.update(cur_img);
+      estimator.reset();
+      const KeyStateEstimate est = estimator.estimate(corr.pairs, 2.0, false, 0);
+      ASSERT_TRUE(est.ok) << preset << " key (" << k.x << "," << k.y << ") offset " << o.s << "," << o.y;
+      const double ds = est.state.s - o.s, dy = est.state.y - o.y;
+      const double dth = (est.state.theta - o.theta_deg * M_PI / 180) * 180 / M_PI;
+      const double dist = std::hypot(o.s, o.y);
+      std::printf("[figures] %s key(%.1f,%.1f) offset s=%+.2f y=%+.2f th=%+5.1f: est s=%+.3f y=%+.3f th=%+6.2f "
+                  "(err %.1f mm, %.2f deg, floor=%d, inliers=%d)\n",
+                  preset.c_str(), k.x, k.y, o.s, o.y, o.theta_deg, est.state.s, est.state.y,
+                  est.state.theta * 180 / M_PI, 1000 * std::hypot(ds, dy), dth, est.floor_plane, est.inliers);
+      EXPECT_LE(std::hypot(ds, dy), tol_pos_m + tol_rel * dist) << preset;
+      EXPECT_LE(std::abs(dth), tol_theta_deg) << preset;
+      worst_pos = std::max(worst_pos, std::hypot(ds, dy));
+      worst_theta = std::max(worst_theta, std::abs(dth));
+      ++n;
+    }
+  }
+  std::printf("[figures] %s: %d views, worst position error %.1f mm, worst heading error %.2f deg\n",
+              preset.c_str(), n, 1000 * worst_pos, worst_theta);
+}
+
+}  // namespace
+
+TEST(KeyStateEstimator, PerspectiveRenderedViews) { checkCamera("perspective", 0.01, 0.03, 0.3); }
+
+TEST(KeyStateEstimator, CatadioptricRenderedViews) { checkCamera("catadioptric", 0.01, 0.03, 0.3); }
