@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -102,6 +103,7 @@ TEST(Render, PerspectiveCornersWithinHalfAPixelOfTheModel) {
       ASSERT_EQ(gray.type(), CV_8UC1);
       ASSERT_EQ(gray.cols, cam.width());
       const CornerErrors e = measureCorners(gray, cam, wMc, corners);
+      std::printf("perspective u0 %.1f: max %.3f px, mean %.3f px\n", cam.parameters().u0, e.max, e.mean);
       EXPECT_EQ(e.count, 49);
       EXPECT_LE(e.max, 0.5) << "u0 " << cam.parameters().u0;
       EXPECT_LE(e.mean, 0.2);
@@ -119,6 +121,7 @@ TEST(Render, CatadioptricCornersWithinOnePixelOfTheModel) {
     const cv::Mat gray = renderView(w, rig, wMc);
     ASSERT_EQ(gray.cols, rig.camera.width());
     const CornerErrors e = measureCorners(gray, rig.camera, wMc, corners);
+    std::printf("catadioptric: max %.3f px, mean %.3f px\n", e.max, e.mean);
     EXPECT_EQ(e.count, 49);
     EXPECT_LE(e.max, 1.0);
     EXPECT_LE(e.mean, 0.4);
