@@ -104,24 +104,25 @@ struct Simulator::Impl {
     return history.empty() ? physics->wMr() : history.front().wMr;
   }
 
-  /// The colour image with blur and occluders, before photometric effects.
-  cv::Mat renderScene() {
+  /// The gray or colour image with blur and occluders, before photometric effects.
+  cv::Mat renderScene(bool gray) {
     const double t = time();
     const ImageEffects& e = opt.effects;
-    if (e.exposure_time <= 0 || e.blur_samples <= 1) {
-      const vpHomogeneousMatrix wMr = physics->wMr();
-      return renderer->renderBgr(wMr * rig.rMc, occludersAt(t, wMr));
-    }
+    auto one = [&](double ti, const vpHomogeneousMatrix& wMr) {
+      const vpHomogeneousMatrix wMc = wMr * rig.rMc;
+      const auto boxes = occludersAt(ti, wMr);
+      return gray ? renderer->renderGray(wMc, boxes) : renderer->renderBgr(wMc, boxes);
+    };
+    if (e.exposure_time <= 0 || e.blur_samples <= 1) return one(t, physics->wMr());
     cv::Mat acc;
     for (int i = 0; i < e.blur_samples; ++i) {
       const double ti = t - e.exposure_time * i / (e.blur_samples - 1);
-      const vpHomogeneousMatrix wMr = poseAt(ti);
-      cv::Mat img = renderer->renderBgr(wMr * rig.rMc, occludersAt(ti, wMr));
-      if (acc.empty()) acc = cv::Mat::zeros(img.size(), CV_32FC3);
+      cv::Mat img = one(ti, poseAt(ti));
+      if (acc.empty()) acc = cv::Mat::zeros(img.size(), CV_32FC(img.channels()));
       cv::accumulate(img, acc);
     }
     cv::Mat out;
-    acc.convertTo(out, CV_8UC3, 1.0 / e.blur_samples);
+    acc.convertTo(out, gray ? CV_8UC1 : CV_8UC3, 1.0 / e.blur_samples);
     return out;
   }
 
@@ -276,9 +277,7 @@ cv::Mat Simulator::renderGray() {
   if (m.opt.effects.drop_probability > 0 &&
       uniform01(streamKey(m.opt.seed, k, kDrop)) < m.opt.effects.drop_probability)
     return cv::Mat();
-  cv::Mat bgr = m.renderScene();
-  cv::Mat gray;
-  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::Mat gray = m.renderScene(true);
   m.photometric(gray, k);
   return gray;
 }
@@ -286,7 +285,7 @@ cv::Mat Simulator::renderGray() {
 cv::Mat Simulator::renderRgb() {
   Impl& m = *impl_;
   const int k = m.frames++;
-  cv::Mat bgr = m.renderScene();
+  cv::Mat bgr = m.renderScene(false);
   m.photometric(bgr, k);
   return bgr;
 }
