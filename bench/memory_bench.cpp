@@ -16,14 +16,57 @@
 #include "memory/memory_fixtures.h"
 #include "vmnav/memory/localizer.h"
 #include "vmnav/memory/memory_storage.h"
+#ifdef VMNAV_HAVE_SIM
+#include "vmnav/sim/paths.h"
+#include "vmnav/sim/renderer.h"
+#include "vmnav/sim/world.h"
+#endif
 
 namespace fs = std::filesystem;
 using namespace vmnav;
 
 namespace {
 
-// N key images of `rig` built from 24 distinct textured views (images and features
-// shared between copies), each with its own perturbed global descriptor.
+// 24 distinct views: rendered along the default world's paths when the simulator
+// is built (the query 0.1 m and 3 deg off view 5), else textured images (the
+// query: view 5 shifted, or rotated about the centre for a catadioptric camera).
+std::vector<cv::Mat> baseViews(const CameraRig& rig, cv::Mat& query) {
+  std::vector<cv::Mat> views;
+  const cv::Mat mask = rig.camera.fieldOfViewMask();
+#ifdef VMNAV_HAVE_SIM
+  const World world = loadWorld("default");
+  std::vector<Pose2D> poses;
+  for (const TaughtPath& p : loadPaths("default"))
+    for (const PathSample& s : samplePath(p, 1.4)) poses.push_back(Pose2D{s.p.x(), s.p.y(), s.heading});
+  for (int i = 0; i < 24; ++i) {
+    const Pose2D& p = poses[(i * poses.size()) / 24];
+    views.push_back(renderView(world, rig, toHomogeneous(p) * rig.rMc));
+  }
+  Pose2D q = poses[(5 * poses.size()) / 24];
+  q.x += 0.1 * std::cos(q.yaw + M_PI / 2);
+  q.y += 0.1 * std::sin(q.yaw + M_PI / 2);
+  q.yaw += 3.0 * M_PI / 180.0;
+  query = renderView(world, rig, toHomogeneous(q) * rig.rMc);
+#else
+  for (unsigned b = 0; b < 24; ++b) {
+    cv::Mat img = test::texturedImage(100 + b, rig.camera.width(), rig.camera.height());
+    img.setTo(0, mask == 0);
+    views.push_back(img);
+  }
+  const auto& p = rig.camera.parameters();
+  cv::Mat warp = (cv::Mat_<double>(2, 3) << 1, 0, 4, 0, 1, 2);
+  if (!rig.camera.isPerspective()) warp = cv::getRotationMatrix2D(cv::Point2f(p.u0, p.v0), 30.0, 1.0);
+  cv::warpAffine(views[5], query, warp, views[5].size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  query.setTo(0, mask == 0);
+#endif
+  cv::Mat nz(query.size(), CV_8UC1);
+  cv::randu(nz, 0, 6);
+  query = query + nz;
+  return views;
+}
+
+// N key images of `rig` built from the 24 base views (images and features shared
+// between copies), each with its own perturbed global descriptor.
 struct BenchMemory {
   VisualMemory memory;
   cv::Mat query;
@@ -32,14 +75,12 @@ struct BenchMemory {
 std::unique_ptr<BenchMemory> makeMemory(const CameraRig& rig, int n) {
   auto bm = std::make_unique<BenchMemory>();
   bm->memory = VisualMemory(rig);
-  const int W = rig.camera.width(), H = rig.camera.height();
-  const cv::Mat mask = rig.camera.fieldOfViewMask();
+  const cv::Mat detect_mask = orbDetectionMask(rig.camera.fieldOfViewMask());
   std::vector<KeyImage> bases;
-  for (unsigned b = 0; b < 24; ++b) {
+  for (const cv::Mat& view : baseViews(rig, bm->query)) {
     KeyImage k;
-    k.image = test::texturedImage(100 + b, W, H);
-    k.image.setTo(0, mask == 0);
-    k.features = detectOrbFeatures(k.image, mask, OrbOptions{});
+    k.image = view;
+    k.features = detectOrbFeatures(k.image, detect_mask, OrbOptions{});
     k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, bm->memory.descriptor_options);
     bases.push_back(k);
   }
@@ -55,17 +96,6 @@ std::unique_ptr<BenchMemory> makeMemory(const CameraRig& rig, int n) {
     path.push_back(std::move(k));
     if (path.size() == 50 || i == n - 1) bm->memory.addPath("p" + std::to_string(i / 50), std::move(path)), path.clear();
   }
-  // Query: base view 5 seen after a small camera motion (perspective: image shift;
-  // catadioptric: a heading change, a rotation about the image centre), with noise.
-  cv::Mat q;
-  const auto& p = rig.camera.parameters();
-  cv::Mat warp = (cv::Mat_<double>(2, 3) << 1, 0, 4, 0, 1, 2);
-  if (!rig.camera.isPerspective()) warp = cv::getRotationMatrix2D(cv::Point2f(p.u0, p.v0), 30.0, 1.0);
-  cv::warpAffine(bases[5].image, q, warp, bases[5].image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  q.setTo(0, mask == 0);
-  cv::Mat nz(q.size(), CV_8UC1);
-  cv::randu(nz, 0, 8);
-  bm->query = q + nz;
   return bm;
 }
 
@@ -92,20 +122,23 @@ void BM_Localize(benchmark::State& state, const std::string& camera) {
   BenchMemory& bm = cached(camera, static_cast<int>(state.range(0)));
   const Localizer loc(bm.memory);
   int found = 0;
+  std::string reason;
   for (auto _ : state) {
     const LocalizationResult r = loc.localize(bm.query);
     found += r.found;
+    reason = r.reason;
     benchmark::DoNotOptimize(r.key_id);
   }
   state.counters["found"] = benchmark::Counter(found, benchmark::Counter::kAvgIterations);
-  state.SetLabel(camera + ", full: descriptor stages + ORB on the query + 6 verifications");
+  state.SetLabel(camera + ", full: descriptor stages + ORB on the query + 6 verifications" +
+                 (reason.empty() ? "" : " (" + reason + ")"));
 }
 
 // ORB detection in the query alone (part of BM_Localize).
 void BM_QueryFeatures(benchmark::State& state, const std::string& camera) {
   BenchMemory& bm = cached(camera, 1000);
-  const cv::Mat mask = bm.memory.rig.camera.fieldOfViewMask();
   const LocalizerOptions o;
+  const cv::Mat mask = orbDetectionMask(bm.memory.rig.camera.fieldOfViewMask(), o.orb);
   for (auto _ : state) {
     const KeyFeatures f = detectOrbFeatures(bm.query, mask, o.orb);
     benchmark::DoNotOptimize(f.keypoints.data());

@@ -91,8 +91,12 @@ cv::Mat panorama(const cv::Mat& image, const CentralCamera& camera, const Global
   // Anti-alias: blur the source to about half the mean sample spacing.
   const double spacing = spacing_n > 0 ? spacing_sum / spacing_n : 1.0;
   const double sigma = std::clamp(0.5 * spacing, 0.0, 4.0);
-  cv::Mat src = image;
-  if (sigma > 0.6) cv::GaussianBlur(image, src, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+  cv::Mat src;  // never blur in place: `image` belongs to the caller
+  if (sigma > 0.6) {
+    cv::GaussianBlur(image, src, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+  } else {
+    src = image;
+  }
   cv::Mat sampled;
   cv::remap(src, sampled, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   cv::Mat sampled_f;

@@ -21,12 +21,16 @@ void JunctionFinderOptions::validate() const {
     add("min_inliers", std::to_string(min_inliers), "must be in [4, min_matches]");
   if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0))
     add("min_inlier_ratio", formatValue(min_inlier_ratio), "must be in [0, 1]");
-  if (!std::isfinite(max_s)) add("max_s", formatValue(max_s), "must be finite");
+  if (!(same_place_distance >= 0.0) || !std::isfinite(same_place_distance))
+    add("same_place_distance", formatValue(same_place_distance), "must be finite and >= 0");
+  if (!(same_place_min_inlier_ratio >= 0.0 && same_place_min_inlier_ratio <= 1.0))
+    add("same_place_min_inlier_ratio", formatValue(same_place_min_inlier_ratio), "must be in [0, 1]");
   if (!(max_distance > 0.0) || !std::isfinite(max_distance))
     add("max_distance", formatValue(max_distance), "must be finite and > 0");
-  if (!(max_turn > 0.0 && max_turn <= M_PI)) add("max_turn", formatValue(max_turn), "must be in (0, pi]");
+  if (!(max_turn > 0.0 && max_turn < M_PI / 2)) add("max_turn", formatValue(max_turn), "must be in (0, pi/2)");
   if (!(min_turn_radius >= 0.0) || !std::isfinite(min_turn_radius))
     add("min_turn_radius", formatValue(min_turn_radius), "must be finite and >= 0");
+  if (!(turn_cost >= 0.0) || !std::isfinite(turn_cost)) add("turn_cost", formatValue(turn_cost), "must be finite and >= 0");
   if (same_path_min_gap < 0) add("same_path_min_gap", std::to_string(same_path_min_gap), "must be >= 0");
   if (bad.tellp() > 0) throw InputError("", "JunctionFinderOptions", bad.str());
   matching.validate();
@@ -83,26 +87,22 @@ struct Finder {
     c.junction.y = y;
     c.junction.theta = th;
     if (!(std::isfinite(s) && std::isfinite(y) && std::isfinite(th))) return reject("non-finite relative pose");
-    std::ostringstream pose;
-    pose << " (s " << s << " m, y " << y << " m, theta " << th << " rad)";
-    if (!(s < o.max_s)) return reject("target not ahead" + pose.str());
-    if (std::abs(th) > o.max_turn) return reject("turn too large" + pose.str());
-    const double dist = std::hypot(s, y);
-    if (dist > o.max_distance) return reject("too far" + pose.str());
-    if (o.min_turn_radius > 0.0 && dist > std::max(o.max_s, 1e-6)) {
-      const double kmax = 1.0 / o.min_turn_radius;
-      // Circle tangent to B's heading through A, and tangent to A's heading through B.
-      const double kb = 2.0 * y / (s * s + y * y);
-      const double dx = -(s * std::cos(th) + y * std::sin(th));
-      const double dy = s * std::sin(th) - y * std::cos(th);
-      const double ka = 2.0 * dy / (dx * dx + dy * dy);
-      if (std::abs(kb) > kmax || std::abs(ka) > kmax) return reject("turn radius below the minimum" + pose.str());
-    }
+    std::string why;
+    if (!admissibleTransition(s, y, th, o, &why)) return reject(why);
+    if (std::hypot(s, y) <= o.same_place_distance && ev.inliers < o.same_place_min_inlier_ratio * ev.matches)
+      return reject("same place but only " + std::to_string(ev.inliers) + " of " + std::to_string(ev.matches) +
+                    " matches fit the homography (parallax: not the same place)");
     c.accepted = true;
     cache.emplace(key, c);
     return c;
   }
 };
+
+std::string poseText(double s, double y, double th) {
+  std::ostringstream os;
+  os << " (s " << s << " m, y " << y << " m, theta " << th << " rad)";
+  return os.str();
+}
 
 bool pathEdge(const VisualMemory& m, int from, int to) {
   const KeyImage& a = m.keyImage(from);
@@ -111,6 +111,35 @@ bool pathEdge(const VisualMemory& m, int from, int to) {
 }
 
 }  // namespace
+
+bool admissibleTransition(double s, double y, double th, const JunctionFinderOptions& o, std::string* why) {
+  auto no = [&](const std::string& reason) {
+    if (why) *why = reason + poseText(s, y, th);
+    return false;
+  };
+  if (!(std::isfinite(s) && std::isfinite(y) && std::isfinite(th))) return no("non-finite relative pose");
+  const double d = std::hypot(s, y);
+  if (d <= o.same_place_distance) {
+    if (std::abs(th) > o.max_turn) return no("same place but the heading differs too much");
+    return true;
+  }
+  if (d > o.max_distance) return no("too far");
+  const double phi = std::atan2(-y, -s);  // direction of the segment A -> B in B's frame
+  if (std::abs(phi) >= M_PI / 2) return no("target not ahead");
+  const double a1 = std::remainder(phi - th, 2.0 * M_PI), a2 = -phi;
+  if (std::abs(a1) > o.max_turn) return no("turn at the start too large (" + formatValue(a1) + " rad)");
+  if (std::abs(a2) > o.max_turn) return no("turn at the target too large (" + formatValue(a2) + " rad)");
+  if (o.min_turn_radius * (std::tan(std::abs(a1) / 2) + std::tan(std::abs(a2) / 2)) > d)
+    return no("the turns do not fit with the minimum turn radius");
+  return true;
+}
+
+double transitionCost(double s, double y, double th, const JunctionFinderOptions& o) {
+  const double d = std::hypot(s, y);
+  if (d <= o.same_place_distance) return d + o.turn_cost * std::abs(th);
+  const double phi = std::atan2(-y, -s);
+  return d + o.turn_cost * (std::abs(std::remainder(phi - th, 2.0 * M_PI)) + std::abs(phi));
+}
 
 JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to, const JunctionFinderOptions& options) {
   options.validate();
@@ -130,6 +159,7 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
   auto consider = [&](const std::vector<std::pair<int, int>>& edges) {
     // All candidates of one (path pair, direction): keep the closest accepted one(s).
     const JunctionCandidate* best = nullptr;
+    double best_cost = 0.0;
     std::vector<JunctionCandidate> accepted;
     for (auto [a, b] : edges) {
       if (a == b || pathEdge(memory, a, b)) continue;
@@ -142,10 +172,12 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
         chosen.push_back(c);
         continue;
       }
-      const double d = std::hypot(c.junction.s, c.junction.y);
-      if (!best || d < std::hypot(best->junction.s, best->junction.y) - 1e-9 ||
-          (std::abs(d - std::hypot(best->junction.s, best->junction.y)) <= 1e-9 && c.junction.inliers > best->junction.inliers))
+      // The easiest transition: the shortest and straightest.
+      const double cost = transitionCost(c.junction.s, c.junction.y, c.junction.theta, o);
+      if (!best || cost < best_cost) {
         best = &c;
+        best_cost = cost;
+      }
     }
     if (o.one_per_path_pair && best) chosen.push_back(*best);
   };

@@ -22,16 +22,23 @@ using RowMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::
 // Radius (in undirected graph edges) of the neighbourhood that does not count as a rival.
 constexpr int kNeighbourhood = 2;
 
+// Azimuthal harmonics kept in the fast stage for panoramas (DC included): the low
+// frequencies carry the place, the high ones mostly aliasing and noise.
+constexpr int kPanoramaBins = 17;
+
+int panoramaBins(cv::Size grid) { return std::min(grid.width / 2 + 1, kPanoramaBins); }
+cv::Size coarseGrid(cv::Size grid) { return cv::Size(std::max(2, grid.width / 2), std::max(2, grid.height / 2)); }
+
 // The fast-stage descriptor of a full descriptor (unit norm row):
 // panoramas: per-row azimuthal DFT magnitudes (invariant to circular shift);
-// perspective: the grid blurred along x (tolerant to small horizontal shifts).
+// perspective: the grid blurred along x (tolerant to small horizontal shifts) at half resolution.
 void coarseDescriptor(const cv::Mat& full, cv::Size grid, bool panoramic, double x_sigma, float* out) {
-  const int W = grid.width, H = grid.height;
+  const int H = grid.height;
   const cv::Mat g = full.reshape(1, H);
   if (panoramic) {
     cv::Mat spec;
     cv::dft(g, spec, cv::DFT_ROWS | cv::DFT_COMPLEX_OUTPUT);
-    const int bins = W / 2 + 1;
+    const int bins = panoramaBins(grid);
     double n2 = 0.0;
     for (int r = 0; r < H; ++r) {
       const cv::Vec2f* s = spec.ptr<cv::Vec2f>(r);
@@ -51,14 +58,16 @@ void coarseDescriptor(const cv::Mat& full, cv::Size grid, bool panoramic, double
   } else {
     b = g.clone();
   }
-  b -= cv::mean(b)[0];
-  const double n = cv::norm(b);
-  if (n > 1e-9) b /= n;
-  std::copy(b.ptr<float>(), b.ptr<float>() + W * H, out);
+  cv::Mat small;
+  cv::resize(b, small, coarseGrid(grid), 0, 0, cv::INTER_AREA);
+  small -= cv::mean(small)[0];
+  const double n = cv::norm(small);
+  if (n > 1e-9) small /= n;
+  std::copy(small.ptr<float>(), small.ptr<float>() + small.total(), out);
 }
 
 int coarseLength(cv::Size grid, bool panoramic) {
-  return panoramic ? grid.height * (grid.width / 2 + 1) : grid.width * grid.height;
+  return panoramic ? grid.height * panoramaBins(grid) : coarseGrid(grid).area();
 }
 
 }  // namespace
@@ -94,7 +103,7 @@ struct Localizer::Index {
   std::vector<int> slots;     // index row -> position in memory.keyImages()
   cv::Mat full;               // N x full_len CV_32F, one descriptor per row
   RowMatrixXf coarse;         // N x coarse_len
-  cv::Mat fov_mask;           // camera field of view (for query ORB)
+  cv::Mat fov_mask;           // ORB detection mask: the field of view, eroded
 };
 
 Localizer::Localizer(const VisualMemory& memory, LocalizerOptions options)
@@ -136,7 +145,7 @@ Localizer::Localizer(const VisualMemory& memory, LocalizerOptions options)
     coarseDescriptor(ix.full.row(static_cast<int>(i)), ix.grid, ix.panoramic, ix.x_sigma,
                      ix.coarse.row(static_cast<Eigen::Index>(i)).data());
   }
-  ix.fov_mask = cam.fieldOfViewMask();
+  ix.fov_mask = orbDetectionMask(cam.fieldOfViewMask(), options_.orb);
 }
 
 Localizer::~Localizer() = default;

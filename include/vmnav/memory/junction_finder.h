@@ -12,13 +12,11 @@
 /// The edge `A → B` is accepted when the two images share at least
 /// `min_matches` descriptor matches and `min_inliers` ray-homography inliers
 /// (Hypothesis 2) and when, decomposing the homography with B's plane distance
-/// `dk`, B is ahead of A and reachable by a forward-only robot with a bounded
-/// turn radius (Hypothesis 1): with (s, y, theta) the pose of A in B's robot
-/// frame, `s < max_s` (B ahead), `|theta| <= max_turn`, `sqrt(s^2 + y^2) <=
-/// max_distance`, and the circles tangent to each heading through the other pose
-/// have curvature at most `1 / min_turn_radius`.
-/// For each (A's path, B's path) pair and direction, the accepted candidate
-/// closest to A is kept (smallest distance, then most inliers).
+/// `dk` into (s, y, theta), the pose of A in B's robot frame, a forward-only robot
+/// with a bounded turn radius can go from A to B (Hypothesis 1, see
+/// admissibleTransition()).
+/// For each (A's path, B's path) pair and direction, the accepted candidate of
+/// least transitionCost() is kept: the shortest, straightest transition.
 
 #include <string>
 #include <vector>
@@ -35,18 +33,28 @@ struct JunctionFinderOptions {
   int min_matches = 30;        ///< descriptor matches needed (>= 4)
   int min_inliers = 25;        ///< ray homography inliers needed (>= 4, <= min_matches)
   double min_inlier_ratio = 0.3;  ///< inliers / matches needed, in [0, 1]
-  /// B counts as ahead when A's longitudinal coordinate in B's frame is below this
-  /// (m). Slightly positive so that two key images of the same place (the paper's
-  /// "same key image" case) are joined.
-  double max_s = 0.15;
+  /// Two key images closer than this count as the same place (the paper's "same
+  /// key image" case): only the heading test applies, and the homography must
+  /// explain at least `same_place_min_inlier_ratio` of the matches (views of one
+  /// place have no parallax; a small translation estimated from a homography of
+  /// far-away points must not pass for one). (m, >= 0)
+  double same_place_distance = 0.1;
+  double same_place_min_inlier_ratio = 0.6;  ///< see `same_place_distance`, in [0, 1]
   double max_distance = 3.0;     ///< max distance between A and B (m, > 0)
-  double max_turn = 0.9;         ///< max |heading change| from A to B (rad, in (0, pi])
-  double min_turn_radius = 0.4;  ///< smallest admissible turn radius of the robot (m, >= 0)
+  /// Max heading change of each of the two turns from A to B (rad, in (0, pi/2)):
+  /// the chained-form law needs |theta| < pi/2 with margin.
+  double max_turn = 0.9;
+  /// Smallest turn radius of the robot (m, >= 0). Distances come scaled by dk and
+  /// inherit its error; the angle tests do not, so keep this one lenient.
+  double min_turn_radius = 0.3;
   /// Also look for edges inside one path (loops that come back on themselves),
   /// between key images at least this many indices apart (0: never).
   int same_path_min_gap = 0;
-  /// Keep at most one junction per (A's path, B's path, direction) pair; false:
-  /// every admissible candidate.
+  /// Weight of the turns against distance when choosing among admissible
+  /// candidates (m per rad, >= 0), see transitionCost().
+  double turn_cost = 1.0;
+  /// Keep at most one junction per (A's path, B's path, direction) pair (the one
+  /// of least transitionCost()); false: every admissible candidate.
   bool one_per_path_pair = true;
   BinaryMatchOptions matching;      ///< descriptor matching
   RayHomographyOptions homography;  ///< RANSAC and inlier threshold
@@ -67,6 +75,22 @@ struct JunctionSearchReport {
   std::vector<JunctionCandidate> examined;  ///< every pair tested with enough matches to try a homography
   int pairs_tested = 0;             ///< image pairs matched
 };
+
+/// Hypothesis 1 for a candidate edge A → B, from the pose (s, y, theta) of A in
+/// B's robot frame (m, m, rad): with d = |(s, y)|,
+/// - d <= same_place_distance: |theta| <= max_turn;
+/// - otherwise the robot drives the segment A → B, of direction phi in B's frame,
+///   with two turns rounded by arcs of the minimum radius: one at A of
+///   `a1 = phi - theta` and one at B of `a2 = -phi`; it is admissible when
+///   `|a1|, |a2| <= max_turn` (B is ahead: |phi| < pi/2), `d <= max_distance` and
+///   the arcs fit, `min_turn_radius (tan|a1/2| + tan|a2/2|) <= d`.
+/// `why` (when not null) receives the reason of a rejection.
+bool admissibleTransition(double s, double y, double theta, const JunctionFinderOptions& options,
+                          std::string* why = nullptr);
+
+/// Cost of the transition A → B (same inputs as admissibleTransition()):
+/// `d + turn_cost (|a1| + |a2|)` (m), or `d + turn_cost |theta|` at the same place.
+double transitionCost(double s, double y, double theta, const JunctionFinderOptions& options);
 
 /// Evaluates the single candidate edge `from → to` (any two key images).
 JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to,

@@ -38,7 +38,16 @@ struct LocalizerOptions {
   double ambiguity_ratio = 0.8;
   OrbOptions orb;               ///< query feature detection
   BinaryMatchOptions matching;  ///< query-to-key descriptor matching
-  RayHomographyOptions homography;  ///< verification (inlier angle, RANSAC)
+  /// Verification (inlier angle, RANSAC). Only the inlier count matters here, so
+  /// the defaults trade precision for speed: no refinement, 0.99 confidence, at
+  /// most 500 samples.
+  RayHomographyOptions homography = [] {
+    RayHomographyOptions o;
+    o.refine = false;
+    o.confidence = 0.99;
+    o.max_iterations = 500;
+    return o;
+  }();
   /// Throws InputError naming every bad field and value.
   void validate() const;
 };

@@ -17,7 +17,7 @@ namespace vmnav {
 struct OrbOptions {
   int max_features = 600;      ///< at most this many keypoints (>= 8)
   double scale_factor = 1.2;   ///< pyramid decimation ratio (> 1, <= 2)
-  int levels = 6;              ///< pyramid levels (>= 1)
+  int levels = 4;              ///< pyramid levels (>= 1)
   int edge_threshold = 19;     ///< border without features (px, >= 0)
   int patch_size = 31;         ///< descriptor patch (px, >= 2)
   int fast_threshold = 12;     ///< FAST threshold (gray levels, 1..254)
@@ -30,8 +30,13 @@ struct OrbOptions {
 /// Throws InputError on an empty or non-CV_8UC1 image, or a mask of another size.
 KeyFeatures detectOrbFeatures(const cv::Mat& image, const cv::Mat& mask, const OrbOptions& options = {});
 
-/// Same, inside `camera.fieldOfViewMask()` (computes the mask: cache it and use
-/// the overload above for repeated calls).
+/// The detection mask for a field-of-view mask: eroded by the descriptor patch
+/// radius so that no descriptor reads pixels outside the field of view (the
+/// mask unchanged when it covers the whole image). Compute it once per camera.
+cv::Mat orbDetectionMask(const cv::Mat& fov_mask, const OrbOptions& options = {});
+
+/// Detects inside `orbDetectionMask(camera.fieldOfViewMask())` (computes the
+/// mask each call: cache it and use the overload above for repeated calls).
 KeyFeatures detectOrbFeatures(const cv::Mat& image, const CentralCamera& camera, const OrbOptions& options = {});
 
 /// Options of matchBinaryFeatures().
