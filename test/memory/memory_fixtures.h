@@ -35,7 +35,7 @@ inline cv::Mat texturedImage(unsigned seed, int w, int h) {
   for (int i = 0; i < 25; ++i)
     cv::line(img, {xs(rng), ys(rng)}, {xs(rng), ys(rng)}, cv::Scalar(gray(rng)), 1 + static_cast<int>(rng() % 3));
   cv::Mat noise(h, w, CV_8UC1);
-  cv::randu(noise, 0, 12);
+  cv::RNG(seed).fill(noise, cv::RNG::UNIFORM, 0, 12);  // seeded: the same seed gives the same image
   img += noise;
   return img;
 }

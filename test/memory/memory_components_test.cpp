@@ -1,0 +1,288 @@
+// Global descriptors, binary matching, Hypothesis-1 admissibility, options
+// validation and localization outcomes on synthetic images.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "memory_fixtures.h"
+#include "vmnav/core/error.h"
+#include "vmnav/memory/junction_finder.h"
+#include "vmnav/memory/localizer.h"
+
+namespace vmnav {
+namespace {
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GlobalDescriptor, PerspectiveIsZeroMeanUnitNormAndGainInvariant) {
+  const CameraRig rig = test::smallPinholeRig();
+  const cv::Mat img = test::texturedImage(3, 160, 120);
+  const cv::Mat d = computeGlobalDescriptor(img, rig.camera);
+  ASSERT_EQ(d.type(), CV_32FC1);
+  ASSERT_EQ(d.rows, 1);
+  EXPECT_EQ(d.cols, 32 * 24);
+  EXPECT_NEAR(cv::sum(d)[0], 0.0, 1e-3);
+  EXPECT_NEAR(cv::norm(d), 1.0, 1e-5);
+  // Brightness and contrast changes do not matter.
+  cv::Mat brighter;
+  img.convertTo(brighter, CV_8U, 0.7, 40);
+  const cv::Mat d2 = computeGlobalDescriptor(brighter, rig.camera);
+  EXPECT_GT(compareGlobalDescriptors(d, d2, {32, 24}, false).score, 0.99);
+  // Another image is dissimilar; a uniform one gives zeros.
+  const cv::Mat other = computeGlobalDescriptor(test::texturedImage(4, 160, 120), rig.camera);
+  EXPECT_LT(compareGlobalDescriptors(d, other, {32, 24}, false).score, 0.6);
+  EXPECT_EQ(cv::norm(computeGlobalDescriptor(cv::Mat(120, 160, CV_8UC1, cv::Scalar(9)), rig.camera)), 0.0);
+  // A horizontal shift is recovered within the allowed shift.
+  cv::Mat shifted;
+  const cv::Mat warp = (cv::Mat_<double>(2, 3) << 1, 0, 15, 0, 1, 0);  // 15 px = 3 cells
+  cv::warpAffine(img, shifted, warp, img.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  const cv::Mat ds = computeGlobalDescriptor(shifted, rig.camera);
+  const DescriptorSimilarity sim = compareGlobalDescriptors(ds, d, {32, 24}, false, 5);
+  EXPECT_EQ(sim.shift, -3.0);
+  EXPECT_GT(sim.score, compareGlobalDescriptors(ds, d, {32, 24}, false, 0).score + 0.1);
+  // The input image is left untouched.
+  const cv::Mat copy = img.clone();
+  computeGlobalDescriptor(img, rig.camera);
+  EXPECT_EQ(cv::norm(img, copy, cv::NORM_INF), 0.0);
+}
+
+TEST(GlobalDescriptor, BadInputsAndOptions) {
+  const CameraRig rig = test::smallPinholeRig();
+  EXPECT_NE(messageOf([&] { computeGlobalDescriptor(cv::Mat(), rig.camera); }).find("empty"), std::string::npos);
+  EXPECT_NE(messageOf([&] { computeGlobalDescriptor(cv::Mat(120, 160, CV_8UC3), rig.camera); }).find("CV_8UC1"),
+            std::string::npos);
+  EXPECT_NE(messageOf([&] { computeGlobalDescriptor(cv::Mat(100, 160, CV_8UC1), rig.camera); }).find("160x100"),
+            std::string::npos);
+  GlobalDescriptorOptions o;
+  o.image_width = 2;
+  o.blur_sigma = std::nan("");
+  o.samples_per_cell = 0;
+  const std::string msg = messageOf([&] { o.validate(); });
+  for (const char* f : {"image_width = 2", "blur_sigma = nan", "samples_per_cell = 0"})
+    EXPECT_NE(msg.find(f), std::string::npos) << msg;
+}
+
+// For a catadioptric camera a rotation of the image about the principal point
+// (a heading change of the robot) is a circular shift of the panorama.
+TEST(GlobalDescriptor, PanoramaTurnsIntoACircularShift) {
+  const CameraRig rig = loadCameraRig("catadioptric");
+  const auto& p = rig.camera.parameters();
+  const cv::Mat mask = rig.camera.fieldOfViewMask();
+  cv::Mat img = test::texturedImage(8, p.width, p.height);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 2.0);
+  img.setTo(0, mask == 0);
+  const cv::Size grid = globalDescriptorGrid(rig.camera, {});
+  EXPECT_TRUE(globalDescriptorIsPanoramic(rig.camera));
+  const cv::Mat d = computeGlobalDescriptor(img, rig.camera);
+  for (double deg : {-120.0, -45.0, 30.0, 90.0, 170.0}) {
+    SCOPED_TRACE(deg);
+    cv::Mat rot;
+    cv::warpAffine(img, rot, cv::getRotationMatrix2D(cv::Point2f(p.u0, p.v0), deg, 1.0), img.size());
+    rot.setTo(0, mask == 0);
+    const cv::Mat dr = computeGlobalDescriptor(rot, rig.camera);
+    const DescriptorSimilarity sim = compareGlobalDescriptors(dr, d, grid, true);
+    EXPECT_GT(sim.score, 0.9);
+    // cv rotation by +deg (counter-clockwise on screen) turns the azimuth of
+    // the camera frame (x right, y down) by -deg: query column c = key column c + shift.
+    EXPECT_NEAR(std::remainder(sim.shift - deg * M_PI / 180.0, 2 * M_PI), 0.0, 2.0 * 2 * M_PI / grid.width);
+  }
+}
+
+TEST(BinaryMatching, AgreesWithOpenCvBruteForce) {
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int nq = 1 + static_cast<int>(rng() % 300), nt = 1 + static_cast<int>(rng() % 300);
+    const int cols = trial % 3 == 0 ? 61 : 32;  // also a width that is not a multiple of 8
+    cv::Mat q(nq, cols, CV_8U), t(nt, cols, CV_8U);
+    cv::randu(q, 0, 256);
+    cv::randu(t, 0, 256);
+    // Plant near copies so that some matches pass the ratio test.
+    for (int i = 0; i < std::min(nq, nt) / 2; ++i) {
+      t.row(i).copyTo(q.row(i));
+      q.at<uchar>(i, 0) ^= 0x3;
+    }
+    BinaryMatchOptions o;
+    o.ratio = 0.8;
+    o.max_distance = 200;
+    const auto ours = matchBinaryFeatures(q, t, o);
+    cv::BFMatcher bf(cv::NORM_HAMMING);
+    std::vector<std::vector<cv::DMatch>> knn;
+    bf.knnMatch(q, t, knn, 2);
+    std::map<int, cv::DMatch> best_per_train;
+    for (const auto& m : knn) {
+      if (m.empty() || m[0].distance > o.max_distance) continue;
+      if (m.size() > 1 && !(m[0].distance < o.ratio * m[1].distance)) continue;
+      auto it = best_per_train.find(m[0].trainIdx);
+      if (it == best_per_train.end() || m[0].distance < it->second.distance) best_per_train[m[0].trainIdx] = m[0];
+    }
+    ASSERT_EQ(ours.size(), best_per_train.size()) << "trial " << trial;
+    for (const auto& m : ours) {
+      ASSERT_TRUE(best_per_train.count(m.trainIdx));
+      EXPECT_EQ(m.distance, best_per_train[m.trainIdx].distance);
+    }
+  }
+  EXPECT_TRUE(matchBinaryFeatures(cv::Mat(0, 32, CV_8U), cv::Mat(5, 32, CV_8U)).empty());
+  EXPECT_THROW(matchBinaryFeatures(cv::Mat(3, 32, CV_8U), cv::Mat(3, 16, CV_8U)), InputError);
+}
+
+TEST(OrbFeatures, DetectionStaysInsideTheFieldOfView) {
+  const CameraRig rig = loadCameraRig("catadioptric");
+  const cv::Mat fov = rig.camera.fieldOfViewMask();
+  const cv::Mat img = test::texturedImage(5, rig.camera.width(), rig.camera.height());  // texture everywhere
+  const OrbOptions o;
+  const cv::Mat detect = orbDetectionMask(fov, o);
+  const cv::Mat fov_copy = fov.clone();
+  const KeyFeatures f = detectOrbFeatures(img, detect, o);
+  EXPECT_EQ(cv::norm(fov, fov_copy, cv::NORM_INF), 0.0);  // the caller's mask is untouched
+  ASSERT_GT(f.keypoints.size(), 100u);
+  EXPECT_TRUE(f.consistent());
+  EXPECT_EQ(f.descriptors.cols, 32);
+  const int r = o.patch_size / 2;
+  for (const auto& kp : f.keypoints) {
+    // The whole descriptor patch (level 0) is in the field of view.
+    for (int dy = -r; dy <= r; dy += r)
+      for (int dx = -r; dx <= r; dx += r) {
+        const int x = static_cast<int>(std::lround(kp.pt.x)) + dx, y = static_cast<int>(std::lround(kp.pt.y)) + dy;
+        if (dx * dx + dy * dy > r * r) continue;
+        ASSERT_GT(fov.at<uchar>(y, x), 0) << kp.pt;
+      }
+  }
+  OrbOptions bad;
+  bad.max_features = 2;
+  bad.scale_factor = 3.0;
+  const std::string msg = messageOf([&] { bad.validate(); });
+  EXPECT_NE(msg.find("max_features = 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scale_factor = 3"), std::string::npos) << msg;
+}
+
+TEST(JunctionAdmissibility, ForwardOnlyBoundedTurns) {
+  const JunctionFinderOptions o;
+  // A behind B on B's line, same heading: admissible.
+  EXPECT_TRUE(admissibleTransition(-1.0, 0.0, 0.0, o));
+  // Same place, same heading (the paper's "same key image" case).
+  EXPECT_TRUE(admissibleTransition(0.02, 0.01, 0.1, o));
+  // Same place, turned around.
+  EXPECT_FALSE(admissibleTransition(0.0, 0.0, 2.0, o));
+  // B behind A.
+  std::string why;
+  EXPECT_FALSE(admissibleTransition(1.0, 0.0, 0.0, o, &why));
+  EXPECT_NE(why.find("not ahead"), std::string::npos) << why;
+  // Side by side, parallel lanes 2 m apart: turning 80 deg each way is not admissible.
+  EXPECT_FALSE(admissibleTransition(-0.3, 2.0, 0.0, o, &why));
+  EXPECT_NE(why.find("turn"), std::string::npos) << why;
+  // A gentle lane change over 2 m: admissible; the same over 0.1 m: the arcs do not fit.
+  EXPECT_TRUE(admissibleTransition(-2.0, 0.3, 0.0, o));
+  EXPECT_FALSE(admissibleTransition(-0.12, 0.08, 0.0, o, &why));
+  EXPECT_NE(why.find("radius"), std::string::npos) << why;
+  // Heading already pointing at B.
+  EXPECT_TRUE(admissibleTransition(-1.0, 0.5, -std::atan2(0.5, 1.0), o));
+  // Too far.
+  EXPECT_FALSE(admissibleTransition(-5.0, 0.0, 0.0, o));
+  EXPECT_FALSE(admissibleTransition(std::nan(""), 0.0, 0.0, o));
+  // The straighter transition is the cheaper one.
+  EXPECT_LT(transitionCost(-1.1, 0.1, -0.1, o), transitionCost(-0.45, 0.47, -0.96, o));
+  JunctionFinderOptions bad;
+  bad.min_inliers = 100;  // > min_matches
+  bad.max_turn = 2.0;
+  bad.turn_cost = -1;
+  const std::string msg = messageOf([&] { bad.validate(); });
+  for (const char* f : {"min_inliers = 100", "max_turn = 2", "turn_cost = -1"})
+    EXPECT_NE(msg.find(f), std::string::npos) << msg;
+}
+
+TEST(Localizer, FindsTheKeyImageOrReportsNotFound) {
+  const CameraRig rig = test::smallPinholeRig(320, 240, 220.0);
+  VisualMemory m(rig);
+  std::vector<KeyImage> keys;
+  const cv::Mat detect = orbDetectionMask(rig.camera.fieldOfViewMask());
+  for (unsigned i = 0; i < 12; ++i) {
+    KeyImage k;
+    k.image = test::texturedImage(50 + i, 320, 240);
+    k.features = detectOrbFeatures(k.image, detect);
+    keys.push_back(k);
+  }
+  m.addPath("a", keys);
+  const Localizer loc(m);
+  // A slightly moved view of key image 7.
+  cv::Mat q;
+  const cv::Mat warp = (cv::Mat_<double>(2, 3) << 1.02, 0.01, 5, -0.01, 1.02, -3);
+  cv::warpAffine(m.keyImage(7).image, q, warp, cv::Size(320, 240), cv::INTER_LINEAR,
+                 cv::BORDER_REFLECT);
+  const LocalizationResult r = loc.localize(q);
+  ASSERT_TRUE(r.found) << r.reason;
+  EXPECT_EQ(r.key_id, 7);
+  EXPECT_TRUE(r.confident) << r.reason;
+  EXPECT_GE(r.score, 30);
+  ASSERT_FALSE(r.candidates.empty());
+  EXPECT_TRUE(r.candidates.front().verified);
+  EXPECT_EQ(r.candidates.front().key_id, 7);
+  // A view of nothing in the memory: not found, with a reason, no exception.
+  const LocalizationResult none = loc.localize(test::texturedImage(999, 320, 240));
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.key_id, -1);
+  EXPECT_FALSE(none.confident);
+  EXPECT_NE(none.reason.find("no key image verified"), std::string::npos) << none.reason;
+  // A blank image (no features at all) too.
+  EXPECT_FALSE(loc.localize(cv::Mat(240, 320, CV_8UC1, cv::Scalar(128))).found);
+  // Bad images and options are input errors.
+  EXPECT_THROW(loc.localize(cv::Mat(10, 10, CV_8UC1)), InputError);
+  LocalizerOptions bad;
+  bad.rerank = 0;
+  bad.confident_inliers = 3;
+  const std::string msg = messageOf([&] { bad.validate(); });
+  EXPECT_NE(msg.find("rerank = 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("confident_inliers = 3"), std::string::npos) << msg;
+  EXPECT_THROW(
+      {
+        const VisualMemory no_camera;
+        const Localizer l(no_camera);
+      },
+      InputError);
+  // Descriptor ranking alone.
+  const auto ranked = loc.rankByDescriptor(m.keyImage(3).image);
+  ASSERT_FALSE(ranked.empty());
+  EXPECT_EQ(ranked.front().key_id, 3);
+  EXPECT_NEAR(ranked.front().global_score, 1.0, 1e-4);
+}
+
+TEST(Localizer, AmbiguousPlacesAreNotConfident) {
+  const CameraRig rig = test::smallPinholeRig(320, 240, 220.0);
+  VisualMemory m(rig);
+  const cv::Mat detect = orbDetectionMask(rig.camera.fieldOfViewMask());
+  auto key = [&](unsigned seed) {
+    KeyImage k;
+    k.image = test::texturedImage(seed, 320, 240);
+    k.features = detectOrbFeatures(k.image, detect);
+    return k;
+  };
+  // The same view taught twice, in two unconnected paths.
+  m.addPath("a", {key(1), key(2), key(3), key(4)});
+  m.addPath("b", {key(5), key(6), key(3), key(7)});
+  // Query: that view with other sensor noise.
+  cv::Mat noise(240, 320, CV_8UC1), query;
+  cv::RNG(77).fill(noise, cv::RNG::UNIFORM, 0, 10);
+  cv::add(m.keyImage(2).image, noise, query);
+  const LocalizationResult r = Localizer(m).localize(query);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.key_id == 2 || r.key_id == 6);
+  EXPECT_FALSE(r.confident);
+  EXPECT_NE(r.reason.find("ambiguous"), std::string::npos) << r.reason;
+
+}
+
+}  // namespace
+}  // namespace vmnav
