@@ -6,7 +6,8 @@
 # front of the wall faces. Format: share/worlds/README.md.
 name: two rooms and a corridor
 ambient: 0.45
-spawn: {x: 2.0, y: 1.3, yaw_deg: 0}
+# The default mission starts 0.2 m to the left of and 10 deg off the start of P0.
+spawn: {x: 2.0, y: 1.5, yaw_deg: 10}
 
 textures:
   # Real photographs (share/textures/LICENSE.md).

@@ -89,7 +89,7 @@ Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const Nav
   options_.validate();
   if (memory_.empty()) throw InputError("memory", "", "the visual memory holds no key image");
   KeyStateEstimatorOptions eo;
-  eo.homography = options_.homography;
+  eo.homography.seed = options_.homography.seed;
   eo.min_inliers = options_.min_correspondences;
   eo.prefer_floor_plane = options_.prefer_floor_plane;
   eo.floor_min_depression = options_.floor_min_depression;

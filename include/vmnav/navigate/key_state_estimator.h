@@ -16,7 +16,11 @@ namespace vmnav {
 
 /// Options of KeyStateEstimator.
 struct KeyStateEstimatorOptions {
-  RayHomographyOptions homography;  ///< robust estimation (its seed is offset per call)
+  KeyStateEstimatorOptions() { homography.inlier_angle = 0.0025; }
+  /// Robust estimation (its seed is offset per call). The inlier threshold is
+  /// tight (0.0025 rad, about 1 px at f = 420 px) so that a plane seen far away
+  /// cannot pass for the floor seen close.
+  RayHomographyOptions homography;
   int min_inliers = 12;             ///< fewer homography inliers: no estimate
   /// Fit the homography to the floor first: correspondences whose key ray points
   /// below the horizon by more than `floor_min_depression` are tried alone; when
