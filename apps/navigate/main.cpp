@@ -43,7 +43,7 @@ struct Args {
   bool no_groundtruth = false;
   double timeout = 600.0;
   double speed = 0.2;
-  double convergence = 0.6;
+  double convergence = 0.3;
   double rate = 30.0;
   double noise = 0.0;
 };

@@ -7,7 +7,7 @@
 name: two rooms and a corridor
 ambient: 0.45
 # The default mission starts 0.2 m to the left of and 10 deg off the start of P0.
-spawn: {x: 2.0, y: 1.5, yaw_deg: 10}
+spawn: {x: 1.4, y: 1.5, yaw_deg: 10}
 
 textures:
   # Real photographs (share/textures/LICENSE.md).

@@ -65,7 +65,7 @@ bool writeErrorsPlot(const std::string& dir, const std::vector<double>& switch_t
     out << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead lc rgb '#bbbbbb' dt 2\n";
   out << "set ylabel 'lateral error y (m)'\n"
       << "plot 'log.csv' every ::1 using 1:" << est(c::kYEst, "") << " with lines lw 1.5 title 'estimated'";
-  if (has_truth) out << ", '' every ::1 using 1:" << col(c::kYTrue) << " with lines lw 1.5 title 'true'";
+  if (has_truth) out << ", '' every ::1 using 1:(" << col(c::kYTrue) << ") with lines lw 1.5 title 'true'";
   out << "\nset ylabel 'angular error theta (deg)'\n"
       << "plot 'log.csv' every ::1 using 1:" << est(c::kThetaEst, "*180/pi") << " with lines lw 1.5 title 'estimated'";
   if (has_truth)

@@ -78,6 +78,9 @@ struct Navigator::Impl {
   std::unique_ptr<Localizer> localizer;
   ChainedFormController controller;
   KeyStateEstimator estimator;
+  PlanarState last_state;
+  bool has_last_state = false;
+  int rejected = 0;
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
   Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
@@ -131,6 +134,8 @@ void Navigator::setTarget(int route_position) {
   target.features = key.features;
   impl_->source->setTarget(target);
   impl_->estimator.reset();
+  impl_->has_last_state = false;
+  impl_->rejected = 0;
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
 }
 
@@ -169,6 +174,21 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   const KeyStateEstimate est = impl_->estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
                                                          static_cast<std::uint64_t>(report.frame_index));
   if (!est.ok) return false;
+  // Gate: between two frames (1/30 s) the state changes by millimetres; a jump
+  // means a wrong plane or a bad decomposition. A few consistent frames in a row
+  // override the gate (a genuine change, e.g. after a stop).
+  if (impl_->has_last_state) {
+    const bool jump = std::abs(est.state.s - impl_->last_state.s) > options_.max_state_jump ||
+                      std::abs(est.state.y - impl_->last_state.y) > options_.max_state_jump ||
+                      std::abs(est.state.theta - impl_->last_state.theta) > options_.max_heading_jump;
+    if (jump && ++impl_->rejected < 5) {
+      report.event = "estimate rejected (jump)";
+      return false;
+    }
+  }
+  impl_->rejected = 0;
+  impl_->last_state = est.state;
+  impl_->has_last_state = true;
   report.inliers = est.inliers;
   for (std::size_t i : est.inlier_indices) {
     report.cur_points.push_back(corr.pairs.cur_px[i]);

@@ -115,7 +115,12 @@ std::string TeachReport::text() const {
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
   if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
   os << "\n";
-  if (!connectivity.summary.empty()) os << "  " << connectivity.summary << "\n";
+  if (!connectivity.strongly_connected && !connectivity.summary.empty()) {
+    // The first lines of the connectivity summary (which components cannot reach which).
+    std::istringstream in(connectivity.summary);
+    std::string line;
+    for (int i = 0; i < 8 && std::getline(in, line); ++i) os << "    " << line << "\n";
+  }
   return os.str();
 }
 

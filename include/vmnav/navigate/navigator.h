@@ -46,7 +46,9 @@ struct NavigatorOptions {
   BearingControllerOptions bearing;            ///< baseline gains
   RayHomographyOptions homography;             ///< robust estimation
   LocalizerOptions localizer;                  ///< closest key image search
-  int min_correspondences = 12;   ///< fewer verified pairs: no safe estimate this frame
+  int min_correspondences = 20;   ///< fewer homography inliers: no safe estimate this frame
+  double max_state_jump = 0.15;   ///< larger frame-to-frame change of s or y: estimate rejected (m)
+  double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
   double switch_distance = 0.10;  ///< an intermediate key image is reached when s > -this (m)
   double hold_time = 0.4;         ///< keep the last command this long without an estimate (s)
   double lost_timeout = 1.0;      ///< no estimate this long: stop and relocalize (s)
