@@ -8,6 +8,7 @@
 #include "verification_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/geometry/planar_state.h"
+#include "vmnav/memory/global_descriptor.h"
 
 namespace vmnav {
 
@@ -19,10 +20,14 @@ void JunctionFinderOptions::validate() const {
   if (min_matches < 4) add("min_matches", std::to_string(min_matches), "must be >= 4");
   if (min_inliers < 4 || min_inliers > min_matches)
     add("min_inliers", std::to_string(min_inliers), "must be in [4, min_matches]");
+  if (!(max_behind_fraction >= 0.0 && max_behind_fraction < 0.5))
+    add("max_behind_fraction", formatValue(max_behind_fraction), "must be in [0, 0.5)");
   if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0))
     add("min_inlier_ratio", formatValue(min_inlier_ratio), "must be in [0, 1]");
   if (!(same_place_distance >= 0.0) || !std::isfinite(same_place_distance))
     add("same_place_distance", formatValue(same_place_distance), "must be finite and >= 0");
+  if (!(appearance_margin >= 0.0 && appearance_margin <= 2.0))
+    add("appearance_margin", formatValue(appearance_margin), "must be in [0, 2]");
   if (!(same_place_min_inlier_ratio >= 0.0 && same_place_min_inlier_ratio <= 1.0))
     add("same_place_min_inlier_ratio", formatValue(same_place_min_inlier_ratio), "must be in [0, 1]");
   if (!(max_distance > 0.0) || !std::isfinite(max_distance))
@@ -53,6 +58,47 @@ struct Finder {
     return it->second;
   }
 
+  // Global descriptor similarity of two key images (heading-tolerant), -1 when unknown.
+  double appearance(int a, int b) {
+    const CentralCamera& cam = m.rig.camera;
+    auto descriptor = [&](int id) {
+      const KeyImage& k = m.keyImage(id);
+      if (!k.global_descriptor.empty()) return k.global_descriptor;
+      return k.image.empty() ? cv::Mat() : computeGlobalDescriptor(k.image, cam, m.descriptor_options);
+    };
+    const cv::Mat da = descriptor(a), db = descriptor(b);
+    const cv::Size grid = globalDescriptorGrid(cam, m.descriptor_options);
+    if (da.total() != static_cast<std::size_t>(grid.area()) || db.total() != da.total()) return -1.0;
+    const bool pano = globalDescriptorIsPanoramic(cam);
+    return compareGlobalDescriptors(da, db, grid, pano, pano ? 0 : grid.width / 5).score;
+  }
+
+  // The next key image of `id`'s path (else the previous one) and its odometric distance (m).
+  std::pair<int, double> pathNeighbour(int id) const {
+    const KeyImage& k = m.keyImage(id);
+    const VisualPath& p = m.path(k.path_id);
+    if (k.index + 1 < p.weight()) {
+      const int nb = p.key_ids[k.index + 1];
+      return {nb, m.keyImage(nb).odo_from_previous.head<2>().norm()};
+    }
+    if (k.index > 0) return {p.key_ids[k.index - 1], k.odo_from_previous.head<2>().norm()};
+    return {-1, 0.0};
+  }
+
+  // True when the plane of the decomposition is the floor: its normal along the
+  // robot's vertical and its points below the camera.
+  bool floorPlane(const Eigen::Vector3d& nk, const std::vector<Eigen::Vector3d>& key_rays) const {
+    const vpHomogeneousMatrix& rMc = m.rig.rMc;
+    Eigen::Matrix3d rRc;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rRc(i, j) = rMc[i][j];
+    const Eigen::Vector3d n_r = rRc * nk.normalized();
+    if (std::abs(n_r.z()) < std::cos(0.25)) return false;
+    int below = 0;
+    for (const auto& r : key_rays) below += (rRc * r).z() < 0.0 ? 1 : 0;
+    return below > 0.8 * static_cast<double>(key_rays.size());
+  }
+
   JunctionCandidate evaluate(int from, int to) {
     const auto key = std::make_pair(from, to);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
@@ -79,9 +125,20 @@ struct Finder {
     PlanarStateOptions po;
     po.rMc = m.rig.rMc;
     po.dk = m.keyImage(to).dk;
+    po.selection.max_behind_fraction = o.max_behind_fraction;
     // current view = from (A), key view = to (B): the state is A's pose in B's robot frame.
-    const PlanarStateEstimate st = estimatePlanarState(ev.cHk, ev.key_inlier_rays, ev.cur_inlier_rays, po);
+    PlanarStateEstimate st = estimatePlanarState(ev.cHk, ev.key_inlier_rays, ev.cur_inlier_rays, po);
     if (!st.ok) return reject("homography decomposition failed: " + st.reason);
+    // The floor's distance is known: when the homography's plane is the floor, use
+    // the camera height rather than B's dk (which may belong to another plane).
+    if (o.use_floor_distance) {
+      const double height = m.rig.rMc[2][3];
+      if (floorPlane(st.solution.nk, ev.key_inlier_rays) && height > 0.02 && std::abs(height - po.dk) > 1e-9) {
+        po.dk = height;
+        const PlanarStateEstimate floor = estimatePlanarState(ev.cHk, ev.key_inlier_rays, ev.cur_inlier_rays, po);
+        if (floor.ok) st = floor;
+      }
+    }
     const double s = st.state.s, y = st.state.y, th = st.state.theta;
     c.junction.s = s;
     c.junction.y = y;
@@ -89,9 +146,25 @@ struct Finder {
     if (!(std::isfinite(s) && std::isfinite(y) && std::isfinite(th))) return reject("non-finite relative pose");
     std::string why;
     if (!admissibleTransition(s, y, th, o, &why)) return reject(why);
-    if (std::hypot(s, y) <= o.same_place_distance && ev.inliers < o.same_place_min_inlier_ratio * ev.matches)
+    const double d = std::hypot(s, y);
+    if (d <= o.same_place_distance && ev.inliers < o.same_place_min_inlier_ratio * ev.matches)
       return reject("same place but only " + std::to_string(ev.inliers) + " of " + std::to_string(ev.matches) +
                     " matches fit the homography (parallax: not the same place)");
+    // Appearance must agree with the geometry: if A is closer to B than B's
+    // neighbour in its path is, A should look about as much like B as that
+    // neighbour does. A homography of a repeated texture (floor tiles seen from
+    // places a period apart) fails this.
+    const double sim = appearance(from, to);
+    c.similarity = sim;
+    const auto [nb, nb_distance] = pathNeighbour(to);
+    if (nb >= 0 && sim > -1.0 && d <= nb_distance) {
+      const double ref = appearance(nb, to);
+      c.reference_similarity = ref;
+      if (ref > -1.0 && sim < ref - o.appearance_margin)
+        return reject("looks less like the target (global similarity " + formatValue(sim) +
+                      ") than the target's neighbour " + formatValue(nb_distance) + " m away does (" + formatValue(ref) +
+                      ") although estimated closer (" + formatValue(d) + " m): a repeated texture?");
+    }
     c.accepted = true;
     cache.emplace(key, c);
     return c;

@@ -84,6 +84,10 @@ void LocalizerOptions::validate() const {
   if (min_inliers < 4) add("min_inliers", std::to_string(min_inliers), "must be >= 4");
   if (confident_inliers < min_inliers)
     add("confident_inliers", std::to_string(confident_inliers), "must be >= min_inliers");
+  if (!(eligible_inlier_fraction >= 0.0 && eligible_inlier_fraction <= 1.0))
+    add("eligible_inlier_fraction", formatValue(eligible_inlier_fraction), "must be in [0, 1]");
+  if (!(ambiguity_score_margin >= 0.0 && ambiguity_score_margin <= 2.0))
+    add("ambiguity_score_margin", formatValue(ambiguity_score_margin), "must be in [0, 2]");
   if (!(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0))
     add("ambiguity_ratio", formatValue(ambiguity_ratio), "must be in (0, 1]");
   if (bad.tellp() > 0) throw InputError("", "LocalizerOptions", bad.str());
@@ -212,12 +216,23 @@ LocalizationResult Localizer::localize(const cv::Mat& image) const {
     c.matches = ev.matches;
     c.inliers = ev.inliers;
   }
-  std::stable_sort(cands.begin(), cands.begin() + k, [](const LocalizationCandidate& a, const LocalizationCandidate& b) {
-    return a.inliers > b.inliers || (a.inliers == b.inliers && a.global_score > b.global_score);
+  // Geometry gates, appearance ranks: among the candidates with enough inliers
+  // (at least min_inliers and eligible_inlier_fraction of the most), the best
+  // global score wins. A homography alone can be fooled by a repeated texture
+  // (floor tiles a period away give many inliers); the whole image much less so.
+  int most = 0;
+  for (int i = 0; i < k; ++i) most = std::max(most, cands[i].inliers);
+  const double gate = std::max<double>(options_.min_inliers, options_.eligible_inlier_fraction * most);
+  auto eligible = [&](const LocalizationCandidate& c) { return c.verified && c.inliers >= gate; };
+  std::stable_sort(cands.begin(), cands.begin() + k, [&](const LocalizationCandidate& a, const LocalizationCandidate& b) {
+    const bool ea = eligible(a), eb = eligible(b);
+    if (ea != eb) return ea;
+    if (ea) return a.global_score > b.global_score;
+    return a.inliers > b.inliers;
   });
   res.candidates = cands;
   const LocalizationCandidate& best = cands.front();
-  if (best.inliers < options_.min_inliers) {
+  if (most < options_.min_inliers) {
     res.score = cands.front().global_score;
     std::ostringstream os;
     os << "no key image verified: best candidate " << best.key_id << " has " << best.inliers
@@ -242,21 +257,27 @@ LocalizationResult Localizer::localize(const cv::Mat& image) const {
     }
     frontier.swap(next);
   }
+  // A rival explains the query about as well: eligible, nearly the same global
+  // score and a comparable number of inliers.
   int rival = -1, rival_inliers = 0;
-  for (int i = 1; i < k; ++i)
-    if (!near.count(cands[i].key_id) && cands[i].inliers > rival_inliers) {
-      rival = cands[i].key_id;
-      rival_inliers = cands[i].inliers;
+  for (int i = 1; i < k; ++i) {
+    const LocalizationCandidate& c = cands[i];
+    if (near.count(c.key_id) || !eligible(c)) continue;
+    if (c.global_score >= best.global_score - options_.ambiguity_score_margin &&
+        c.inliers >= options_.ambiguity_ratio * best.inliers && c.inliers > rival_inliers) {
+      rival = c.key_id;
+      rival_inliers = c.inliers;
     }
+  }
   const bool enough = best.inliers >= options_.confident_inliers;
-  const bool unrivalled = rival_inliers < options_.ambiguity_ratio * best.inliers;
+  const bool unrivalled = rival < 0;
   res.confident = enough && unrivalled;
   if (!enough) {
     res.reason = "only " + std::to_string(best.inliers) + " inliers (confident needs " +
                  std::to_string(options_.confident_inliers) + ")";
   } else if (!unrivalled) {
-    res.reason = "ambiguous: key image " + std::to_string(rival) + " elsewhere in the memory has " +
-                 std::to_string(rival_inliers) + " inliers against " + std::to_string(best.inliers);
+    res.reason = "ambiguous: key image " + std::to_string(rival) + " elsewhere in the memory looks as close (" +
+                 std::to_string(rival_inliers) + " inliers against " + std::to_string(best.inliers) + ")";
   }
   return res;
 }

@@ -174,7 +174,8 @@ void checkJunctions(const Taught& t, const JunctionFinderOptions& o) {
       std::string why;
       trulyAdmissible(t.truth.at(c.junction.from), t.truth.at(c.junction.to), o, &why);
       std::cout << "    examined " << m.path(a.path_id).name << ":" << a.index << " -> " << m.path(b.path_id).name << ":"
-                << b.index << " " << c.junction.inliers << "/" << c.junction.matches << (c.accepted ? " ACCEPTED " : " ")
+                << b.index << " " << c.junction.inliers << "/" << c.junction.matches << " sim " << c.similarity << " ref "
+                << c.reference_similarity << (c.accepted ? " ACCEPTED " : " ")
                 << c.reason << " | " << why << "\n";
     }
   for (const Junction& j : added) {
@@ -288,6 +289,14 @@ QueryStats checkLocalization(const Taught& t, int queries, double heading_range,
           if (std::abs(wrapAngle(c.heading - truth)) < 15 * kDeg) ++st.heading_good;
         }
     }
+    if (!good && std::getenv("VMNAV_TEST_VERBOSE"))
+      for (const auto& c : r.candidates)
+        if (c.verified) {
+          const KeyImage& k = t.memory.keyImage(c.key_id);
+          const Pose2D g = t.truth.at(c.key_id);
+          std::cout << "      cand " << paths[k.path_id].name << ":" << k.index << " d " << std::hypot(g.x - pose.x, g.y - pose.y)
+                    << " global " << c.global_score << " matches " << c.matches << " inliers " << c.inliers << "\n";
+        }
     if (!good)
       std::cout << "    miss: query near " << paths[p].name << ":" << k << "+" << f << " lateral " << lateral
                 << " dyaw " << dyaw / kDeg << " deg: " << (r.found ? "" : "not found: ") << detail << "\n";

@@ -32,7 +32,12 @@ namespace vmnav {
 struct JunctionFinderOptions {
   int min_matches = 30;        ///< descriptor matches needed (>= 4)
   int min_inliers = 25;        ///< ray homography inliers needed (>= 4, <= min_matches)
-  double min_inlier_ratio = 0.3;  ///< inliers / matches needed, in [0, 1]
+  /// Inliers / matches needed, in [0, 1]. Low on purpose: one plane among the
+  /// many a catadioptric view sees often holds a third of the matches or less.
+  double min_inlier_ratio = 0.2;
+  /// Decomposition: fraction of inliers allowed behind the plane in either view
+  /// (in [0, 0.5)); a few inliers of another plane are common at junctions.
+  double max_behind_fraction = 0.1;
   /// Two key images closer than this count as the same place (the paper's "same
   /// key image" case): only the heading test applies, and the homography must
   /// explain at least `same_place_min_inlier_ratio` of the matches (views of one
@@ -40,6 +45,16 @@ struct JunctionFinderOptions {
   /// far-away points must not pass for one). (m, >= 0)
   double same_place_distance = 0.1;
   double same_place_min_inlier_ratio = 0.6;  ///< see `same_place_distance`, in [0, 1]
+  /// Appearance must agree with the geometry: when A is estimated closer to B than
+  /// B's neighbour in its path (by odometry), A's global descriptor similarity to B
+  /// must be at least the neighbour's minus this margin (in [0, 2]). Rejects
+  /// homographies of a repeated texture (floor tiles seen from places a period
+  /// apart look identical to the homography, not to the whole image).
+  double appearance_margin = 0.1;
+  /// When the decomposed plane is the floor (normal along the robot's z axis,
+  /// points below the camera), scale the translation with the camera's height
+  /// above the floor (rMc) instead of B's dk, which may belong to another plane.
+  bool use_floor_distance = true;
   double max_distance = 3.0;     ///< max distance between A and B (m, > 0)
   /// Max heading change of each of the two turns from A to B (rad, in (0, pi/2)):
   /// the chained-form law needs |theta| < pi/2 with margin.
@@ -67,6 +82,8 @@ struct JunctionCandidate {
   Junction junction;        ///< from, to and the evidence (matches, inliers, s, y, theta)
   bool accepted = false;    ///< all criteria passed
   std::string reason;       ///< why rejected (empty when accepted)
+  double similarity = -1.0;            ///< global descriptor similarity of A and B (-1: not computed)
+  double reference_similarity = -1.0;  ///< of B and its path neighbour (-1: not computed)
 };
 
 /// Result of findJunctions().

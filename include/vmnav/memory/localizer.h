@@ -10,7 +10,8 @@
 /// 2. the best `shortlist` candidates re-scored exactly (circular shift for
 ///    panoramas, small horizontal shifts for perspective images);
 /// 3. the best `rerank` candidates verified geometrically: ORB matches in the
-///    camera's field of view, lifted rays, ray homography inliers.
+///    camera's field of view, lifted rays, ray homography inliers; among those
+///    with enough inliers, the best global score wins.
 
 #include <memory>
 #include <vector>
@@ -31,11 +32,20 @@ struct LocalizerOptions {
   /// fraction of the descriptor width (covers heading offsets), in [0, 0.5].
   double max_shift_fraction = 0.2;
   int min_inliers = 15;        ///< fewer homography inliers: the candidate is rejected (>= 4)
+  /// Geometry gates, appearance ranks: the verified candidates with at least
+  /// min_inliers and this fraction of the most inliers are eligible, and the one
+  /// of best global score among them is the answer (in [0, 1]). A homography can
+  /// be fooled by a repeated texture (floor tiles a period away), the whole image
+  /// much less; the global descriptor can be fooled by look-alike places, which
+  /// the geometry rejects.
+  double eligible_inlier_fraction = 0.3;
   int confident_inliers = 30;  ///< `confident` needs at least this many inliers (>= min_inliers)
-  /// `confident` also needs the best candidate unrivalled: every verified
-  /// candidate that is not the best key image or one of its graph neighbours has
-  /// fewer than `ambiguity_ratio` × the best's inliers (in (0, 1]).
-  double ambiguity_ratio = 0.8;
+  /// `confident` also needs the answer unrivalled: no eligible candidate outside
+  /// its graph neighbourhood (2 edges) with a global score within
+  /// `ambiguity_score_margin` of the answer's and at least `ambiguity_ratio` × its
+  /// inliers.
+  double ambiguity_score_margin = 0.05;
+  double ambiguity_ratio = 0.8;  ///< see `ambiguity_score_margin`, in (0, 1]
   OrbOptions orb;               ///< query feature detection
   BinaryMatchOptions matching;  ///< query-to-key descriptor matching
   /// Verification (inlier angle, RANSAC). Only the inlier count matters here, so
@@ -69,12 +79,13 @@ struct LocalizationResult {
   bool found = false;     ///< a key image passed geometric verification (>= min_inliers)
   int key_id = -1;        ///< the closest key image (-1 when not found)
   /// Score of the chosen key image: its inlier count when found, else the best
-  /// global descriptor similarity.
+  /// global descriptor similarity (its global score is in `candidates`).
   double score = 0.0;
   bool confident = false; ///< found, with enough inliers and no rival elsewhere in the memory
   int query_features = 0; ///< ORB features detected in the query
-  /// The verified candidates first (by decreasing inliers), then the others of the
-  /// shortlist (by decreasing global score).
+  /// The verified candidates first (the eligible ones by decreasing global score,
+  /// then the others by decreasing inliers), then the rest of the shortlist (by
+  /// decreasing global score).
   std::vector<LocalizationCandidate> candidates;
   std::string reason;     ///< why not found / not confident (empty otherwise)
 };
