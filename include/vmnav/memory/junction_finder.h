@@ -14,9 +14,13 @@
 /// (Hypothesis 2) and when, decomposing the homography with B's plane distance
 /// `dk` into (s, y, theta), the pose of A in B's robot frame, a forward-only robot
 /// with a bounded turn radius can go from A to B (Hypothesis 1, see
-/// admissibleTransition()).
+/// admissibleTransition()), and when the whole images agree with that geometry
+/// (`appearance_margin`, `same_place_*`: a repeated floor texture can fool a
+/// homography, not the global descriptor).
 /// For each (A's path, B's path) pair and direction, the accepted candidate of
 /// least transitionCost() is kept: the shortest, straightest transition.
+/// Cost: about 2 × paths × key images pair verifications (about a millisecond
+/// each for 600 features); run once at the end of teaching.
 
 #include <string>
 #include <vector>

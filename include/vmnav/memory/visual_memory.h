@@ -35,9 +35,13 @@ class VisualMemory {
   /// An empty memory for images of `rig`.
   explicit VisualMemory(CameraRig rig);
   ~VisualMemory();
+  /// Deep copy (key images share their cv::Mat pixel buffers, as cv::Mat copies do).
   VisualMemory(const VisualMemory& other);
+  /// Deep copy assignment, see the copy constructor.
   VisualMemory& operator=(const VisualMemory& other);
+  /// Move; `other` is left an empty memory (no camera).
   VisualMemory(VisualMemory&& other) noexcept;
+  /// Move assignment; `other` is left an empty memory.
   VisualMemory& operator=(VisualMemory&& other) noexcept;
 
   /// The camera the key images were taken with, and its pose on the robot.
