@@ -1,7 +1,10 @@
 # Finds every third-party package vmnav uses. All come from Debian 12 packages
 # (see scripts/setup.sh).
-find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_io visp_klt visp_tt)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video ccalib highgui videoio)
+# The component lists are reused by the exported package (cmake/vmnavConfig.cmake.in).
+set(VMNAV_VISP_COMPONENTS_LIST visp_core visp_vision visp_io visp_klt visp_tt)
+set(VMNAV_OPENCV_COMPONENTS_LIST core imgproc imgcodecs features2d calib3d video ccalib highgui videoio)
+find_package(VISP REQUIRED COMPONENTS ${VMNAV_VISP_COMPONENTS_LIST})
+find_package(OpenCV REQUIRED COMPONENTS ${VMNAV_OPENCV_COMPONENTS_LIST})
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -1,7 +1,13 @@
 # Install rules and the exported package: find_package(vmnav) gives vmnav::core
-# (and vmnav::sim when built).
+# (and vmnav::sim when built). Layout under the prefix:
+#   include/vmnav/...            public headers
+#   lib/libvmnav_core, libvmnav_sim
+#   bin/vmnav-*                  apps (installed by apps/CMakeLists.txt)
+#   share/vmnav/                 worlds, paths, cameras, textures
+#   lib/cmake/vmnav/             vmnavConfig.cmake, version file, targets
 include(CMakePackageConfigHelpers)
 set(VMNAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vmnav)
+set(VMNAV_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/vmnav)
 set(vmnav_install_targets vmnav_core)
 if(VMNAV_BUILD_SIM)
   list(APPEND vmnav_install_targets vmnav_sim)
@@ -12,11 +18,15 @@ install(TARGETS ${vmnav_install_targets} EXPORT vmnavTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/vmnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vmnav)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/share/ DESTINATION ${VMNAV_INSTALL_DATA_DIR})
 install(EXPORT vmnavTargets NAMESPACE vmnav:: DESTINATION ${VMNAV_CMAKE_DIR})
+
 set(VMNAV_PACKAGE_HAS_SIM ${VMNAV_BUILD_SIM})
+string(REPLACE ";" " " VMNAV_VISP_COMPONENTS "${VMNAV_VISP_COMPONENTS_LIST}")
+string(REPLACE ";" " " VMNAV_OPENCV_COMPONENTS "${VMNAV_OPENCV_COMPONENTS_LIST}")
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vmnavConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/vmnavConfig.cmake INSTALL_DESTINATION ${VMNAV_CMAKE_DIR})
+  ${CMAKE_CURRENT_BINARY_DIR}/vmnavConfig.cmake INSTALL_DESTINATION ${VMNAV_CMAKE_DIR}
+  PATH_VARS VMNAV_INSTALL_DATA_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vmnavConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vmnavConfig.cmake
