@@ -34,3 +34,17 @@ if(VMNAV_BUILD_BENCH)
 endif()
 
 include(VmnavInstall)
+
+# API documentation: `cmake --build build --target doc` (needs doxygen). Fails on
+# any undocumented public item in include/vmnav/.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(VMNAV_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/doc)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/docs/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${VMNAV_DOC_OUTPUT_DIR}
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "API documentation -> ${VMNAV_DOC_OUTPUT_DIR}/html/index.html"
+    VERBATIM)
+endif()

@@ -66,6 +66,7 @@ class ChainedFormController {
   double profileSpeed(double distance_to_go) const;
   /// Speed of the previous command (m/s).
   double lastSpeed() const { return last_v_; }
+  /// The options in use.
   const ChainedFormControllerOptions& options() const { return options_; }
   double kp() const { return kp_; }  ///< (1/m^2)
   double kd() const { return kd_; }  ///< (1/m)

@@ -24,6 +24,7 @@ struct ImageSequenceOptions {
 /// cannot be decoded or has the wrong size throws InputError naming it when read.
 class ImageSequenceSource : public ImageSource {
  public:
+  /// Lists the images of `dir` (throws InputError on a missing or empty directory).
   explicit ImageSequenceSource(const std::string& dir, const ImageSequenceOptions& options = {});
   std::optional<Frame> next() override;
   /// The image files, in order.

@@ -27,9 +27,9 @@ std::vector<StampedPose> readTum(const std::string& path);
 
 /// True pose of one key image at teach time.
 struct KeyImageTruth {
-  int key_id = -1;
-  int path_id = -1;
-  int index = -1;
+  int key_id = -1;   ///< key image id in the memory
+  int path_id = -1;  ///< its visual path
+  int index = -1;    ///< its position in the path
   double timestamp = 0.0;  ///< teach time (s) of the path's run
   Pose2D wPr;              ///< robot pose (m, rad)
 };

@@ -17,17 +17,17 @@ namespace vmnav {
 struct MissionSummary {
   bool success = false;                 ///< goal reached (navigator's verdict)
   std::string stop_reason;              ///< toString(StopReason)
-  int goal_key = -1;
+  int goal_key = -1;                    ///< goal key image id
   std::vector<int> route_keyimages;     ///< the last planned route
   int route_paths = 0;                  ///< number of visual paths the route crosses
-  int relocalizations = 0;
-  int frames = 0;
+  int relocalizations = 0;              ///< stop / relocalize / replan cycles
+  int frames = 0;                       ///< frames processed
   double mission_time_s = 0.0;          ///< simulated / recorded time
   double wall_time_s = 0.0;             ///< processing time of the whole run
   double distance_m = 0.0;              ///< travelled (ground truth when known, else odometry)
   bool has_ground_truth = false;        ///< the errors below are known
   double final_position_error_m = 0.0;  ///< robot origin to the goal key image's true pose
-  double final_heading_error_deg = 0.0;
+  double final_heading_error_deg = 0.0;  ///< robot heading minus the goal key image's true heading (deg)
   double final_longitudinal_error_m = 0.0;  ///< along the goal heading (signed, + = past it)
   double final_lateral_error_m = 0.0;       ///< across it (signed, + = left)
   /// Distance to the taught path, once the start transient is over (from the moment
@@ -36,12 +36,14 @@ struct MissionSummary {
   double rms_lateral_error_m = 0.0;     ///< same frames
   double max_lateral_error_including_start_m = 0.0;  ///< every frame
   double mean_frame_ms = 0.0;           ///< navigator step time
-  double median_frame_ms = 0.0;
-  double max_frame_ms = 0.0;
+  double median_frame_ms = 0.0;         ///< navigator step time
+  double max_frame_ms = 0.0;            ///< navigator step time
   double max_abs_v = 0.0;               ///< over all commands (m/s)
   double max_abs_omega = 0.0;           ///< (rad/s)
   bool commands_finite = true;          ///< no NaN or inf was ever sent
-  std::string tracker, controller, camera;
+  std::string tracker;                  ///< tracker used (toString(TrackerKind))
+  std::string controller;               ///< controller used (toString(ControllerKind))
+  std::string camera;                   ///< camera name
   /// As JSON text.
   std::string toJson() const;
 };

@@ -41,8 +41,18 @@ class MissionLogWriter {
 
 /// Column numbers (1-based) of log.csv used by the plot scripts.
 namespace log_columns {
-constexpr int kTime = 1, kEstimateOk = 8, kSEst = 9, kYEst = 10, kThetaEst = 11, kV = 12, kOmega = 13,
-              kSwitched = 14, kFrameMs = 17, kSTrue = 18, kYTrue = 19, kThetaTrue = 20;
+constexpr int kTime = 1;        ///< time (s)
+constexpr int kEstimateOk = 8;   ///< 1 when the state was measured this frame
+constexpr int kSEst = 9;         ///< estimated s (m)
+constexpr int kYEst = 10;        ///< estimated y (m)
+constexpr int kThetaEst = 11;    ///< estimated theta (rad)
+constexpr int kV = 12;           ///< V sent (m/s)
+constexpr int kOmega = 13;       ///< omega sent (rad/s)
+constexpr int kSwitched = 14;    ///< 1 when the target key image advanced
+constexpr int kFrameMs = 17;     ///< frame time (ms)
+constexpr int kSTrue = 18;       ///< true s (m)
+constexpr int kYTrue = 19;       ///< true y (m)
+constexpr int kThetaTrue = 20;   ///< true theta (rad)
 }
 
 }  // namespace vmnav

@@ -23,14 +23,14 @@ bool writeErrorsPlot(const std::string& dir, const std::vector<double>& switch_t
 
 /// A polyline to draw, with its legend.
 struct PlotPolyline {
-  std::string label;
-  std::vector<Pose2D> points;
+  std::string label;           ///< legend text
+  std::vector<Pose2D> points;  ///< vertices, in world coordinates (m, rad)
 };
 
 /// A key image pose to mark (arrow along its heading).
 struct PlotKeyPose {
-  int id = -1;
-  Pose2D wPr;
+  int id = -1;  ///< key image id (drawn beside the arrow)
+  Pose2D wPr;   ///< its pose in the world (m, rad)
 };
 
 /// Writes `dir/<name>.gp` and its data files, renders `dir/<name>.png`: a top

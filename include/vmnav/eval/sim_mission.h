@@ -26,10 +26,10 @@ struct SimMissionConfig {
   CameraRig nav_rig;    ///< the camera as calibrated for navigation
   Pose2D start;         ///< true start pose of the robot (m, rad)
   int goal_key = -1;    ///< goal key image id
-  NavigatorOptions navigator;
-  Simulator::Options simulator;
+  NavigatorOptions navigator;    ///< the navigator under test
+  Simulator::Options simulator;  ///< world, robot and camera simulation
   std::string out_dir;  ///< where outputs go; empty: none written
-  bool write_plots = true;
+  bool write_plots = true;  ///< also write errors.png and trajectory.png
   std::string video_path;  ///< empty: no video
   /// Called every frame (progress display); may be empty.
   std::function<void(const NavigationStepReport&)> on_frame;
@@ -37,8 +37,8 @@ struct SimMissionConfig {
 
 /// What a simulated mission gives.
 struct SimMissionResult {
-  MissionSummary summary;
-  StopReason stop_reason = StopReason::kNone;
+  MissionSummary summary;                      ///< what summary.json holds
+  StopReason stop_reason = StopReason::kNone;  ///< why the mission ended
   bool collided = false;          ///< the robot touched a wall or box
   std::string plot_error;         ///< non-empty when a plot could not be drawn
 };

@@ -22,9 +22,9 @@ struct SimTeachConfig {
   const World* world = nullptr;       ///< required
   CameraRig rig;                      ///< the robot's camera
   std::vector<TaughtPath> paths;      ///< driven in order
-  TeachOptions teach;
-  Simulator::Options simulator;
-  ScriptedDriver::Options driver;
+  TeachOptions teach;              ///< key image selection
+  Simulator::Options simulator;    ///< world, robot and camera simulation
+  ScriptedDriver::Options driver;  ///< how the taught paths are driven
   double max_path_time = 600.0;       ///< give up on a path after this simulated time (s)
   /// Progress: path name, fraction of its length driven, key images so far.
   std::function<void(const std::string&, double, int)> on_progress;
@@ -32,11 +32,11 @@ struct SimTeachConfig {
 
 /// What a simulated teach session gives.
 struct SimTeachResult {
-  VisualMemory memory;
+  VisualMemory memory;      ///< the memory built
   TeachGroundTruth truth;   ///< evaluation only: never saved inside the memory
-  TeachReport report;
-  std::vector<RecordedPath> recorded;
-  double simulated_time_s = 0.0;
+  TeachReport report;                  ///< per-path summary, junctions, connectivity
+  std::vector<RecordedPath> recorded;  ///< the key images as recorded, per path
+  double simulated_time_s = 0.0;       ///< total simulated time (s)
 };
 
 /// Drives every path and builds the memory. Throws InputError on bad input, and

@@ -54,7 +54,7 @@ struct LocalizerOptions {
 
 /// One candidate key image of a localization.
 struct LocalizationCandidate {
-  int key_id = -1;
+  int key_id = -1;            ///< id of the candidate key image
   double global_score = 0.0;  ///< descriptor similarity after exact re-scoring, in [-1, 1]
   /// Catadioptric: robot heading of the query relative to the key image from the
   /// panorama shift (rad, counter-clockwise about the robot's z axis); 0 otherwise.

@@ -41,7 +41,7 @@ struct SaveMemoryOptions {
 };
 
 /// Writes the memory atomically: everything goes to a sibling temporary directory
-/// (`.<name>.tmp-<pid>-<n>`), each file and directory is fsync'ed, then the
+/// (named `.NAME.tmp-PID-N`), each file and directory is fsync'ed, then the
 /// directory replaces the destination in one rename (an atomic exchange with an
 /// existing memory, whose old copy is then deleted). A crash at any point leaves
 /// either the old or the new memory complete (plus, at worst, a stale temporary

@@ -35,9 +35,13 @@ class VisualMemory {
   /// An empty memory for images of `rig`.
   explicit VisualMemory(CameraRig rig);
   ~VisualMemory();
+  /// Deep copy (key images, paths, junctions and graph).
   VisualMemory(const VisualMemory& other);
+  /// Deep copy (key images, paths, junctions and graph).
   VisualMemory& operator=(const VisualMemory& other);
+  /// Move; `other` is left empty.
   VisualMemory(VisualMemory&& other) noexcept;
+  /// Move; `other` is left empty.
   VisualMemory& operator=(VisualMemory&& other) noexcept;
 
   /// The camera the key images were taken with, and its pose on the robot.

@@ -16,11 +16,11 @@ struct RouteStep {
 };
 
 /// A maximal run of consecutive key images of one visual path inside a route:
-/// key images `first_index .. last_index` (inclusive, increasing) of `path_id`.
+/// key images first_index to last_index (inclusive, increasing) of path_id.
 struct RouteSegment {
-  int path_id = -1;
-  int first_index = -1;
-  int last_index = -1;
+  int path_id = -1;      ///< the visual path
+  int first_index = -1;  ///< index in the path of the segment's first key image
+  int last_index = -1;   ///< index in the path of its last key image
   int first_step = -1;  ///< index in Route::steps of the segment's first key image
   /// Number of key images in the segment.
   int size() const { return last_index - first_index + 1; }

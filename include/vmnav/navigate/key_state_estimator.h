@@ -34,7 +34,7 @@ struct KeyStateEstimatorOptions {
 
 /// Result of KeyStateEstimator::estimate().
 struct KeyStateEstimate {
-  bool ok = false;
+  bool ok = false;              ///< a state was estimated (the fields below are valid)
   PlanarState state;            ///< (m, m, rad), current robot in the key robot frame
   int inliers = 0;              ///< homography inliers
   bool floor_plane = false;     ///< the floor's homography was used (metric scale from rMc)
@@ -47,12 +47,14 @@ struct KeyStateEstimate {
 /// for the continuity of the decomposition (reset() when the key image changes).
 class KeyStateEstimator {
  public:
+  /// Estimates for images of `rig`.
   KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options = {});
   /// `dk`, `dk_estimated`: the key image's taught plane distance; `seed_offset`
   /// varies the RANSAC seed deterministically (e.g. the frame index).
   KeyStateEstimate estimate(const Correspondences& pairs, double dk, bool dk_estimated, std::uint64_t seed_offset);
   /// Forgets the previous normal (new key image).
   void reset() { previous_normal_.setZero(); }
+  /// The options in use.
   const KeyStateEstimatorOptions& options() const { return options_; }
 
  private:

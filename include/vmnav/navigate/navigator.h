@@ -40,8 +40,8 @@ struct BearingControllerOptions {
 
 /// Options of Navigator. Defaults work for the shipped cameras at 0.2 m/s and 30 Hz.
 struct NavigatorOptions {
-  TrackerKind tracker = TrackerKind::kFeatures;
-  ControllerKind controller = ControllerKind::kChainedForm;
+  TrackerKind tracker = TrackerKind::kFeatures;               ///< how correspondences are found
+  ControllerKind controller = ControllerKind::kChainedForm;   ///< steering law
   ChainedFormControllerOptions control;        ///< the law and speed profile
   BearingControllerOptions bearing;            ///< baseline gains
   RayHomographyOptions homography;             ///< robust estimation
@@ -94,9 +94,9 @@ std::string toString(NavigationPhase phase);
 
 /// Everything the navigator computed for one frame (for logs, plots and video).
 struct NavigationStepReport {
-  int frame_index = 0;
+  int frame_index = 0;                 ///< Frame::index of the frame
   double timestamp = 0.0;              ///< (s)
-  NavigationPhase phase = NavigationPhase::kLocalizing;
+  NavigationPhase phase = NavigationPhase::kLocalizing;  ///< state after this frame
   int target_key = -1;                 ///< key image id targeted this frame (-1: none)
   int route_position = -1;             ///< index of the target in the route
   int correspondences = 0;             ///< pairs from the source

@@ -38,7 +38,7 @@ struct ImageEffects {
   double exposure_time = 0.0;  ///< motion blur: the image integrates this long before its time (s)
   int blur_samples = 4;        ///< poses averaged over the exposure (when exposure_time > 0)
   double drop_probability = 0.0;  ///< probability that a frame is dropped (empty image)
-  std::vector<Occluder> occluders;
+  std::vector<Occluder> occluders;  ///< occluding blobs drawn over the image
   /// Throws InputError naming every bad field and value.
   void validate() const;
 };

@@ -27,6 +27,7 @@ class KeyboardDriver {
   };
 
   KeyboardDriver();
+  /// A driver with these options.
   explicit KeyboardDriver(const Options& options);
   ~KeyboardDriver();
 

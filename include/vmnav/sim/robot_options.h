@@ -31,7 +31,7 @@ struct RobotOptions {
   /// Relative errors of the wheel radii assumed by odometry (0.01: odometry uses a
   /// radius 1 % too large on that side). Physics always uses `wheel_radius`.
   double odometry_radius_error_left = 0.0;
-  double odometry_radius_error_right = 0.0;
+  double odometry_radius_error_right = 0.0;  ///< same, right wheel
   double odometry_track_error = 0.0;  ///< relative error of the axle track assumed by odometry
   /// Throws InputError naming every bad field and value.
   void validate() const;

@@ -38,7 +38,9 @@ class ScriptedDriver {
     void validate() const;
   };
 
+  /// Drives `path` with the default options.
   explicit ScriptedDriver(const TaughtPath& path);
+  /// Drives `path` with these options.
   ScriptedDriver(const TaughtPath& path, const Options& options);
 
   /// The command for the robot at ground-truth pose `wPr` at time `t` (s, used for
@@ -59,6 +61,7 @@ class ScriptedDriver {
   const std::vector<PathSample>& reference() const { return ref_; }
   /// The start pose of the path.
   Pose2D startPose() const;
+  /// The options in use.
   const Options& options() const { return options_; }
 
  private:

@@ -13,6 +13,7 @@ namespace vmnav {
 /// renders the gray image with effects (empty image for a dropped frame).
 class SimImageSource : public ImageSource {
  public:
+  /// @param sim the simulator to advance and render (must outlive the source)
   /// @param duration the stream ends after this much simulated time (s); 0: never.
   explicit SimImageSource(Simulator& sim, double duration = 0.0);
   /// The next frame, or nullopt once `duration` has elapsed.
@@ -27,6 +28,7 @@ class SimImageSource : public ImageSource {
 /// Command sink and wheel odometry of a Simulator.
 class SimDrive : public Drive {
  public:
+  /// Drives `sim` (which must outlive it).
   explicit SimDrive(Simulator& sim) : sim_(sim) {}
   /// Sets the simulator's command (held until the next send).
   void send(const VelocityCommand& command) override;

@@ -89,8 +89,11 @@ class Simulator {
   /// Forward speed of the robot along x_r, from the ground truth (m/s).
   double groundTruthSpeed() const;
 
+  /// The world being simulated.
   const World& world() const;
+  /// The robot's camera and its mounting.
   const CameraRig& rig() const;
+  /// The options in use.
   const Options& options() const;
   /// The renderer (for views from arbitrary poses, without effects).
   Renderer& renderer();

@@ -47,7 +47,7 @@ struct Wall {
   Eigen::Vector2d b{1, 0};    ///< segment end (m)
   double height = 2.5;        ///< (m)
   double thickness = 0.1;     ///< (m)
-  Material material;
+  Material material;          ///< texture and colour of both faces
 };
 
 /// A horizontal surface (floor at z = 0 or ceiling) over a rectangle.
@@ -55,7 +55,7 @@ struct HorizontalSurface {
   Eigen::Vector2d min{0, 0};  ///< lower corner (m)
   Eigen::Vector2d max{1, 1};  ///< upper corner (m)
   double z = 0.0;             ///< height (m)
-  Material material;
+  Material material;          ///< texture and colour
 };
 
 /// A flat rectangular picture: centre, facing direction and size. The picture's
@@ -73,7 +73,7 @@ struct Box {
   Eigen::Vector2d center{0, 0};      ///< (m)
   Eigen::Vector3d size{0.5, 0.5, 0.5}; ///< x, y, z extents before the yaw rotation (m)
   double yaw = 0.0;                  ///< (rad)
-  Material material;
+  Material material;                 ///< texture and colour of every face
 };
 
 /// A point light (lighting is baked per vertex: Lambert, no shadows).
@@ -87,14 +87,14 @@ struct Light {
 struct World {
   std::string name;            ///< informative
   std::string source;          ///< file it was loaded from (informative)
-  std::vector<TextureSpec> textures;
-  std::vector<Wall> walls;
+  std::vector<TextureSpec> textures;  ///< textures the materials refer to by name
+  std::vector<Wall> walls;            ///< vertical walls
   HorizontalSurface floor;     ///< z = 0
-  bool has_ceiling = true;
+  bool has_ceiling = true;     ///< false: open sky (no ceiling drawn)
   HorizontalSurface ceiling;   ///< seen from below
-  std::vector<Poster> posters;
-  std::vector<Box> boxes;
-  std::vector<Light> lights;
+  std::vector<Poster> posters;  ///< textured rectangles on walls
+  std::vector<Box> boxes;       ///< obstacles
+  std::vector<Light> lights;    ///< point lights
   double ambient = 0.5;        ///< ambient light level (dimensionless, 0-1)
   Pose2D spawn;                ///< default robot pose
 

@@ -41,7 +41,7 @@ struct RecordedKeyImage {
   cv::Mat image;           ///< 8-bit gray
   Odometry odometry;       ///< wheel odometry when it was taken
   double timestamp = 0.0;  ///< (s)
-  int frame_index = 0;
+  int frame_index = 0;     ///< index of its frame in the stream
   int verified_matches = 0;  ///< verified correspondences with the previous key image (0 for the first)
   bool hypothesis2 = true;   ///< the selector verified Hypothesis 2 with the previous key image
   KeyFeatures features;      ///< features detected when it was stored (empty: detect in buildMemory)
@@ -49,8 +49,8 @@ struct RecordedKeyImage {
 
 /// A recorded visual path.
 struct RecordedPath {
-  std::string name;
-  std::vector<RecordedKeyImage> keys;
+  std::string name;                    ///< path name
+  std::vector<RecordedKeyImage> keys;  ///< key images, in order
   int frames = 0;  ///< frames seen
   int hypothesis2_violations = 0;  ///< key images stored without enough verified correspondences
 };
@@ -58,6 +58,7 @@ struct RecordedPath {
 /// Records the key images of one path from a stream of frames and odometry.
 class PathRecorder {
  public:
+  /// Records path `name` seen through `rig`.
   PathRecorder(const CameraRig& rig, const TeachOptions& options, const std::string& name);
   ~PathRecorder();
   PathRecorder(const PathRecorder&) = delete;
@@ -76,18 +77,19 @@ class PathRecorder {
 
 /// What buildMemory() did.
 struct TeachReport {
+  /// One taught path.
   struct PathInfo {
-    std::string name;
-    int path_id = -1;
-    int key_images = 0;
-    int frames = 0;
+    std::string name;    ///< path name
+    int path_id = -1;    ///< its id in the memory
+    int key_images = 0;  ///< key images stored
+    int frames = 0;      ///< frames seen
     int dk_estimated = 0;   ///< key images whose dk was estimated
     int hypothesis2_violations = 0;  ///< see RecordedPath
-    double length_odometry_m = 0.0;
+    double length_odometry_m = 0.0;  ///< path length from odometry (m)
   };
-  std::vector<PathInfo> paths;
-  int junctions = 0;
-  ConnectivityReport connectivity;
+  std::vector<PathInfo> paths;      ///< one per path, in order
+  int junctions = 0;                ///< junctions found between paths
+  ConnectivityReport connectivity;  ///< reachability over the memory's graph
   /// Human-readable summary (several lines).
   std::string text() const;
 };

@@ -31,9 +31,9 @@ struct PatternCorrespondenceOptions {
   /// key-image pose with these spreads (px, rad, scale) over this many
   /// iterations on the first image.
   double acquire_spread_xy = 10.0;
-  double acquire_spread_theta = 0.05;
-  double acquire_spread_s = 0.05;
-  int acquire_iterations = 6;
+  double acquire_spread_theta = 0.05;  ///< (rad)
+  double acquire_spread_s = 0.05;      ///< scale spread (relative)
+  int acquire_iterations = 6;          ///< iterations on the first image
   /// Fewer patterns tracked (not lost) than this: the target is lost (count, >= 1).
   int min_patterns = 2;
   /// Throws InputError naming every bad field and value (nested options included).
