@@ -26,12 +26,14 @@
 
 namespace {
 
-/// Frames from cv::VideoCapture, converted to 8-bit gray, timestamped with a
-/// steady clock (s since the first frame).
+/// Frames from cv::VideoCapture, converted to 8-bit gray. A live camera is
+/// timestamped with a steady clock, a video file with its frame times (s since
+/// the first frame), so a file replays at its recorded rate however fast it runs.
 class VideoCaptureSource : public vmnav::ImageSource {
  public:
   VideoCaptureSource(const std::string& source, int width, int height) : width_(width), height_(height) {
     const bool is_index = !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
+    live_ = is_index;
     if (is_index ? !capture_.open(std::stoi(source)) : !capture_.open(source))
       throw vmnav::InputError(source, "", "cannot open camera or video");
   }
@@ -39,11 +41,16 @@ class VideoCaptureSource : public vmnav::ImageSource {
   std::optional<vmnav::Frame> next() override {
     cv::Mat bgr;
     if (!capture_.read(bgr) || bgr.empty()) return std::nullopt;
-    const auto now = std::chrono::steady_clock::now();
-    if (index_ == 0) t0_ = now;
     vmnav::Frame frame;
     frame.index = index_++;
-    frame.timestamp = std::chrono::duration<double>(now - t0_).count();
+    if (live_) {
+      const auto now = std::chrono::steady_clock::now();
+      if (frame.index == 0) t0_ = now;
+      frame.timestamp = std::chrono::duration<double>(now - t0_).count();
+    } else {
+      const double fps = capture_.get(cv::CAP_PROP_FPS);
+      frame.timestamp = frame.index / (fps > 0 ? fps : 30.0);
+    }
     if (bgr.channels() == 1) frame.image = bgr; else cv::cvtColor(bgr, frame.image, cv::COLOR_BGR2GRAY);
     if (frame.image.cols != width_ || frame.image.rows != height_)
       throw vmnav::InputError("", "", "frame is " + std::to_string(frame.image.cols) + "x" +
@@ -56,6 +63,7 @@ class VideoCaptureSource : public vmnav::ImageSource {
   cv::VideoCapture capture_;
   int width_;
   int height_;
+  bool live_ = false;
   int index_ = 0;
   std::chrono::steady_clock::time_point t0_;
 };
