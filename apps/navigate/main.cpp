@@ -46,6 +46,7 @@ struct Args {
   double convergence = 0.3;
   double rate = 30.0;
   double noise = 0.0;
+  double switch_distance = 0.25;
 };
 
 void printSummary(const MissionSummary& s, const std::string& out) {
@@ -108,8 +109,8 @@ int run(int argc, char** argv) {
   cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
   cli.add_option("--memory", a.memory, "visual memory directory (written by vmnav-teach)")->capture_default_str();
   cli.add_option("--start", a.start,
-                 "true start pose x,y,yaw_deg in the world (m, m, deg); default: the world's spawn pose "
-                 "(in the default world: 0.2 m left of and 10 deg off the start of path P0)");
+                 "true start pose x,y,yaw_deg in the world (m, m, deg); default: 0.2 m to the left of and "
+                 "10 deg off the world's spawn pose (the start of path P0 in the default world)");
   cli.add_option("--goal", a.goal, "goal: key image id, PATH:INDEX (e.g. P1:-1, P1:mid) or an image file")
       ->capture_default_str();
   cli.add_option("--out", a.out, "run directory for log.csv, summary.json, plots")->capture_default_str();
@@ -128,6 +129,9 @@ int run(int argc, char** argv) {
   cli.add_option("--convergence-distance", a.convergence, "controller convergence distance L (m)")
       ->capture_default_str();
   cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
+  cli.add_option("--switch-distance", a.switch_distance,
+                 "a key image counts as reached this far before it (m): the next one becomes the target")
+      ->capture_default_str();
   cli.add_option("--noise", a.noise, "simulated sensor noise std (gray levels)")->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
@@ -142,6 +146,7 @@ int run(int argc, char** argv) {
   nopt.control.speed = a.speed;
   nopt.control.convergence_distance = a.convergence;
   nopt.mission_timeout = a.timeout;
+  nopt.switch_distance = a.switch_distance;
   nopt.homography.seed = a.seed;
   nopt.validate();
   const int goal = resolveGoal(memory, a.goal);
@@ -160,7 +165,10 @@ int run(int argc, char** argv) {
     auto v = app::parseNumbers(a.start, "--start", 3);
     start = {v[0], v[1], v[2] * M_PI / 180.0};
   } else {
-    start = world.spawn;
+    // The default mission starts 0.2 m to the left of and 10 deg off the world's
+    // spawn pose (the start of the first taught path in the default world).
+    const Pose2D& sp = world.spawn;
+    start = {sp.x - 0.2 * std::sin(sp.yaw), sp.y + 0.2 * std::cos(sp.yaw), sp.yaw + 10.0 * M_PI / 180.0};
   }
 
   SimMissionConfig cfg;

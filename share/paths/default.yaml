@@ -8,7 +8,7 @@ paths:
   - name: P0
     speed: 0.2
     turn_radius: 0.8
-    waypoints: [[1.4, 1.3], [3.4, 1.3], [3.4, 3.8], [9.5, 3.8], [9.5, 6.0]]
+    waypoints: [[2.0, 1.3], [3.4, 1.3], [3.4, 3.8], [9.5, 3.8], [9.5, 6.0]]
   # Loop in room B, back through the corridor (westbound lane y = 4.2) into room A.
   - name: P1
     speed: 0.2
@@ -17,5 +17,5 @@ paths:
   # U-turn in room A back to the start of P0 (heading east).
   - name: P2
     speed: 0.2
-    turn_radius: 0.6
-    waypoints: [[3.0, 4.2], [0.8, 4.2], [0.8, 1.3], [1.4, 1.3]]
+    turn_radius: 0.7
+    waypoints: [[3.0, 4.2], [1.0, 4.2], [1.0, 1.3], [2.0, 1.3]]

@@ -6,8 +6,7 @@
 # front of the wall faces. Format: share/worlds/README.md.
 name: two rooms and a corridor
 ambient: 0.45
-# The default mission starts 0.2 m to the left of and 10 deg off the start of P0.
-spawn: {x: 1.4, y: 1.5, yaw_deg: 10}
+spawn: {x: 2.0, y: 1.3, yaw_deg: 0}
 
 textures:
   # Real photographs (share/textures/LICENSE.md).
@@ -26,9 +25,7 @@ textures:
   b_north:  {generator: shapes, seed: 18, size: [1536, 768], color_a: [210, 200, 140], color_b: [60, 70, 90]}
   b_west1:  {generator: wood,   seed: 19, size: [1024, 768], color_a: [170, 150, 120], color_b: [60, 50, 40], scale: 0.8}
   b_west2:  {generator: wood,   seed: 29, size: [1024, 768], color_a: [160, 150, 130], color_b: [50, 50, 45], scale: 0.8}
-  # The floor: a dense, non-repeating pattern (a printed carpet), so that the
-  # floor plane gives many features near the robot.
-  floor:    {generator: shapes, seed: 20, size: [2048, 2048], color_a: [200, 190, 175], color_b: [45, 45, 50], scale: 0.45}
+  floor:    {generator: tiles,  seed: 20, size: [1024, 1024], color_a: [200, 190, 175], color_b: [45, 45, 50]}
   ceiling:  {generator: noise,  seed: 21, size: [512, 512], color_a: [235, 235, 230], color_b: [120, 120, 125], scale: 0.5}
   crate:    {generator: wood,   seed: 22, size: [512, 512], color_a: [185, 150, 100], color_b: [80, 55, 30], scale: 0.75}
   # Posters: generated high-contrast pictures, all different.
@@ -67,7 +64,7 @@ walls:
   - {from: [7, 8], to: [7, 5], texture: b_west1, tile: [3.33, 2.5]}
   - {from: [7, 3], to: [7, 0], texture: b_west2, tile: [3.33, 2.5]}
 
-floor: {texture: floor, tile: 3.0}
+floor: {texture: floor, tile: 1.6}
 ceiling: {texture: ceiling, tile: 2.0, height: 2.5}
 
 posters:

@@ -49,7 +49,7 @@ struct NavigatorOptions {
   int min_correspondences = 20;   ///< fewer homography inliers: no safe estimate this frame
   double max_state_jump = 0.15;   ///< larger frame-to-frame change of s or y: estimate rejected (m)
   double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
-  double switch_distance = 0.10;  ///< an intermediate key image is reached when s > -this (m)
+  double switch_distance = 0.25;  ///< an intermediate key image is reached when s > -this (m)
   double hold_time = 0.4;         ///< keep the last command this long without an estimate (s)
   double lost_timeout = 1.0;      ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0;///< relocalization attempts this long before giving up (s)
