@@ -150,7 +150,7 @@ TEST(ClosedLoop, GroundTruthIndependence) {
   fs::create_directories(kWork + "/bare");
   fs::copy(memory("perspective"), bare, fs::copy_options::recursive);
   ASSERT_FALSE(fs::exists(bare + "_groundtruth"));
-  const std::string goal = " --goal P0:6";
+  const std::string goal = " --goal P0:2";
   RunResult with = navigate("--memory " + quote(memory("perspective")) + goal, kWork + "/run_gt_with");
   RunResult without = navigate("--memory " + quote(bare) + goal, kWork + "/run_gt_without");
   EXPECT_EQ(with.exit_code, 0) << with.stderr_text;

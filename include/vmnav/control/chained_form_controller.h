@@ -16,7 +16,7 @@ struct VelocityCommand {
 
 /// Options of ChainedFormController.
 struct ChainedFormControllerOptions {
-  double convergence_distance = 0.3;  ///< L (m): Kp = 1/L^2, Kd = 2/L (critical damping)
+  double convergence_distance = 1.0;  ///< L (m): Kp = 1/L^2, Kd = 2/L (critical damping)
   double speed = 0.2;                 ///< nominal longitudinal speed V (m/s)
   double max_omega = 0.6;             ///< |omega| saturation (rad/s)
   double max_accel = 0.5;             ///< speed change limit (m/s^2)

@@ -40,6 +40,8 @@ struct BearingControllerOptions {
 
 /// Options of Navigator. Defaults work for the shipped cameras at 0.2 m/s and 30 Hz.
 struct NavigatorOptions {
+  /// Defaults; the control law converges over L = 0.3 m (key images are 0.3-1 m apart).
+  NavigatorOptions() { control.convergence_distance = 0.3; }
   TrackerKind tracker = TrackerKind::kFeatures;               ///< how correspondences are found
   ControllerKind controller = ControllerKind::kChainedForm;   ///< steering law
   ChainedFormControllerOptions control;        ///< the law and speed profile
