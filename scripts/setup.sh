@@ -17,7 +17,7 @@ packages=(
   libode-dev libosmesa6-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
-  gnuplot-nox graphviz ffmpeg doxygen
+  gnuplot-nox graphviz doxygen
 )
 
 missing=()
