@@ -12,6 +12,31 @@ namespace vmnav {
 
 namespace {
 VelocityCommand stopCommand() { return {0.0, 0.0}; }
+
+double wrapPi(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+/// Motion from odometry pose `a` to `b`, in the robot frame at `a` (dx, dy, dyaw).
+Eigen::Vector3d odometryDelta(const Odometry& a, const Odometry& b) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return {c * dx + s * dy, -s * dx + c * dy, wrapPi(b.yaw - a.yaw)};
+}
+
+/// Pose `p` (x, y, yaw) moved by `d` expressed in its own frame.
+Eigen::Vector3d compose(const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
+  const double c = std::cos(p.z()), s = std::sin(p.z());
+  return {p.x() + c * d.x() - s * d.y(), p.y() + s * d.x() + c * d.y(), wrapPi(p.z() + d.z())};
+}
+
+/// The inverse of a planar pose.
+Eigen::Vector3d inversePose(const Eigen::Vector3d& p) {
+  const double c = std::cos(p.z()), s = std::sin(p.z());
+  return {-c * p.x() - s * p.y(), s * p.x() - c * p.y(), wrapPi(-p.z())};
+}
 }  // namespace
 
 ControllerKind parseControllerKind(const std::string& text, const std::string& option) {
@@ -81,6 +106,12 @@ struct Navigator::Impl {
   PlanarState last_state;
   bool has_last_state = false;
   int rejected = 0;
+  // Dead reckoning between visual estimates: the robot's pose in the target key
+  // frame, propagated with wheel odometry.
+  bool have_pred = false;
+  Eigen::Vector3d pred = Eigen::Vector3d::Zero();  // (s, y, theta)
+  Odometry pred_odo;
+  double pred_travel = 0.0;  // m driven since the last visual estimate
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
   Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
@@ -153,6 +184,7 @@ bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& repo
     return false;
   }
   route_ = std::move(route);
+  impl_->have_pred = false;
   std::ostringstream os;
   os << "localized at key image " << loc.key_id << " (score " << loc.score << "), route of " << route_.size()
      << " key images";
@@ -276,6 +308,21 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
   }
 
   bool ok = measure(frame.image, report);
+  Impl& im = *impl_;
+  auto updatePrediction = [&]() {
+    if (ok) {
+      im.pred = {report.state.s, report.state.y, report.state.theta};
+      im.pred_odo = odometry;
+      im.have_pred = true;
+      im.pred_travel = 0.0;
+    } else if (im.have_pred) {
+      const Eigen::Vector3d d = odometryDelta(im.pred_odo, odometry);
+      im.pred = compose(im.pred, d);
+      im.pred_odo = odometry;
+      im.pred_travel += d.head<2>().norm();
+    }
+  };
+  updatePrediction();
   // Advance the target while the current one is reached (or passed).
   const bool chained = options_.controller == ControllerKind::kChainedForm;
   for (int guard = 0; guard < 4; ++guard) {
@@ -283,14 +330,25 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     if (final_target) break;
     bool reached = false;
     if (chained) {
-      reached = ok && report.state.s > -options_.switch_distance;
+      const bool dead_reckoning = !ok && im.have_pred && im.pred_travel < options_.max_dead_reckoning;
+      reached = (ok && report.state.s > -options_.switch_distance) ||
+                (dead_reckoning && im.pred.x() > -options_.switch_distance);
     } else {
       const double travelled =
           std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
       reached = travelled >= target_odometric_distance_ - options_.switch_distance;
     }
     if (!reached) break;
+    // The predicted pose in the next key image's frame, when the taught odometry links them.
+    const RouteStep& cur_step = route_.steps[route_pos_];
+    const RouteStep& next_step = route_.steps[route_pos_ + 1];
+    const bool linked = next_step.path_id == cur_step.path_id && next_step.index == cur_step.index + 1;
+    const Eigen::Vector3d next_in_cur = memory_.keyImage(next_step.key_id).odo_from_previous;
+    const bool keep_pred = im.have_pred && linked;
+    const Eigen::Vector3d pred_next = compose(inversePose(next_in_cur), im.pred);
     setTarget(route_pos_ + 1);
+    im.have_pred = keep_pred;
+    im.pred = pred_next;
     target_odometry_start_ = odometry;
     report.switched = true;
     report.cur_points.clear();
@@ -298,8 +356,10 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     report.inliers = 0;
     report.estimate_ok = false;
     ok = measure(frame.image, report);
+    if (ok) updatePrediction();
   }
-  if (!ok && route_pos_ + 1 < route_.size() && chained &&
+  const bool dead_reckoning = !ok && chained && im.have_pred && im.pred_travel < options_.max_dead_reckoning;
+  if (!ok && !dead_reckoning && route_pos_ + 1 < route_.size() && chained &&
       frame.timestamp - last_estimate_time_ > options_.hold_time) {
     // The target is not usable: try the next key image of the route.
     const int saved = route_pos_;
@@ -311,9 +371,27 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
       report.switched = true;
       report.event = "skipped key image " + std::to_string(route_.steps[saved].key_id);
       target_odometry_start_ = odometry;
+      updatePrediction();
     } else {
       setTarget(saved);
     }
+  }
+  if (dead_reckoning && !ok) {
+    // Keep steering on the state predicted from the last visual estimate and the
+    // wheel odometry while the correspondence source re-acquires the target.
+    PlanarState predicted;
+    predicted.s = im.pred.x();
+    predicted.y = im.pred.y();
+    predicted.theta = im.pred.z();
+    const bool final_target = route_pos_ + 1 >= route_.size();
+    ControlOutput out = impl_->controller.compute(predicted, final_target, dt);
+    report.command = out.goal_reached ? VelocityCommand{0.0, 0.0} : out.command;
+    report.target_key = route_.steps[route_pos_].key_id;
+    report.route_position = route_pos_;
+    if (report.event.empty()) report.event = "dead reckoning";
+    last_estimate_time_ = frame.timestamp;
+    last_command_ = report.command;
+    return finish();
   }
 
   const bool final_target = route_pos_ + 1 >= route_.size();

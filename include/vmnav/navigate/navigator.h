@@ -53,6 +53,9 @@ struct NavigatorOptions {
   double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
   double switch_distance = 0.25;  ///< an intermediate key image is reached when s > -this (m)
   double hold_time = 0.4;         ///< keep the last command this long without an estimate (s)
+  /// Without a visual estimate, keep steering on the state predicted from the
+  /// last estimate and wheel odometry for at most this distance (m); 0: never.
+  double max_dead_reckoning = 0.8;
   double lost_timeout = 1.0;      ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0;///< relocalization attempts this long before giving up (s)
   int max_relocalizations = 20;   ///< give up after this many stop/relocalize cycles
