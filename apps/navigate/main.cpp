@@ -31,7 +31,7 @@ struct Args {
   std::string world = "default";
   std::string memory = "out/memory";
   std::string start;  // empty: the mission default
-  std::string goal = "P1:9";
+  std::string goal = "P1:2";
   std::string out = "out/run";
   std::string camera;  // empty: the memory's camera
   std::string tracker = "features";
