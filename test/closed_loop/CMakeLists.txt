@@ -33,6 +33,7 @@ target_compile_definitions(closed_loop_test PRIVATE
 # name : gtest filter : fixtures
 set(cl_cases
   "perspective_mission:ClosedLoop.PerspectiveDefaultMission:teach_perspective"
+  "perspective_mission_completes:ClosedLoop.PerspectiveMissionCompletes:teach_perspective"
   "catadioptric_mission:ClosedLoop.CatadioptricDefaultMission:teach_catadioptric"
   "calibration_error_perspective:ClosedLoop.PerspectiveCalibrationError:teach_perspective"
   "calibration_error_catadioptric:ClosedLoop.CatadioptricCalibrationError:teach_catadioptric"
