@@ -19,13 +19,6 @@ double wrapPi(double a) {
   return a;
 }
 
-/// Motion from odometry pose `a` to `b`, in the robot frame at `a` (dx, dy, dyaw).
-Eigen::Vector3d odometryDelta(const Odometry& a, const Odometry& b) {
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return {c * dx + s * dy, -s * dx + c * dy, wrapPi(b.yaw - a.yaw)};
-}
-
 /// Pose `p` (x, y, yaw) moved by `d` expressed in its own frame.
 Eigen::Vector3d compose(const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
   const double c = std::cos(p.z()), s = std::sin(p.z());

@@ -14,19 +14,6 @@
 namespace vmnav {
 namespace {
 
-double wrap(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
-
-/// (dx, dy, dyaw) of odometry pose `b` in the robot frame of `a`.
-Eigen::Vector3d relativeOdometry(const Odometry& a, const Odometry& b) {
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return {c * dx + s * dy, -s * dx + c * dy, wrap(b.yaw - a.yaw)};
-}
-
 vpHomogeneousMatrix planarMotion(const Eigen::Vector3d& d) {
   vpHomogeneousMatrix M;
   M.buildFrom(vpTranslationVector(d.x(), d.y(), 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, d.z())));
@@ -146,7 +133,7 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
       k.features = r.features.keypoints.empty() ? detectFeatures(k.image, mask, options.features) : r.features;
       k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, memory.descriptor_options);
       if (i > 0) {
-        k.odo_from_previous = relativeOdometry(rp.keys[i - 1].odometry, r.odometry);
+        k.odo_from_previous = odometryDelta(rp.keys[i - 1].odometry, r.odometry);
         const double dist = k.odo_from_previous.head<2>().norm();
         length += dist;
         if (options.max_curvature > 0) {

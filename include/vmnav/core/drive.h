@@ -2,6 +2,8 @@
 /// @file
 /// The abstract robot base: a command sink and wheel odometry.
 
+#include <Eigen/Core>
+
 #include "vmnav/control/chained_form_controller.h"
 
 namespace vmnav {
@@ -13,6 +15,10 @@ struct Odometry {
   double y = 0.0;          ///< (m)
   double yaw = 0.0;        ///< (rad)
 };
+
+/// The motion from odometry pose `a` to pose `b`, expressed in the robot frame at
+/// `a`: (dx, dy, dyaw) in (m, m, rad), dyaw wrapped to (-pi, pi].
+Eigen::Vector3d odometryDelta(const Odometry& a, const Odometry& b);
 
 /// A differential-drive base. The simulator and a real robot implement it.
 class Drive {
