@@ -40,16 +40,11 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
 
   std::vector<StampedPose> repeated;
   std::vector<double> switch_times;
-  std::size_t route_size_seen = 0;
-  const Route* last_route = nullptr;
   bool collided = false;
   auto on_frame = [&](const Frame& frame, const NavigationStepReport& report) {
-    if (&navigator.route() != last_route || navigator.route().size() != static_cast<int>(route_size_seen) ||
-        report.event.rfind("replanned", 0) == 0 || report.event.rfind("localized", 0) == 0) {
-      evaluator.setRoute(navigator.route());
-      last_route = &navigator.route();
-      route_size_seen = navigator.route().size();
-    }
+    // The navigator (re)plans exactly when it localizes: the taught segments of
+    // every route it follows count for the lateral error.
+    if (report.event.find("localized at key image") != std::string::npos) evaluator.setRoute(navigator.route());
     const Pose2D wPr = sim.groundTruthPose();
     collided = collided || sim.collided();
     evaluator.add(report, wPr, drive.odometry());

@@ -1,8 +1,6 @@
 #include "vmnav/navigate/key_state_estimator.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -98,9 +96,6 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     // Is the plane the floor? n_k points from the key camera to the plane.
     const Eigen::Vector3d n_r = rRc_ * est.solution.nk;
     const bool is_floor = -n_r.z() > std::cos(options_.floor_max_tilt);
-    if (std::getenv("VMNAV_DEBUG_EST"))
-      std::fprintf(stderr, "attempt %zu subset %zu inliers %d n_r %.3f %.3f %.3f floor %d\n", attempt, idx.size(),
-                   H.num_inliers, n_r.x(), n_r.y(), n_r.z(), is_floor);
     if (floor_attempt && !is_floor) continue;
     if (is_floor && camera_height > 0.05) {
       // The floor's normal and distance are known from rMc: refine the planar
