@@ -71,7 +71,9 @@ void expectInputError(const std::function<void()>& load, const fs::path& file, c
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(file.filename().string()), std::string::npos) << "message does not name the file: " << msg;
-    if (!field.empty()) EXPECT_NE(msg.find(field), std::string::npos) << "message does not name '" << field << "': " << msg;
+    if (!field.empty()) {
+      EXPECT_NE(msg.find(field), std::string::npos) << "message does not name '" << field << "': " << msg;
+    }
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "message is not one line: " << msg;
   } catch (const std::exception& e) {
     ADD_FAILURE() << "not an InputError: " << e.what();

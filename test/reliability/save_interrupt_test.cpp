@@ -11,8 +11,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -35,7 +37,7 @@ struct Child {
   pid_t pid = -1;
   FILE* out = nullptr;
 
-  Child(const std::vector<std::string>& args) {
+  explicit Child(const std::vector<std::string>& args) {
     int fds[2];
     if (pipe(fds) != 0) throw std::runtime_error("pipe");
     pid = fork();
