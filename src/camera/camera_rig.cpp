@@ -64,14 +64,27 @@ vpRotationMatrix downLooking() {
   return R;
 }
 
+/// Largest accepted image side (px); larger values are typos or corrupt files.
+constexpr double kMaxImageSide = 1 << 16;
+
+/// An image side read from a file: an integer in [1, kMaxImageSide] px.
+int imageSide(double v, const std::string& file, const std::string& field) {
+  if (!(v >= 1.0 && v <= kMaxImageSide) || v != std::floor(v))
+    throw InputError(file, field, "must be an integer in [1, " + std::to_string(static_cast<int>(kMaxImageSide)) +
+                                      "] px, got " + formatValue(v));
+  return static_cast<int>(v);
+}
+
 CentralCameraParameters parseInlineIntrinsics(const std::string& file, const YAML::Node& n) {
   using namespace yamlio;
   CentralCameraParameters p;
   if (!n.IsMap()) fail(file, n, "intrinsics", "expected a map");
-  p.width = static_cast<int>(getInt(file, require(file, n, "image_width", "intrinsics.image_width"),
-                                    "intrinsics.image_width"));
-  p.height = static_cast<int>(getInt(file, require(file, n, "image_height", "intrinsics.image_height"),
-                                     "intrinsics.image_height"));
+  p.width = imageSide(static_cast<double>(getInt(file, require(file, n, "image_width", "intrinsics.image_width"),
+                                                 "intrinsics.image_width")),
+                      file, "intrinsics.image_width");
+  p.height = imageSide(static_cast<double>(getInt(file, require(file, n, "image_height", "intrinsics.image_height"),
+                                                  "intrinsics.image_height")),
+                       file, "intrinsics.image_height");
   p.xi = optDouble(file, n, "xi", "intrinsics.xi", 0.0);
   p.gx = getDouble(file, require(file, n, "gx", "intrinsics.gx"), "intrinsics.gx");
   p.gy = getDouble(file, require(file, n, "gy", "intrinsics.gy"), "intrinsics.gy");
@@ -244,8 +257,8 @@ CentralCamera loadOmnidirCamera(const std::string& path) {
     const cv::FileNode wn = fs["image_width"], hn = fs["image_height"];
     if (wn.empty()) throw InputError(path, "image_width", "missing image size");
     if (hn.empty()) throw InputError(path, "image_height", "missing image size");
-    p.width = static_cast<int>(readFsScalar(wn, path, "image_width"));
-    p.height = static_cast<int>(readFsScalar(hn, path, "image_height"));
+    p.width = imageSide(readFsScalar(wn, path, "image_width"), path, "image_width");
+    p.height = imageSide(readFsScalar(hn, path, "image_height"), path, "image_height");
     const cv::FileNode mn = fs["min_elevation_deg"], mx = fs["max_elevation_deg"];
     if (!mn.empty() || !mx.empty()) {
       p.has_elevation_limits = true;
