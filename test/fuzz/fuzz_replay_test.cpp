@@ -27,6 +27,13 @@ class FuzzReplay : public ::testing::TestWithParam<std::pair<Target, std::string
 TEST_P(FuzzReplay, EveryInputLoadsOrThrowsInputError) {
   const auto& [target, name] = GetParam();
   int files = 0;
+  if (target == Target::kMemory) {
+    // The index of the harness's own valid memory is always a seed.
+    setUp(target);
+    const std::vector<std::uint8_t> bytes = readBytes(fs::path(scratchDir()) / "memory" / "memory.yaml");
+    EXPECT_TRUE(runLoader(target, bytes.data(), bytes.size()));
+    ++files;
+  }
   for (const char* kind : {"corpus", "regressions"}) {
     const fs::path dir = fs::path(VMNAV_FUZZ_INPUT_DIR) / kind / name;
     if (!fs::is_directory(dir)) continue;
