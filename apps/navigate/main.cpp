@@ -149,11 +149,15 @@ int run(int argc, char** argv) {
   nopt.switch_distance = a.switch_distance;
   nopt.homography.seed = a.seed;
   nopt.validate();
+  // The world is only read in simulation; check it before the goal so that a bad
+  // world file is reported as such.
+  std::optional<World> world_file;
+  if (a.images.empty()) world_file = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
   const int goal = resolveGoal(memory, a.goal);
 
   if (!a.images.empty()) return runOffline(a, memory, nav_rig, nopt, goal);
 
-  const World world = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  const World& world = *world_file;
   std::optional<TeachGroundTruth> truth;
   if (!a.no_groundtruth) {
     const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;

@@ -1,18 +1,34 @@
 #include "core/yaml_reader_internal.h"
 
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <sstream>
 
 namespace vmnav {
 namespace yamlio {
 
-YAML::Node loadFile(const std::string& path) {
+namespace fs = std::filesystem;
+
+std::string readTextFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) {
+    if (ec == std::errc::no_such_file_or_directory) throw InputError(path, "", "missing: no such file");
+    throw InputError(path, "", "cannot open file for reading: " + ec.message());
+  }
+  if (fs::is_directory(st)) throw InputError(path, "", "is a directory, expected a file");
+  if (!fs::is_regular_file(st)) throw InputError(path, "", "not a regular file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file for reading");
+  if (!in) throw InputError(path, "", "cannot open file for reading (permissions?)");
   std::stringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw InputError(path, "", "read error");
-  const std::string text = ss.str();
+  return ss.str();
+}
+
+YAML::Node loadFile(const std::string& path) {
+  const std::string text = readTextFile(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, "", "file is empty");
   try {
     YAML::Node n = YAML::Load(text);

@@ -16,6 +16,10 @@ namespace yamlio {
 /// Loads a YAML file; throws InputError on missing/unreadable/invalid files.
 YAML::Node loadFile(const std::string& path);
 
+/// Reads a whole regular file. Throws InputError naming `path` when it is missing,
+/// a directory, a symlink loop, unreadable or fails while reading.
+std::string readTextFile(const std::string& path);
+
 /// "file:line" for a node (line is 1-based), or just file when unknown.
 std::string where(const std::string& file, const YAML::Node& node);
 

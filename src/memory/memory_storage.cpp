@@ -22,6 +22,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "core/yaml_reader_internal.h"
 #include "vmnav/core/error.h"
 
 #ifndef RENAME_EXCHANGE
@@ -443,10 +444,12 @@ VisualMemory loadMemory(const std::string& dir_in) {
   if (!fs::is_directory(dir)) throw InputError(dir_in, "", "not a directory (a visual memory is a directory)");
   const fs::path index_path = dir / kIndexFile;
   const Yaml y{index_path.string()};
-  if (!fs::exists(index_path)) throw InputError(y.file, "", "missing: not a visual memory");
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(index_path, ec))) throw InputError(y.file, "", "missing: not a visual memory");
+  const std::string index_text = yamlio::readTextFile(y.file);
   YAML::Node doc;
   try {
-    doc = YAML::LoadFile(y.file);
+    doc = YAML::Load(index_text);
   } catch (const YAML::ParserException& e) {
     throw InputError(y.file, "", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   } catch (const YAML::Exception& e) {

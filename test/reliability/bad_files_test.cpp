@@ -102,8 +102,11 @@ void commonCases(const std::string& name, const fs::path& valid, const std::stri
   {
     SCOPED_TRACE("truncated");
     const fs::path f = dir / ("truncated" + ext);
-    // Cut in the middle of a line, past the header comments.
-    writeText(f, text.substr(0, text.size() * 2 / 3 - 3));
+    // Cut inside the last flow sequence or XML element opened before two thirds
+    // of the file, so that what remains is not itself a valid (shorter) file.
+    std::size_t cut = text.find_last_of("[<", text.size() * 2 / 3);
+    cut = cut == std::string::npos ? text.size() * 2 / 3 : cut + 3;
+    writeText(f, text.substr(0, cut));
     expectInputError([&] { load(f); }, f);
   }
   {
