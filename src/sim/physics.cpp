@@ -39,6 +39,10 @@ struct RobotPhysics::Impl {
   RobotOptions opt;
   double step = 0.001;
   dWorldID world = nullptr;
+  // Each world steps with its own (self-threaded) threading implementation: ODE's
+  // global default one is shared by every world and breaks when worlds step in
+  // parallel threads (the trials run one simulator per thread).
+  dThreadingImplementationID threading = nullptr;
   dSpaceID statics = nullptr;
   dSpaceID robot_space = nullptr;
   dJointGroupID contacts = nullptr;
@@ -168,6 +172,9 @@ RobotPhysics::RobotPhysics(const World& world, const RobotOptions& robot, double
   m.opt = robot;
   m.step = step;
   m.world = dWorldCreate();
+  m.threading = dThreadingAllocateSelfThreadedImplementation();
+  if (m.threading)
+    dWorldSetStepThreadingImplementation(m.world, dThreadingImplementationGetFunctions(m.threading), m.threading);
   dWorldSetGravity(m.world, 0, 0, -9.81);
   dWorldSetERP(m.world, 0.2);
   dWorldSetCFM(m.world, 1e-6);
@@ -203,6 +210,7 @@ RobotPhysics::~RobotPhysics() {
   dSpaceDestroy(m.robot_space);
   dSpaceDestroy(m.statics);
   dWorldDestroy(m.world);
+  if (m.threading) dThreadingFreeImplementation(m.threading);
 }
 
 void RobotPhysics::reset(const Pose2D& wPr) {
