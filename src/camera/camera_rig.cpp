@@ -219,6 +219,31 @@ CentralCamera loadVispXmlCamera(const std::string& path, const std::string& came
   return CentralCamera::fromVisp(cam, w, h, path);
 }
 
+/// Reads a small OpenCV matrix node (at most 16 elements): the declared size of an
+/// `!!opencv-matrix` is checked before cv::read allocates it, so a corrupt file
+/// cannot ask for gigabytes.
+static cv::Mat readSmallMatrix(const cv::FileNode& n, const std::string& path, const std::string& field) {
+  if (n.isMap()) {
+    const cv::FileNode r = n["rows"], c = n["cols"];
+    if (!r.isInt() || !c.isInt()) throw InputError(path, field, "expected an opencv-matrix with integer rows and cols");
+    const int rows = static_cast<int>(r), cols = static_cast<int>(c);
+    if (rows < 1 || cols < 1 || rows > 16 || cols > 16 || rows * cols > 16)
+      throw InputError(path, field, "matrix size " + std::to_string(rows) + "x" + std::to_string(cols) +
+                                        " is out of range (at most 16 elements)");
+    const cv::FileNode d = n["data"];
+    if (!d.isSeq() || static_cast<int>(d.size()) != rows * cols)
+      throw InputError(path, field, "data must hold rows*cols = " + std::to_string(rows * cols) + " numbers");
+  } else if (n.isSeq()) {
+    if (n.size() < 1 || n.size() > 16) throw InputError(path, field, "expected at most 16 numbers");
+  } else {
+    throw InputError(path, field, "expected a matrix");
+  }
+  cv::Mat m;
+  n >> m;
+  if (m.empty() || m.total() > 16) throw InputError(path, field, "not a readable matrix");
+  return m;
+}
+
 CentralCamera loadOmnidirCamera(const std::string& path) {
   cv::FileStorage fs;
   try {
@@ -231,8 +256,7 @@ CentralCamera loadOmnidirCamera(const std::string& path) {
     CentralCameraParameters p;
     const cv::FileNode Kn = fs["camera_matrix"];
     if (Kn.empty()) throw InputError(path, "camera_matrix", "missing required field");
-    cv::Mat K;
-    Kn >> K;
+    cv::Mat K = readSmallMatrix(Kn, path, "camera_matrix");
     if (K.rows != 3 || K.cols != 3) throw InputError(path, "camera_matrix", "must be a 3x3 matrix");
     K.convertTo(K, CV_64F);
     p.gx = K.at<double>(0, 0);
@@ -243,8 +267,7 @@ CentralCamera loadOmnidirCamera(const std::string& path) {
     cv::FileNode Dn = fs["distortion_coefficients"];
     if (Dn.empty()) Dn = fs["D"];
     if (!Dn.empty()) {
-      cv::Mat D;
-      Dn >> D;
+      cv::Mat D = readSmallMatrix(Dn, path, "distortion_coefficients");
       if (D.total() != 4)
         throw InputError(path, "distortion_coefficients", "must hold 4 values (k1, k2, p1, p2), got " +
                                                              std::to_string(D.total()));
