@@ -1,0 +1,185 @@
+#pragma once
+/// @file
+/// Randomized trials (DESIGN §8): many independent simulated missions, each with
+/// its own seeded draw of start offset, goal, camera calibration error, lighting,
+/// sensor noise, an occluder, dropped frames and odometry errors, run in parallel.
+/// The teach ground truth only places the robot and judges the outcome; the
+/// navigator never sees it.
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/mission_evaluation.h"
+#include "vmnav/memory/visual_memory.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/sim/image_effects.h"
+#include "vmnav/sim/pose2d.h"
+#include "vmnav/sim/simulator.h"
+#include "vmnav/sim/world.h"
+
+namespace vmnav {
+
+/// A closed interval `[min, max]` a value is drawn from, uniformly (min == max: fixed).
+struct UniformRange {
+  double min = 0.0;  ///< lower bound (unit of the field it draws)
+  double max = 0.0;  ///< upper bound (same unit), >= min
+  /// A value in `[min, max]` from `rng` (one draw; portable: uses the raw 64-bit output).
+  double draw(std::mt19937_64& rng) const;
+};
+
+/// What each trial draws, and from where. Defaults: the ranges of the randomized
+/// trials of the issue (±0.3 m, ±15 deg, focal ±5 %, principal point ±5 px,
+/// xi ±10 %, gain 0.6-1.4, 5 % dropped frames).
+struct TrialRanges {
+  double max_lateral_offset = 0.3;  ///< start offset across the anchor key image's heading, in ±this (m)
+  double max_heading_offset = 0.2617993877991494;  ///< start heading offset in ±this (rad), 15 deg
+  double max_focal_error = 0.05;  ///< the navigator's focal lengths scaled by 1 ± this (relative)
+  double max_principal_point_error = 5.0;  ///< its principal point moved by ±this on each axis (px)
+  double max_xi_error = 0.10;     ///< its xi scaled by 1 ± this (relative; catadioptric cameras only)
+  UniformRange gain{0.6, 1.4};    ///< global exposure gain (dimensionless)
+  UniformRange surface_gain_sigma{0.0, 0.15};  ///< per-surface brightness variation (relative std)
+  UniformRange noise_sigma{0.0, 3.0};  ///< Gaussian sensor noise std (gray levels)
+  double drop_probability = 0.05;  ///< probability that a frame is dropped
+  double occluder_probability = 1.0;  ///< probability that a trial has an occluder
+  UniformRange occluder_start{3.0, 30.0};   ///< mission time the occluder starts sliding in (s)
+  UniformRange occluder_duration{1.5, 4.0}; ///< from entering to having left the view (s)
+  UniformRange occluder_distance{0.7, 1.5}; ///< its centre ahead of the robot origin (m)
+  double max_occluder_lateral = 0.3;        ///< its centre across the robot, in ±this (m)
+  double max_odometry_scale_error = 0.03;   ///< odometry wheel radii too large by ±this (relative)
+  double max_odometry_wheel_asymmetry = 0.005;  ///< left/right radius difference, ±this (relative)
+  double max_odometry_track_error = 0.03;   ///< odometry axle track error, ±this (relative)
+  UniformRange wheel_slip{0.0, 0.003};      ///< force-dependent wheel slip (m/s per N)
+  /// Prefer a goal on another visual path than the start's (the mission crosses paths).
+  bool prefer_other_path = true;
+  int min_route_keys = 3;  ///< the planned route from the anchor has at least this many key images
+  int max_route_keys = 0;  ///< and at most this many (0: no limit)
+  /// Throws InputError naming every bad field and value.
+  void validate() const;
+};
+
+/// Everything drawn for one trial. Reproducible from (seed, index) alone.
+struct TrialDraw {
+  int index = 0;              ///< trial number, from 0
+  std::uint64_t seed = 0;     ///< the trial's own seed (from the base seed and the index)
+  int anchor_key = -1;        ///< key image of the memory's first path the start is placed at
+  std::string anchor_label;   ///< the same as `PATH:INDEX` (e.g. "P0:3")
+  double lateral_offset_m = 0.0;     ///< start offset to the left of the anchor's heading (m)
+  double heading_offset_rad = 0.0;   ///< start heading minus the anchor's (rad)
+  Pose2D start;               ///< true start pose (m, rad), from the teach ground truth
+  int goal_key = -1;          ///< goal key image id (reachable from the anchor)
+  std::string goal_label;     ///< the same as `PATH:INDEX`
+  int route_keys = 0;         ///< key images of the route planned from the anchor
+  int route_paths = 0;        ///< visual paths it crosses
+  double route_length_m = 0.0;  ///< its length from the taught odometry (m)
+  double focal_scale = 1.0;   ///< navigator's gx, gy = true x this
+  double du_px = 0.0;         ///< navigator's u0 = true + this (px)
+  double dv_px = 0.0;         ///< navigator's v0 = true + this (px)
+  double xi_scale = 1.0;      ///< navigator's xi = true x this
+  ImageEffects effects;       ///< gain, surface variation, noise, drops, occluder
+  bool has_occluder = false;  ///< effects.occluders holds one occluder
+  double odometry_radius_error_left = 0.0;   ///< RobotOptions field of the same name
+  double odometry_radius_error_right = 0.0;  ///< RobotOptions field of the same name
+  double odometry_track_error = 0.0;         ///< RobotOptions field of the same name
+  double wheel_slip = 0.0;                   ///< RobotOptions field of the same name (m/s per N)
+};
+
+/// The seed of trial `index` of a run with base seed `seed` (a 64-bit mix of both).
+std::uint64_t trialSeed(std::uint64_t seed, int index);
+
+/// Draws trial `index` (std::mt19937_64 seeded with trialSeed(seed, index)):
+/// anchor = a random key image of the memory's first path, start = its true pose
+/// (from `truth`) offset across and in heading; goal = a random key image with a
+/// route from the anchor (another path first when `prefer_other_path`);
+/// calibration error (xi only when `rig` is catadioptric); image and odometry
+/// effects. Throws InputError when the memory or the truth cannot give a trial
+/// (no key image with a true pose, no reachable goal).
+TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const TeachGroundTruth& truth,
+                    const CameraRig& rig, std::uint64_t seed, int index);
+
+/// The navigator's camera of a trial: `rig` with the drawn calibration error.
+CameraRig perturbedRig(const CameraRig& rig, const TrialDraw& draw);
+
+/// What the trials run on. All pointers are required and must outlive the run.
+struct TrialInputs {
+  const World* world = nullptr;            ///< the simulated world
+  const VisualMemory* memory = nullptr;    ///< the taught memory
+  const TeachGroundTruth* truth = nullptr; ///< its teach ground truth (placement and evaluation only)
+  CameraRig rig;  ///< the true camera: the simulator renders with it; the navigator gets it perturbed
+};
+
+/// Options of a trials run.
+struct TrialsOptions {
+  int trials = 50;           ///< number of trials (indices 0 .. trials-1)
+  int jobs = 1;              ///< trials run in parallel, one thread and one simulator each
+  std::uint64_t seed = 1;    ///< base seed
+  /// Run only these trial indices (each in [0, trials)); empty: all. A trial gives
+  /// the same result whether it runs alone or among the others.
+  std::vector<int> only;
+  TrialRanges ranges;        ///< what each trial draws
+  NavigatorOptions navigator;    ///< the navigator under test (its seed and timeout are set per trial)
+  Simulator::Options simulator;  ///< base simulation (seed, effects, odometry errors set per trial)
+  double position_tolerance = 0.03;   ///< success: final position error within this (m)
+  double heading_tolerance = 0.02617993877991494;  ///< and final heading error within this (rad), 1.5 deg
+  /// Mission timeout of a trial: `timeout_margin + timeout_factor * route_length / speed` (s).
+  double timeout_factor = 2.0;  ///< (dimensionless)
+  double timeout_margin = 60.0; ///< (s)
+  /// When not empty, each trial writes `log.csv` and `summary.json` to
+  /// `<trial_dir_root>/trial_<index>` (no plots).
+  std::string trial_dir_root;
+  /// Throws InputError naming every bad field and value.
+  void validate() const;
+};
+
+/// The outcome of one trial.
+struct TrialResult {
+  TrialDraw draw;               ///< what was drawn
+  bool ran = false;             ///< the mission ran to its end (false: `error` says why)
+  std::string error;            ///< internal error of a trial that did not run
+  bool success = false;         ///< goal reached AND final errors within the tolerances
+  /// Why it failed ("" on success): "false_success" (the navigator reported the
+  /// goal reached, the truth says it is off), "collision", or the navigator's
+  /// stop reason ("lost", "timeout", "unreachable_goal", "not_localized",
+  /// "end_of_stream"); "error" when it did not run.
+  std::string failure_reason;
+  std::string stop_reason;      ///< toString(StopReason) of the navigator
+  bool collided = false;        ///< the robot touched a wall or box
+  MissionSummary summary;       ///< the mission figures (final errors, lateral errors, distance...)
+  double mission_timeout_s = 0.0;  ///< the timeout used (s)
+  double final_v = 0.0;         ///< V of the last command the navigator gave (m/s)
+  double final_omega = 0.0;     ///< omega of that command (rad/s)
+  bool stopped_at_end = false;  ///< that command was a stop (V = 0, omega = 0)
+  int non_finite_commands = 0;  ///< commands with a NaN or infinite component
+  int commands_over_limits = 0; ///< commands with |V| > speed or |omega| > max_omega
+  int frames = 0;               ///< navigator steps
+  int dropped_frames = 0;       ///< steps without an image
+  int relocalizations = 0;      ///< stop / relocalize / replan cycles
+  double mean_frame_ms = 0.0;   ///< navigator step time, mean over the frames (ms)
+  double max_frame_ms = 0.0;    ///< navigator step time, max (ms)
+  std::vector<float> frame_ms;  ///< every step time, in order (ms)
+  double wall_time_s = 0.0;     ///< processing time of the trial (s)
+};
+
+/// Per-frame callback of runTrial() (may be empty): the report of each navigator step.
+using TrialFrameCallback = std::function<void(const NavigationStepReport&)>;
+
+/// Runs one trial to its end and judges it. Never throws for a run-time failure
+/// of the mission (it is in the result); throws InputError on bad inputs.
+TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, const TrialDraw& draw,
+                     const TrialFrameCallback& on_frame = {});
+
+/// Progress callback of runTrials(): a finished trial, and how many have finished
+/// out of how many. Called from the worker threads, one call at a time.
+using TrialProgressCallback = std::function<void(const TrialResult&, int finished, int total)>;
+
+/// Draws every trial (in the calling thread, before running any), then runs them
+/// on `options.jobs` threads. Returns the results in index order. Throws
+/// InputError on bad options or inputs (before any trial runs).
+std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOptions& options,
+                                   const TrialProgressCallback& progress = {});
+
+}  // namespace vmnav

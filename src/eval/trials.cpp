@@ -1,0 +1,386 @@
+#include "vmnav/eval/trials.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "vmnav/core/error.h"
+#include "vmnav/eval/sim_mission.h"
+
+namespace fs = std::filesystem;
+
+namespace vmnav {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+/// Uniform in [0, 1) from the raw output (the same on every standard library).
+double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+/// Uniform in [-a, a].
+double symmetric(std::mt19937_64& rng, double a) { return a * (2.0 * unit(rng) - 1.0); }
+/// Uniform integer in [0, n).
+std::size_t pick(std::mt19937_64& rng, std::size_t n) {
+  return std::min(n - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(n)));
+}
+
+std::string label(const VisualMemory& memory, int key_id) {
+  const KeyImage& k = memory.keyImage(key_id);
+  const VisualPath& p = memory.path(k.path_id);
+  return (p.name.empty() ? "path" + std::to_string(p.id) : p.name) + ":" + std::to_string(k.index);
+}
+
+/// Length of a route from the taught odometry between consecutive key images of a path (m).
+double routeLength(const VisualMemory& memory, const Route& route) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < route.steps.size(); ++i) {
+    const RouteStep& a = route.steps[i - 1];
+    const RouteStep& b = route.steps[i];
+    if (a.path_id == b.path_id && b.index == a.index + 1)
+      len += memory.keyImage(b.key_id).odo_from_previous.head<2>().norm();
+  }
+  return len;
+}
+
+void checkRange(std::vector<std::string>& bad, const std::string& name, const UniformRange& r, double lo,
+                double hi) {
+  if (!(std::isfinite(r.min) && std::isfinite(r.max) && r.min <= r.max && r.min >= lo && r.max <= hi))
+    bad.push_back(name + " = [" + formatValue(r.min) + ", " + formatValue(r.max) + "] (must be within [" +
+                  formatValue(lo) + ", " + formatValue(hi) + "], min <= max)");
+}
+
+void checkValue(std::vector<std::string>& bad, const std::string& name, double v, double lo, double hi) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi))
+    bad.push_back(name + " = " + formatValue(v) + " (must be within [" + formatValue(lo) + ", " + formatValue(hi) +
+                  "])");
+}
+
+void throwIfBad(const std::vector<std::string>& bad, const std::string& what) {
+  if (bad.empty()) return;
+  std::string msg;
+  for (std::size_t i = 0; i < bad.size(); ++i) msg += (i ? "; " : "") + bad[i];
+  throw InputError(what, "", "bad values: " + msg);
+}
+
+}  // namespace
+
+double UniformRange::draw(std::mt19937_64& rng) const { return min + (max - min) * unit(rng); }
+
+void TrialRanges::validate() const {
+  std::vector<std::string> bad;
+  checkValue(bad, "max_lateral_offset", max_lateral_offset, 0.0, 2.0);
+  checkValue(bad, "max_heading_offset", max_heading_offset, 0.0, M_PI / 2);
+  checkValue(bad, "max_focal_error", max_focal_error, 0.0, 0.5);
+  checkValue(bad, "max_principal_point_error", max_principal_point_error, 0.0, 100.0);
+  checkValue(bad, "max_xi_error", max_xi_error, 0.0, 0.5);
+  checkRange(bad, "gain", gain, 0.0, 10.0);
+  checkRange(bad, "surface_gain_sigma", surface_gain_sigma, 0.0, 0.99);
+  checkRange(bad, "noise_sigma", noise_sigma, 0.0, 100.0);
+  checkValue(bad, "drop_probability", drop_probability, 0.0, 1.0);
+  checkValue(bad, "occluder_probability", occluder_probability, 0.0, 1.0);
+  checkRange(bad, "occluder_start", occluder_start, 0.0, 1e6);
+  checkRange(bad, "occluder_duration", occluder_duration, 1e-3, 1e6);
+  checkRange(bad, "occluder_distance", occluder_distance, 0.0, 20.0);
+  checkValue(bad, "max_occluder_lateral", max_occluder_lateral, 0.0, 5.0);
+  checkValue(bad, "max_odometry_scale_error", max_odometry_scale_error, 0.0, 0.2);
+  checkValue(bad, "max_odometry_wheel_asymmetry", max_odometry_wheel_asymmetry, 0.0, 0.2);
+  checkValue(bad, "max_odometry_track_error", max_odometry_track_error, 0.0, 0.4);
+  checkRange(bad, "wheel_slip", wheel_slip, 0.0, 1.0);
+  if (min_route_keys < 1) bad.push_back("min_route_keys = " + std::to_string(min_route_keys) + " (must be >= 1)");
+  if (max_route_keys != 0 && max_route_keys < min_route_keys)
+    bad.push_back("max_route_keys = " + std::to_string(max_route_keys) + " (must be 0 or >= min_route_keys)");
+  throwIfBad(bad, "trial ranges");
+}
+
+void TrialsOptions::validate() const {
+  std::vector<std::string> bad;
+  if (trials < 1) bad.push_back("trials = " + std::to_string(trials) + " (must be >= 1)");
+  if (jobs < 1 || jobs > 256) bad.push_back("jobs = " + std::to_string(jobs) + " (must be in [1, 256])");
+  for (int i : only)
+    if (i < 0 || i >= trials)
+      bad.push_back("only: trial index " + std::to_string(i) + " (must be in [0, " + std::to_string(trials) + "))");
+  checkValue(bad, "position_tolerance", position_tolerance, 0.0, 10.0);
+  checkValue(bad, "heading_tolerance", heading_tolerance, 0.0, M_PI);
+  checkValue(bad, "timeout_factor", timeout_factor, 1.0, 100.0);
+  checkValue(bad, "timeout_margin", timeout_margin, 0.0, 1e5);
+  throwIfBad(bad, "trials options");
+  ranges.validate();
+  navigator.validate();
+  simulator.validate();
+}
+
+std::uint64_t trialSeed(std::uint64_t seed, int index) {
+  return splitmix64(splitmix64(seed) ^ (static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ULL));
+}
+
+TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const TeachGroundTruth& truth,
+                    const CameraRig& rig, std::uint64_t seed, int index) {
+  ranges.validate();
+  if (memory.paths().empty()) throw InputError("memory", "", "the visual memory has no visual path");
+  TrialDraw d;
+  d.index = index;
+  d.seed = trialSeed(seed, index);
+  std::mt19937_64 rng(d.seed);
+
+  // Start: a key image of the first path, offset across and in heading.
+  const VisualPath& first = memory.paths().front();
+  std::vector<int> anchors;
+  for (int id : first.key_ids)
+    if (truth.key_images.count(id)) anchors.push_back(id);
+  if (anchors.empty())
+    throw InputError("ground truth", "", "no key image of the first path (" + first.name +
+                                             ") has a true pose: is it the ground truth of this memory?");
+  d.anchor_key = anchors[pick(rng, anchors.size())];
+  d.anchor_label = label(memory, d.anchor_key);
+  d.lateral_offset_m = symmetric(rng, ranges.max_lateral_offset);
+  d.heading_offset_rad = symmetric(rng, ranges.max_heading_offset);
+  const Pose2D a = truth.key_images.at(d.anchor_key).wPr;
+  d.start = {a.x - d.lateral_offset_m * std::sin(a.yaw), a.y + d.lateral_offset_m * std::cos(a.yaw),
+             wrapAngle(a.yaw + d.heading_offset_rad)};
+
+  // Goal: a random key image with an admissible route from the anchor.
+  std::vector<int> other, same;
+  for (const KeyImage& k : memory.keyImages()) {
+    if (k.id == d.anchor_key || !truth.key_images.count(k.id)) continue;
+    (k.path_id != first.id ? other : same).push_back(k.id);
+  }
+  std::vector<std::vector<int>> pools;
+  if (ranges.prefer_other_path) {
+    pools = {other, same};
+  } else {
+    pools = {other};
+    pools[0].insert(pools[0].end(), same.begin(), same.end());
+  }
+  bool found = false;
+  for (std::vector<int>& pool : pools) {
+    // Fisher-Yates with the portable draw; the first admissible candidate wins.
+    for (std::size_t i = 0; i < pool.size() && !found; ++i) {
+      std::swap(pool[i], pool[i + pick(rng, pool.size() - i)]);
+      const Route r = memory.planRoute(d.anchor_key, pool[i]);
+      if (!r.found || r.size() < ranges.min_route_keys ||
+          (ranges.max_route_keys > 0 && r.size() > ranges.max_route_keys))
+        continue;
+      d.goal_key = pool[i];
+      d.route_keys = r.size();
+      d.route_paths = static_cast<int>(r.segments.size());
+      d.route_length_m = routeLength(memory, r);
+      found = true;
+    }
+    if (found) break;
+  }
+  if (!found)
+    throw InputError("memory", "", "no goal key image with a route of " + std::to_string(ranges.min_route_keys) +
+                                       (ranges.max_route_keys > 0 ? "-" + std::to_string(ranges.max_route_keys) : "+") +
+                                       " key images from key image " + std::to_string(d.anchor_key));
+  d.goal_label = label(memory, d.goal_key);
+
+  // The navigator's calibration error (xi is drawn in every trial so that the
+  // other draws do not depend on the camera, and applied only when xi > 0).
+  d.focal_scale = 1.0 + symmetric(rng, ranges.max_focal_error);
+  d.du_px = symmetric(rng, ranges.max_principal_point_error);
+  d.dv_px = symmetric(rng, ranges.max_principal_point_error);
+  const double xi_scale = 1.0 + symmetric(rng, ranges.max_xi_error);
+  d.xi_scale = rig.camera.isPerspective() ? 1.0 : xi_scale;
+
+  // Lighting, sensor, drops and an occluder.
+  d.effects.gain = ranges.gain.draw(rng);
+  d.effects.surface_gain_sigma = ranges.surface_gain_sigma.draw(rng);
+  d.effects.noise_sigma = ranges.noise_sigma.draw(rng);
+  d.effects.drop_probability = ranges.drop_probability;
+  d.has_occluder = unit(rng) < ranges.occluder_probability;
+  Occluder o;
+  o.t_start = ranges.occluder_start.draw(rng);
+  o.t_end = o.t_start + ranges.occluder_duration.draw(rng);
+  o.slide_time = std::min(0.5, 0.25 * (o.t_end - o.t_start));
+  const double ahead = ranges.occluder_distance.draw(rng);
+  const double across = symmetric(rng, ranges.max_occluder_lateral);
+  const double side = unit(rng) < 0.5 ? 1.0 : -1.0;  // enters from the left (+) or the right (-)
+  o.rP_in = {ahead, across, 0.35};
+  o.rP_out = {ahead, across + side * 2.5, 0.35};
+  if (d.has_occluder) d.effects.occluders.push_back(o);
+
+  // Odometry: a common scale error, a left/right asymmetry, track error, slip.
+  const double scale = symmetric(rng, ranges.max_odometry_scale_error);
+  const double asym = symmetric(rng, ranges.max_odometry_wheel_asymmetry);
+  d.odometry_radius_error_left = scale - asym;
+  d.odometry_radius_error_right = scale + asym;
+  d.odometry_track_error = symmetric(rng, ranges.max_odometry_track_error);
+  d.wheel_slip = ranges.wheel_slip.draw(rng);
+  return d;
+}
+
+CameraRig perturbedRig(const CameraRig& rig, const TrialDraw& draw) {
+  CameraRig out = rig;
+  out.camera = rig.camera.perturbed(draw.focal_scale, draw.focal_scale, draw.du_px, draw.dv_px, draw.xi_scale);
+  out.name = rig.name + " (perturbed)";
+  return out;
+}
+
+TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, const TrialDraw& draw,
+                     const TrialFrameCallback& on_frame) {
+  if (!inputs.world || !inputs.memory || !inputs.truth)
+    throw InputError("trials", "", "world, memory and ground truth are all required");
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialResult r;
+  r.draw = draw;
+
+  SimMissionConfig cfg;
+  cfg.world = inputs.world;
+  cfg.memory = inputs.memory;
+  cfg.truth = inputs.truth;
+  cfg.sim_rig = inputs.rig;
+  cfg.nav_rig = perturbedRig(inputs.rig, draw);
+  cfg.start = draw.start;
+  cfg.goal_key = draw.goal_key;
+  cfg.navigator = options.navigator;
+  cfg.navigator.homography.seed = draw.seed;
+  r.mission_timeout_s =
+      options.timeout_margin + options.timeout_factor * draw.route_length_m / options.navigator.control.speed;
+  cfg.navigator.mission_timeout = r.mission_timeout_s;
+  cfg.simulator = options.simulator;
+  cfg.simulator.seed = draw.seed;
+  ImageEffects& fx = cfg.simulator.effects;
+  fx.gain = draw.effects.gain;
+  fx.surface_gain_sigma = draw.effects.surface_gain_sigma;
+  fx.noise_sigma = draw.effects.noise_sigma;
+  fx.drop_probability = draw.effects.drop_probability;
+  fx.occluders.insert(fx.occluders.end(), draw.effects.occluders.begin(), draw.effects.occluders.end());
+  RobotOptions& robot = cfg.simulator.robot;
+  robot.odometry_radius_error_left = draw.odometry_radius_error_left;
+  robot.odometry_radius_error_right = draw.odometry_radius_error_right;
+  robot.odometry_track_error = draw.odometry_track_error;
+  robot.wheel_slip = draw.wheel_slip;
+  cfg.write_plots = false;
+  if (!options.trial_dir_root.empty()) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "trial_%04d", draw.index);
+    cfg.out_dir = (fs::path(options.trial_dir_root) / name).string();
+  }
+
+  const double v_limit = options.navigator.control.speed + 1e-9;
+  const double omega_limit = options.navigator.control.max_omega + 1e-9;
+  bool have_command = false;
+  double sum_ms = 0.0;
+  cfg.on_frame = [&](const NavigationStepReport& rep) {
+    ++r.frames;
+    if (rep.dropped_frame) ++r.dropped_frames;
+    const VelocityCommand& c = rep.command;
+    if (!std::isfinite(c.v) || !std::isfinite(c.omega)) ++r.non_finite_commands;
+    else if (std::abs(c.v) > v_limit || std::abs(c.omega) > omega_limit) ++r.commands_over_limits;
+    r.final_v = c.v;
+    r.final_omega = c.omega;
+    have_command = true;
+    r.frame_ms.push_back(static_cast<float>(rep.frame_ms));
+    sum_ms += rep.frame_ms;
+    r.max_frame_ms = std::max(r.max_frame_ms, rep.frame_ms);
+    if (on_frame) on_frame(rep);
+  };
+
+  SimMissionResult res;
+  try {
+    res = runSimMission(cfg);
+  } catch (const std::exception& e) {
+    r.ran = false;
+    r.error = e.what();
+    r.failure_reason = "error";
+    r.stop_reason = "none";
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+  r.ran = true;
+  r.summary = res.summary;
+  r.stop_reason = toString(res.stop_reason);
+  r.collided = res.collided;
+  r.relocalizations = res.summary.relocalizations;
+  r.mean_frame_ms = r.frames > 0 ? sum_ms / r.frames : 0.0;
+  r.stopped_at_end = !have_command || (r.final_v == 0.0 && r.final_omega == 0.0);
+  const bool reached = res.stop_reason == StopReason::kGoalReached;
+  const bool within = res.summary.has_ground_truth &&
+                      res.summary.final_position_error_m <= options.position_tolerance &&
+                      res.summary.final_heading_error_deg <= options.heading_tolerance * 180.0 / M_PI;
+  r.success = reached && within && !r.collided;
+  if (!r.success) r.failure_reason = r.collided ? "collision" : reached ? "false_success" : r.stop_reason;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOptions& options,
+                                   const TrialProgressCallback& progress) {
+  options.validate();
+  if (!inputs.world || !inputs.memory || !inputs.truth)
+    throw InputError("trials", "", "world, memory and ground truth are all required");
+  const CentralCamera& cam = inputs.rig.camera;
+  if (cam.width() != inputs.memory->rig.camera.width() || cam.height() != inputs.memory->rig.camera.height())
+    throw InputError(inputs.rig.source.empty() ? inputs.rig.name : inputs.rig.source, "",
+                     "camera image size " + std::to_string(cam.width()) + "x" + std::to_string(cam.height()) +
+                         " differs from the memory's key images");
+  std::vector<int> indices;
+  if (options.only.empty()) {
+    for (int i = 0; i < options.trials; ++i) indices.push_back(i);
+  } else {
+    const std::set<int> s(options.only.begin(), options.only.end());
+    indices.assign(s.begin(), s.end());
+  }
+  // Every draw first: bad inputs fail before any mission runs.
+  std::vector<TrialDraw> draws;
+  for (int i : indices) {
+    draws.push_back(drawTrial(options.ranges, *inputs.memory, *inputs.truth, inputs.rig, options.seed, i));
+    Simulator::Options so = options.simulator;
+    so.effects.occluders.insert(so.effects.occluders.end(), draws.back().effects.occluders.begin(),
+                                draws.back().effects.occluders.end());
+    so.validate();
+  }
+
+  std::vector<TrialResult> results(draws.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  int finished = 0;
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= draws.size()) return;
+      TrialResult r;
+      try {
+        r = runTrial(inputs, options, draws[i]);
+      } catch (const std::exception& e) {
+        r.draw = draws[i];
+        r.ran = false;
+        r.error = e.what();
+        r.failure_reason = "error";
+        r.stop_reason = "none";
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      results[i] = std::move(r);
+      ++finished;
+      if (progress) {
+        try {
+          progress(results[i], finished, static_cast<int>(draws.size()));
+        } catch (...) {
+          // A failing progress display must not stop the trials.
+        }
+      }
+    }
+  };
+  const int n_threads = std::min<int>(options.jobs, static_cast<int>(draws.size()));
+  if (n_threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < n_threads; ++t) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
+  return results;
+}
+
+}  // namespace vmnav
