@@ -1,0 +1,1 @@
+vmnav_add_app(vmnav-trials SOURCES main.cpp SIM)

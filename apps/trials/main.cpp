@@ -1,0 +1,174 @@
+// vmnav-trials: randomized simulated missions (start offset, goal, calibration
+// error, lighting, noise, occluder, dropped frames, odometry errors), run in
+// parallel; writes trials.csv, summary.json and final_errors.png (DESIGN §8).
+// Exit codes: 0 every trial ran (whatever its outcome), 1 a trial could not run
+// (internal error), 2 bad input.
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "common/app_util.h"
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/core/data_dir.h"
+#include "vmnav/core/output_dir.h"
+#include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/trials.h"
+#include "vmnav/eval/trials_report.h"
+#include "vmnav/memory/memory_storage.h"
+#include "vmnav/sim/world.h"
+
+namespace fs = std::filesystem;
+using namespace vmnav;
+
+namespace {
+
+struct Args {
+  std::string memory = "out/memory";
+  std::string world = "default";
+  std::string camera;       // empty: the memory's
+  std::string groundtruth;  // empty: <memory>_groundtruth
+  std::string out = "out/trials";
+  std::string only;
+  int trials = 50;
+  int jobs = 1;
+  int max_route_keys = 0;
+  std::uint64_t seed = 1;
+  bool logs = false;
+};
+
+std::vector<int> parseIndices(const std::string& text) {
+  std::vector<int> out;
+  for (double v : app::parseNumbers(text, "--only", static_cast<std::size_t>(std::count(text.begin(), text.end(), ',') + 1))) {
+    if (v != std::floor(v) || v < 0 || v > 1e9)
+      throw InputError("--only", "", "expected comma-separated trial indices, got '" + text + "'");
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+std::string progressLine(const TrialResult& r, int finished, int total) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << "trial " << r.draw.index << " [" << finished << "/" << total << "] "
+     << r.draw.anchor_label << " -> " << r.draw.goal_label << ": ";
+  if (!r.ran) {
+    os << "ERROR " << r.error;
+    return os.str();
+  }
+  os << (r.success ? "success" : "FAILED (" + r.failure_reason + ")") << ", final " << std::setprecision(2)
+     << r.summary.final_position_error_m * 100 << " cm " << r.summary.final_heading_error_deg << " deg, "
+     << std::setprecision(1) << r.summary.distance_m << " m in " << r.summary.mission_time_s << " s, "
+     << r.relocalizations << " reloc, wall " << r.wall_time_s << " s";
+  return os.str();
+}
+
+void printSummary(const TrialsSummary& s, const std::string& out) {
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << "trials: " << s.successes << "/" << s.trials << " succeeded (" << s.success_rate * 100
+            << " %; bounds " << std::setprecision(2) << s.position_tolerance_m * 100 << " cm, "
+            << s.heading_tolerance_deg << " deg), " << s.ran << " ran, " << s.safe_stops << " ended on a stop\n";
+  auto pct = [](const Percentiles& p, double scale, const char* unit) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(2) << "p50 " << p.p50 * scale << " / p90 " << p.p90 * scale << " / max "
+       << p.max * scale << " " << unit;
+    return os.str();
+  };
+  std::cout << "  final position error: " << pct(s.final_position_error_m, 100, "cm") << "\n"
+            << "  final heading error:  " << pct(s.final_heading_error_deg, 1, "deg") << "\n"
+            << "  frame time:           " << pct(s.frame_ms, 1, "ms") << "\n";
+  if (!s.failure_reasons.empty()) {
+    std::cout << "  failures:";
+    for (const auto& [reason, n] : s.failure_reasons) std::cout << " " << reason << " " << n;
+    std::cout << "\n";
+  }
+  std::cout << std::setprecision(1) << "  commands: " << s.non_finite_commands << " non-finite, "
+            << s.commands_over_limits << " over the limits; " << s.collisions << " collisions\n"
+            << "  wall time " << s.wall_time_s << " s with " << s.jobs << " jobs\n"
+            << "  outputs: " << out << "/{trials.csv,summary.json,final_errors.png}\n";
+}
+
+int run(int argc, char** argv) {
+  Args a;
+  CLI::App cli{"vmnav-trials: randomized navigation missions in the simulator (start offsets, goals, camera\n"
+               "calibration error, lighting, noise, occluders, dropped frames, wheel slip), run in parallel.",
+               "vmnav-trials"};
+  cli.add_option("--memory", a.memory, "visual memory directory (written by vmnav-teach)")->capture_default_str();
+  cli.add_option("--trials", a.trials, "number of trials")->capture_default_str();
+  cli.add_option("--jobs", a.jobs, "trials run in parallel (threads)")->capture_default_str();
+  cli.add_option("--out", a.out, "output directory: trials.csv, summary.json, final_errors.png")
+      ->capture_default_str();
+  cli.add_option("--seed", a.seed, "base seed; trial i draws from (seed, i) alone")->capture_default_str();
+  cli.add_option("--camera", a.camera,
+                 "the true camera (preset perspective, catadioptric, or a file); the navigator gets it with the "
+                 "drawn calibration error; default: the memory's");
+  cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
+  cli.add_option("--groundtruth", a.groundtruth,
+                 "teach ground truth directory, used to place the robot and judge the outcome only; "
+                 "default: <memory>_groundtruth");
+  cli.add_option("--only", a.only, "run only these trial indices (comma-separated), e.g. to replay one");
+  cli.add_option("--max-route-keys", a.max_route_keys,
+                 "draw only goals whose route has at most this many key images (0: any)")
+      ->capture_default_str();
+  cli.add_flag("--logs", a.logs, "also write each trial's log.csv and summary.json to <out>/trials/trial_NNNN");
+  if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
+
+  // Load and check every input before anything is written.
+  TrialsOptions opt;
+  opt.trials = a.trials;
+  opt.jobs = a.jobs;
+  opt.seed = a.seed;
+  opt.ranges.max_route_keys = a.max_route_keys;
+  if (!a.only.empty()) opt.only = parseIndices(a.only);
+  opt.validate();
+  VisualMemory memory = loadMemory(a.memory);
+  CameraRig rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
+  if (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height())
+    throw InputError(a.camera, "", "camera image size differs from the memory's key images");
+  const World world = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
+  if (!fs::exists(gt))
+    throw InputError(gt, "", "ground truth directory not found (the trials need it to place the robot and judge "
+                             "the outcome)");
+  const TeachGroundTruth truth = loadTeachGroundTruth(gt);
+  TrialInputs in;
+  in.world = &world;
+  in.memory = &memory;
+  in.truth = &truth;
+  in.rig = rig;
+
+  // runTrials() draws every trial before running any: bad inputs throw before a
+  // result is written, and OutputDir leaves an existing <out> untouched.
+  OutputDir out(a.out);
+  if (a.logs) opt.trial_dir_root = out.file("trials");
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<TrialResult> results =
+      runTrials(in, opt, [](const TrialResult& r, int finished, int total) {
+        std::cerr << progressLine(r, finished, total) << std::endl;
+      });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  TrialsSummary summary = summarizeTrials(results, opt, wall);
+  summary.camera = rig.name;
+  writeTrialsCsv(out.file("trials.csv"), results);
+  {
+    std::ofstream js(out.file("summary.json"));
+    js << summary.toJson() << "\n";
+    if (!js) throw InputError(out.file("summary.json"), "", "write error");
+  }
+  std::string plot_error;
+  std::ostringstream title;
+  title << std::fixed << std::setprecision(0) << "vmnav-trials: " << summary.successes << "/" << summary.trials
+        << " within " << opt.position_tolerance * 100 << " cm and " << std::setprecision(1)
+        << opt.heading_tolerance * 180 / M_PI << " deg (" << rig.name << ", seed " << opt.seed << ")";
+  const bool plotted = writeFinalErrorsPlot(out.path(), results, opt, title.str(), &plot_error);
+  out.commit();
+  printSummary(summary, a.out);
+  if (!plotted) std::cerr << "vmnav-trials: warning: " << plot_error << "\n";
+  return summary.ran == summary.trials ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return app::guardedMain("vmnav-trials", [&] { return run(argc, argv); }); }
