@@ -105,6 +105,7 @@ struct Navigator::Impl {
   Eigen::Vector3d pred = Eigen::Vector3d::Zero();  // (s, y, theta)
   Odometry pred_odo;
   double pred_travel = 0.0;  // m driven since the last visual estimate
+  double pred_time = 0.0;    // time of the last visual estimate (s)
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
   Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
@@ -308,6 +309,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
       im.pred_odo = odometry;
       im.have_pred = true;
       im.pred_travel = 0.0;
+      im.pred_time = frame.timestamp;
     } else if (im.have_pred) {
       const Eigen::Vector3d d = odometryDelta(im.pred_odo, odometry);
       im.pred = compose(im.pred, d);
@@ -316,6 +318,13 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     }
   };
   updatePrediction();
+  // Dead reckoning bridges short gaps only (DESIGN §2.5: lost longer than a
+  // timeout -> stop): without a visual estimate for lost_timeout, the prediction
+  // is dropped and the lost timer counts from the last visual estimate.
+  if (!ok && im.have_pred && frame.timestamp - im.pred_time > options_.lost_timeout) {
+    im.have_pred = false;
+    last_estimate_time_ = std::min(last_estimate_time_, im.pred_time);
+  }
   // Advance the target while the current one is reached (or passed).
   const bool chained = options_.controller == ControllerKind::kChainedForm;
   for (int guard = 0; guard < 4; ++guard) {
