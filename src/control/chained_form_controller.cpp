@@ -54,7 +54,8 @@ double ChainedFormController::profileSpeed(double distance_to_go) const {
   return std::sqrt(o.min_speed * o.min_speed + (o.speed * o.speed - o.min_speed * o.min_speed) * f);
 }
 
-ControlOutput ChainedFormController::compute(const PlanarState& state, bool final_target, double dt) {
+ControlOutput ChainedFormController::compute(const PlanarState& state, bool final_target, double dt,
+                                             double curvature) {
   ControlOutput out;
   auto stop = [&](const std::string& why, bool goal) {
     out.command = VelocityCommand{};
@@ -66,6 +67,7 @@ ControlOutput ChainedFormController::compute(const PlanarState& state, bool fina
   };
   if (!finite(state.s) || !finite(state.y) || !finite(state.theta)) return stop("non-finite state", false);
   if (!finite(dt) || dt < 0.0) return stop("invalid time step dt = " + formatValue(dt) + " s", false);
+  if (!finite(curvature)) return stop("non-finite curvature", false);
 
   const ChainedFormControllerOptions& o = options_;
   double v_des = o.speed;
@@ -86,6 +88,11 @@ ControlOutput ChainedFormController::compute(const PlanarState& state, bool fina
     omega = -v * c * c * c * kp_ * state.y - std::abs(v) * kd_ * sn * c * std::abs(c);
   } else {
     omega = th > 0.0 ? -o.max_omega : o.max_omega;
+  }
+  if (curvature != 0.0) {
+    // Path-following feedforward: the rotation rate that keeps the robot on the curve.
+    const double denom = std::max(0.2, 1.0 - curvature * state.y);
+    omega += v * curvature * std::cos(th) / denom;
   }
   if (std::isnan(omega)) return stop("non-finite command", false);  // only with absurd |y|
   if (std::abs(omega) > o.max_omega) {

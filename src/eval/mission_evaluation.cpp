@@ -72,9 +72,6 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
   if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) finite_ = false;
   max_v_ = std::max(max_v_, std::abs(report.command.v));
   max_omega_ = std::max(max_omega_, std::abs(report.command.omega));
-  // The start transient (converging from the start offset) ends when the route's
-  // second key image is reached, i.e. the target advances to route position 2.
-  if (report.switched && report.route_position >= 2) first_reached_ = true;
   if (last_odo_) distance_odo_ += std::hypot(odometry.x - last_odo_->x, odometry.y - last_odo_->y);
   last_odo_ = odometry;
   if (wPr) {
@@ -83,6 +80,10 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
     last_pose_ = wPr;
     if (auto lat = lateralError(*wPr)) {
       max_lateral_all_ = std::max(max_lateral_all_, *lat);
+      lateral_all_.push_back(*lat);
+      // The start transient (converging from the start offset) ends when the
+      // robot first comes close to the taught path.
+      if (!first_reached_ && *lat < kConvergedLateral) first_reached_ = true;
       if (first_reached_) lateral_after_start_.push_back(*lat);
     }
   }
@@ -119,13 +120,14 @@ MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_
     }
   }
   s.max_lateral_error_including_start_m = max_lateral_all_;
-  if (!lateral_after_start_.empty()) {
+  const std::vector<double>& lateral = first_reached_ ? lateral_after_start_ : lateral_all_;
+  if (!lateral.empty()) {
     double sum2 = 0;
-    for (double e : lateral_after_start_) {
+    for (double e : lateral) {
       s.max_lateral_error_m = std::max(s.max_lateral_error_m, e);
       sum2 += e * e;
     }
-    s.rms_lateral_error_m = std::sqrt(sum2 / lateral_after_start_.size());
+    s.rms_lateral_error_m = std::sqrt(sum2 / lateral.size());
   }
   if (!frame_ms_.empty()) {
     std::vector<double> v = frame_ms_;

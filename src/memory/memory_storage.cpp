@@ -194,6 +194,9 @@ std::string indexYaml(const VisualMemory& m) {
       << k.odo_from_previous[1] << k.odo_from_previous[2] << YAML::EndSeq;
     e << YAML::Key << "dk" << YAML::Value << k.dk;
     e << YAML::Key << "dk_estimated" << YAML::Value << k.dk_estimated;
+    if (!k.nk.isZero())
+      e << YAML::Key << "plane_normal" << YAML::Value << YAML::Flow << YAML::BeginSeq << k.nk[0] << k.nk[1]
+        << k.nk[2] << YAML::EndSeq;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
@@ -529,6 +532,18 @@ VisualMemory loadMemory(const std::string& dir_in) {
     e.key.dk = y.number(n, "dk", f);
     if (e.key.dk <= 0) y.fail(n["dk"], f + ".dk", "must be > 0, got " + formatValue(e.key.dk));
     e.key.dk_estimated = y.boolean(n, "dk_estimated", f);
+    if (n.IsMap() && n["plane_normal"]) {
+      // Optional: unit normal of the dk plane in the key camera frame.
+      const YAML::Node pn = n["plane_normal"];
+      if (!pn.IsSequence() || pn.size() != 3) y.fail(pn, f + ".plane_normal", "expected [nx, ny, nz]");
+      for (int j = 0; j < 3; ++j) {
+        const double v = y.scalar<double>(pn[j], f + ".plane_normal", "a number");
+        if (!std::isfinite(v)) y.fail(pn, f + ".plane_normal", "component " + std::to_string(j) + " is " + formatValue(v));
+        e.key.nk[j] = v;
+      }
+      if (std::abs(e.key.nk.norm() - 1.0) > 1e-3)
+        y.fail(pn, f + ".plane_normal", "must be a unit vector, norm is " + formatValue(e.key.nk.norm()));
+    }
     entries.push_back(std::move(e));
   }
 

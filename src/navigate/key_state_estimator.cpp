@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "vmnav/core/error.h"
@@ -12,6 +13,10 @@ double wrapPi(double a) {
   while (a > M_PI) a -= 2 * M_PI;
   while (a <= -M_PI) a += 2 * M_PI;
   return a;
+}
+/// Distance between two states, heading counted as 1 m per rad.
+double priorDistance(const PlanarState& a, const PlanarState& b) {
+  return std::abs(wrapPi(a.theta - b.theta)) + std::hypot(a.s - b.s, a.y - b.y);
 }
 }  // namespace
 
@@ -26,12 +31,52 @@ void KeyStateEstimatorOptions::validate() const {
   check(std::isfinite(floor_max_tilt) && floor_max_tilt > 0 && floor_max_tilt < 1.5, "floor_max_tilt",
         floor_max_tilt, "must be in (0, 1.5) rad");
   check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
+  check(std::isfinite(max_key_normal_angle) && max_key_normal_angle > 0 && max_key_normal_angle < 1.6,
+        "max_key_normal_angle", max_key_normal_angle, "must be in (0, 1.6) rad");
+  check(std::isfinite(epipolar_min_baseline) && epipolar_min_baseline >= 0, "epipolar_min_baseline",
+        epipolar_min_baseline, "must be >= 0 m");
+  check(std::isfinite(epipolar_max_theta_change) && epipolar_max_theta_change > 0, "epipolar_max_theta_change",
+        epipolar_max_theta_change, "must be > 0 rad");
+  check(std::isfinite(epipolar_max_direction_change) && epipolar_max_direction_change > 0,
+        "epipolar_max_direction_change", epipolar_max_direction_change, "must be > 0 rad");
   if (!bad.empty()) {
     std::ostringstream os;
     for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
     throw InputError("key state estimator options", "", os.str());
   }
   homography.validate();
+  epipolar.validate();
+}
+
+bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state) const {
+  // Camera centres in the key robot frame: the key's at r_tc, the current one at
+  // P + Rz(theta) r_tc for a robot at P = (s, y).
+  const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]);
+  auto rot = [](double a, const Eigen::Vector2d& v) {
+    return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
+  };
+  const Eigen::Vector2d P0(state.s, state.y);
+  const Eigen::Vector2d p0 = P0 + rot(state.theta, r_tc) - r_tc;
+  const double baseline = p0.norm();
+  if (!(baseline >= options_.epipolar_min_baseline) || baseline <= 0) return false;
+  std::vector<Eigen::Vector3d> key_level, cur_level;
+  key_level.reserve(pairs.size());
+  cur_level.reserve(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    key_level.push_back(rRc_ * pairs.key_rays[i]);
+    cur_level.push_back(rRc_ * pairs.cur_rays[i]);
+  }
+  const double phi0 = std::atan2(p0.y(), p0.x());
+  const PlanarEpipolarResult r = refinePlanarEpipolar(key_level, cur_level, state.theta, phi0, options_.epipolar);
+  if (!r.ok || std::abs(wrapPi(r.theta - state.theta)) > options_.epipolar_max_theta_change ||
+      std::abs(wrapPi(r.phi - phi0)) > options_.epipolar_max_direction_change)
+    return false;
+  const Eigen::Vector2d p1 = baseline * Eigen::Vector2d(std::cos(r.phi), std::sin(r.phi));
+  const Eigen::Vector2d P1 = r_tc + p1 - rot(r.theta, r_tc);
+  state.s = P1.x();
+  state.y = P1.y();
+  state.theta = r.theta;
+  return true;
 }
 
 KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options)
@@ -43,7 +88,8 @@ KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimat
 }
 
 KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, double dk, bool dk_estimated,
-                                             std::uint64_t seed_offset) {
+                                             std::uint64_t seed_offset, const PlanarState* prior,
+                                             const Eigen::Vector3d& key_normal) {
   KeyStateEstimate out;
   if (static_cast<int>(pairs.size()) < options_.min_inliers) return out;
   RayHomographyOptions hopt = options_.homography;
@@ -91,7 +137,40 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     // On the floor subset, prefer the decomposition whose normal is the floor's.
     const Eigen::Vector3d floor_normal_c = rRc_.transpose() * Eigen::Vector3d(0, 0, -1);
     sopt.previous_normal_k = floor_attempt ? floor_normal_c : previous_normal_;
+    const bool know_plane = !floor_attempt && !key_normal.isZero() && key_normal.allFinite();
+    if (know_plane && previous_normal_.isZero()) sopt.previous_normal_k = key_normal.normalized();
     PlanarStateEstimate est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
+    bool used_key_plane = false;
+    if (know_plane && est.ok &&
+        std::acos(std::clamp(est.solution.nk.normalized().dot(key_normal.normalized()), -1.0, 1.0)) <
+            options_.max_key_normal_angle) {
+      // The taught plane: keep its normal (and its metric distance dk).
+      PlanarStateOptions o = sopt;
+      o.previous_normal_k = key_normal.normalized();
+      o.refine_planar = true;
+      o.fix_normal = true;
+      PlanarStateEstimate fixed = estimatePlanarState(H.cHk, key_in, cur_in, o);
+      if (fixed.ok) {
+        est = std::move(fixed);
+        used_key_plane = true;
+      }
+    }
+    if (!used_key_plane && prior && !floor_attempt && previous_normal_.isZero()) {
+      // No continuity yet: try each decomposition solution as the normal to
+      // continue from and keep the state closest to the prior.
+      double best = est.ok ? priorDistance(est.state, *prior) : std::numeric_limits<double>::infinity();
+      for (const HomographySolution& cand : decomposeHomography(H.cHk)) {
+        PlanarStateOptions o = sopt;
+        o.previous_normal_k = cand.nk;
+        PlanarStateEstimate e = estimatePlanarState(H.cHk, key_in, cur_in, o);
+        if (!e.ok) continue;
+        const double d = priorDistance(e.state, *prior);
+        if (d < best) {
+          best = d;
+          est = std::move(e);
+        }
+      }
+    }
     if (!est.ok) continue;
     // Is the plane the floor? n_k points from the key camera to the plane.
     const Eigen::Vector3d n_r = rRc_ * est.solution.nk;
@@ -110,8 +189,10 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     if (!std::isfinite(est.state.s) || !std::isfinite(est.state.y) || !std::isfinite(est.state.theta)) continue;
     out.ok = true;
     out.state = est.state;
+    if (options_.refine_epipolar && !is_floor) out.epipolar_refined = refineEpipolar(pairs, out.state);
     out.inliers = H.num_inliers;
     out.floor_plane = is_floor;
+    out.key_plane = used_key_plane;
     out.dk_used = sopt.dk;
     out.inlier_indices = in_idx;
     std::vector<double> bearings;

@@ -11,6 +11,28 @@
 namespace vmnav {
 
 namespace {
+
+/// The state relative to the circle of curvature `c` (1/m, left positive) that
+/// ends at the key pose tangent to its axis: s = minus the arc length to the key,
+/// y = signed distance to the circle (left positive), theta = heading error to
+/// its tangent. `c` = 0: the state itself (the straight line through the key).
+PlanarState relativeToArc(const PlanarState& st, double c) {
+  if (c == 0.0) return st;
+  const double R = 1.0 / std::abs(c), sgn = c > 0 ? 1.0 : -1.0;
+  const double cx = 0.0, cy = sgn * R;  // centre in the key frame
+  const double dx = st.s - cx, dy = st.y - cy;
+  const double d = std::hypot(dx, dy);
+  if (d < 1e-6) return st;  // at the centre: no closest point
+  const double alpha = std::atan2(dy, dx);
+  const double psi = alpha + sgn * M_PI / 2;  // tangent heading, travelling towards the key
+  const double key_alpha = -sgn * M_PI / 2;   // the key on the circle
+  const double remaining = R * std::remainder(sgn * (key_alpha - alpha), 2 * M_PI);
+  PlanarState out;
+  out.s = -remaining;
+  out.y = sgn * (R - d);
+  out.theta = std::remainder(st.theta - psi, 2 * M_PI);
+  return out;
+}
 VelocityCommand stopCommand() { return {0.0, 0.0}; }
 
 double wrapPi(double a) {
@@ -72,6 +94,16 @@ void NavigatorOptions::validate() const {
   check(min_correspondences >= 4, "min_correspondences", min_correspondences, "must be >= 4");
   check(std::isfinite(switch_distance) && switch_distance >= 0 && switch_distance < 2, "switch_distance",
         switch_distance, "must be in [0, 2) m");
+  check(std::isfinite(final_heading_tolerance) && final_heading_tolerance >= 0 && final_heading_tolerance < 0.5,
+        "final_heading_tolerance", final_heading_tolerance, "must be in [0, 0.5) rad");
+  check(std::isfinite(align_gain) && align_gain > 0, "align_gain", align_gain, "must be > 0 1/s");
+  check(std::isfinite(align_min_omega) && align_min_omega >= 0 && align_min_omega <= control.max_omega,
+        "align_min_omega", align_min_omega, "must be in [0, control.max_omega] rad/s");
+  check(std::isfinite(align_timeout) && align_timeout >= 0, "align_timeout", align_timeout, "must be >= 0 s");
+  check(std::isfinite(max_dead_reckoning) && max_dead_reckoning >= 0, "max_dead_reckoning", max_dead_reckoning,
+        "must be >= 0 m");
+  check(std::isfinite(max_dead_reckoning_time) && max_dead_reckoning_time >= 0, "max_dead_reckoning_time",
+        max_dead_reckoning_time, "must be >= 0 s");
   check(std::isfinite(hold_time) && hold_time >= 0, "hold_time", hold_time, "must be >= 0 s");
   check(std::isfinite(lost_timeout) && lost_timeout > 0, "lost_timeout", lost_timeout, "must be > 0 s");
   check(std::isfinite(relocalize_timeout) && relocalize_timeout > 0, "relocalize_timeout", relocalize_timeout,
@@ -98,14 +130,21 @@ struct Navigator::Impl {
   KeyStateEstimator estimator;
   PlanarState last_state;
   bool has_last_state = false;
+  bool aligning = false;      // stopped on the goal, turning in place
+  double align_start = 0.0;   // (s)
   int rejected = 0;
   // Dead reckoning between visual estimates: the robot's pose in the target key
   // frame, propagated with wheel odometry.
   bool have_pred = false;
   Eigen::Vector3d pred = Eigen::Vector3d::Zero();  // (s, y, theta)
   Odometry pred_odo;
+  double curvature = 0.0;    // of the taught arc into the target (1/m), 0: straight line
   double pred_travel = 0.0;  // m driven since the last visual estimate
-  double pred_time = 0.0;    // time of the last visual estimate (s)
+  double pred_time = 0.0;    // (s) time of the last visual estimate
+  /// Dead reckoning may go on: a prediction, not too far nor too long ago.
+  bool canDeadReckon(const NavigatorOptions& o, double now) const {
+    return have_pred && pred_travel < o.max_dead_reckoning && now - pred_time <= o.max_dead_reckoning_time;
+  }
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
   Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
@@ -162,6 +201,44 @@ void Navigator::setTarget(int route_position) {
   impl_->has_last_state = false;
   impl_->rejected = 0;
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
+  impl_->curvature = 0.0;
+  if (options_.follow_taught_curvature && route_pos_ > 0) {
+    const RouteStep& prev = route_.steps[route_pos_ - 1];
+    const RouteStep& cur = route_.steps[route_pos_];
+    const double turn = key.odo_from_previous.z();
+    const double chord = key.odo_from_previous.head<2>().norm();
+    if (prev.path_id == cur.path_id && prev.index + 1 == cur.index && std::abs(turn) >= options_.min_turn &&
+        chord > 0.05)
+      impl_->curvature = 2.0 * std::sin(turn / 2.0) / chord;
+  }
+}
+
+void Navigator::alignStep(bool measured, double timestamp, NavigationStepReport& report) {
+  Impl& im = *impl_;
+  report.target_key = route_.steps[route_pos_].key_id;
+  report.route_position = route_pos_;
+  // The heading error from this frame's estimate, else predicted with odometry.
+  const bool known = measured || im.have_pred;
+  const double theta = measured ? report.state.theta : im.pred.z();
+  if (options_.final_heading_tolerance <= 0 || (known && std::abs(theta) <= options_.final_heading_tolerance)) {
+    stopWith(StopReason::kGoalReached, report, "goal key image reached");
+    return;
+  }
+  if (!known || !std::isfinite(theta)) {
+    stopWith(StopReason::kGoalReached, report, "goal key image reached; heading not aligned (no estimate)");
+    return;
+  }
+  if (timestamp - im.align_start > options_.align_timeout) {
+    stopWith(StopReason::kGoalReached, report,
+             "goal key image reached; heading alignment timed out at " + formatValue(theta) + " rad");
+    return;
+  }
+  const double rate = std::clamp(options_.align_gain * std::abs(theta), options_.align_min_omega,
+                                 options_.control.max_omega);
+  report.command = {0.0, theta > 0 ? -rate : rate};
+  if (report.event.empty()) report.event = "aligning heading on the goal";
+  last_command_ = report.command;
+  last_estimate_time_ = timestamp;
 }
 
 bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& report) {
@@ -179,6 +256,7 @@ bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& repo
   }
   route_ = std::move(route);
   impl_->have_pred = false;
+  impl_->aligning = false;
   std::ostringstream os;
   os << "localized at key image " << loc.key_id << " (score " << loc.score << "), route of " << route_.size()
      << " key images";
@@ -197,8 +275,11 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   impl_->bearing_ok = false;
   if (corr.lost || static_cast<int>(corr.pairs.size()) < options_.min_correspondences) return false;
 
+  PlanarState prior;
+  if (impl_->have_pred) prior = {impl_->pred.x(), impl_->pred.y(), impl_->pred.z()};
   const KeyStateEstimate est = impl_->estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
-                                                         static_cast<std::uint64_t>(report.frame_index));
+                                                         static_cast<std::uint64_t>(report.frame_index),
+                                                         impl_->have_pred ? &prior : nullptr, key.nk);
   if (!est.ok) return false;
   // Gate: between two frames (1/30 s) the state changes by millimetres; a jump
   // means a wrong plane or a bad decomposition. A few consistent frames in a row
@@ -325,6 +406,10 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     im.have_pred = false;
     last_estimate_time_ = std::min(last_estimate_time_, im.pred_time);
   }
+  if (im.aligning) {
+    alignStep(ok, frame.timestamp, report);
+    return finish();
+  }
   // Advance the target while the current one is reached (or passed).
   const bool chained = options_.controller == ControllerKind::kChainedForm;
   for (int guard = 0; guard < 4; ++guard) {
@@ -332,9 +417,11 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     if (final_target) break;
     bool reached = false;
     if (chained) {
-      const bool dead_reckoning = !ok && im.have_pred && im.pred_travel < options_.max_dead_reckoning;
-      reached = (ok && report.state.s > -options_.switch_distance) ||
-                (dead_reckoning && im.pred.x() > -options_.switch_distance);
+      const double sd = target_odometric_distance_ > 0
+                            ? std::min(options_.switch_distance, 0.5 * target_odometric_distance_)
+                            : options_.switch_distance;
+      const bool dead_reckoning = !ok && im.canDeadReckon(options_, frame.timestamp);
+      reached = (ok && report.state.s > -sd) || (dead_reckoning && im.pred.x() > -sd);
     } else {
       const double travelled =
           std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
@@ -360,7 +447,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     ok = measure(frame.image, report);
     if (ok) updatePrediction();
   }
-  const bool dead_reckoning = !ok && chained && im.have_pred && im.pred_travel < options_.max_dead_reckoning;
+  const bool dead_reckoning = !ok && chained && im.canDeadReckon(options_, frame.timestamp);
   if (!ok && !dead_reckoning && route_pos_ + 1 < route_.size() && chained &&
       frame.timestamp - last_estimate_time_ > options_.hold_time) {
     // The target is not usable: try the next key image of the route.
@@ -386,11 +473,18 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     predicted.y = im.pred.y();
     predicted.theta = im.pred.z();
     const bool final_target = route_pos_ + 1 >= route_.size();
-    ControlOutput out = impl_->controller.compute(predicted, final_target, dt);
+    ControlOutput out =
+        impl_->controller.compute(relativeToArc(predicted, im.curvature), final_target, dt, im.curvature);
     report.command = out.goal_reached ? VelocityCommand{0.0, 0.0} : out.command;
     report.target_key = route_.steps[route_pos_].key_id;
     report.route_position = route_pos_;
     if (report.event.empty()) report.event = "dead reckoning";
+    if (final_target && out.goal_reached) {
+      im.aligning = true;
+      im.align_start = frame.timestamp;
+      alignStep(false, frame.timestamp, report);
+      return finish();
+    }
     last_estimate_time_ = frame.timestamp;
     last_command_ = report.command;
     return finish();
@@ -401,10 +495,13 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     last_estimate_time_ = frame.timestamp;
     lost_since_ = -1;
     if (chained) {
-      ControlOutput out = impl_->controller.compute(report.state, final_target, dt);
+      ControlOutput out =
+          impl_->controller.compute(relativeToArc(report.state, im.curvature), final_target, dt, im.curvature);
       report.command = out.command;
       if (final_target && out.goal_reached) {
-        stopWith(StopReason::kGoalReached, report, "goal key image reached");
+        im.aligning = true;
+        im.align_start = frame.timestamp;
+        alignStep(true, frame.timestamp, report);
         return finish();
       }
     } else {

@@ -20,12 +20,14 @@ vpHomogeneousMatrix planarMotion(const Eigen::Vector3d& d) {
   return M;
 }
 
-/// Plane distance of key image `key` from the pair (`cur`, `key`) and the robot
-/// displacement `rkMrc` (current robot in the key robot frame, from odometry).
-/// Returns <= 0 when it cannot be estimated.
-double estimatePlaneDistance(const CameraRig& rig, const KeyImage& cur, const KeyImage& key,
-                             const vpHomogeneousMatrix& rkMrc, const TeachOptions& o) {
-  if (cur.features.keypoints.empty() || key.features.keypoints.empty()) return -1;
+/// The plane (normal and distance) of key image `key` from the pair (`cur`,
+/// `key`) and the robot displacement `rkMrc` (current robot in the key robot
+/// frame, from odometry): the homography's plane with the metric scale of the
+/// odometry (estimatePlaneFromMotion). Not ok when it cannot be estimated.
+PlaneFromMotion estimateKeyPlane(const CameraRig& rig, const KeyImage& cur, const KeyImage& key,
+                                 const vpHomogeneousMatrix& rkMrc, const TeachOptions& o) {
+  PlaneFromMotion none;
+  if (cur.features.keypoints.empty() || key.features.keypoints.empty()) return none;
   const std::vector<cv::DMatch> matches = matchFeatures(cur.features, key.features);
   std::vector<Eigen::Vector3d> cur_rays, key_rays;
   for (const cv::DMatch& m : matches) {
@@ -37,28 +39,15 @@ double estimatePlaneDistance(const CameraRig& rig, const KeyImage& cur, const Ke
       key_rays.push_back(*rk);
     }
   }
-  if (cur_rays.size() < 12) return -1;
+  if (cur_rays.size() < 12) return none;
   const RayHomographyResult H = estimateRayHomography(cur_rays, key_rays, o.homography);
-  if (!H.ok) return -1;
-  std::vector<Eigen::Vector3d> ki, ci;
-  for (std::size_t i = 0; i < cur_rays.size(); ++i)
-    if (H.inliers[i]) {
-      ki.push_back(key_rays[i]);
-      ci.push_back(cur_rays[i]);
-    }
-  PlanarStateOptions so;
-  so.rMc = rig.rMc;
-  so.dk = 1.0;
-  const PlanarStateEstimate est = estimatePlanarState(H.cHk, ki, ci, so);
-  if (!est.ok) return -1;
-  const double t_over_d = est.solution.ctk_over_d.norm();
-  // The camera displacement from odometry: cMk = rMc^-1 * (rkMrc)^-1 * rMc.
+  if (!H.ok) return none;
   const vpHomogeneousMatrix cMk = rig.rMc.inverse() * rkMrc.inverse() * rig.rMc;
-  const double t = cMk.getTranslationVector().frobeniusNorm();
-  if (t < o.min_dk_baseline || t_over_d < 1e-6) return -1;
-  const double dk = t / t_over_d;
-  if (!std::isfinite(dk) || dk < o.min_dk || dk > o.max_dk) return -1;
-  return dk;
+  if (cMk.getTranslationVector().frobeniusNorm() < o.min_dk_baseline) return none;
+  PlaneFromMotion plane = estimatePlaneFromMotion(H.cHk, rkMrc, rig.rMc);
+  if (!plane.ok || !std::isfinite(plane.dk) || plane.dk < o.min_dk || plane.dk > o.max_dk || !plane.nk.allFinite())
+    return none;
+  return plane;
 }
 
 }  // namespace
@@ -75,6 +64,8 @@ void TeachOptions::validate() const {
         "must be >= 0 m");
   check(std::isfinite(max_curvature) && max_curvature >= 0, "max_curvature", max_curvature,
         "must be >= 0 1/m (0: no check)");
+  check(std::isfinite(max_key_rotation) && max_key_rotation >= 0 && max_key_rotation < M_PI, "max_key_rotation",
+        max_key_rotation, "must be in [0, pi) rad (0: no limit)");
   if (!bad.empty()) {
     std::ostringstream os;
     for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
@@ -157,17 +148,18 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     // Plane distances: key i from the pair (i-1 as current, i as key); the first key from (1, 0).
     int estimated = 0;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-      double dk = -1;
+      PlaneFromMotion plane;
       if (i > 0) {
         // Current = key i-1; its pose in key i's robot frame is the inverse of the odometry i-1 -> i.
         const vpHomogeneousMatrix rkMrc = planarMotion(keys[i].odo_from_previous).inverse();
-        dk = estimatePlaneDistance(rig, keys[i - 1], keys[i], rkMrc, options);
+        plane = estimateKeyPlane(rig, keys[i - 1], keys[i], rkMrc, options);
       } else if (keys.size() > 1) {
         const vpHomogeneousMatrix rkMrc = planarMotion(keys[1].odo_from_previous);
-        dk = estimatePlaneDistance(rig, keys[1], keys[0], rkMrc, options);
+        plane = estimateKeyPlane(rig, keys[1], keys[0], rkMrc, options);
       }
-      if (dk > 0) {
-        keys[i].dk = dk;
+      if (plane.ok) {
+        keys[i].dk = plane.dk;
+        keys[i].nk = plane.nk.normalized();
         keys[i].dk_estimated = true;
         ++estimated;
       }

@@ -174,6 +174,15 @@ KeyImageDecision KeyImageSelector::process(const Frame& frame) {
   return chooseAndStore(last_frame_);
 }
 
+KeyImageDecision KeyImageSelector::storeLastFrame() {
+  if (!has_key_ || last_is_key_ || last_frame_.image.empty()) return KeyImageDecision{};
+  KeyFeatures f;
+  const int v = verifyAgainstKey(last_frame_, status_.verified, &f);
+  KeyImageDecision d = storeKey(last_frame_, std::max(0, v), v >= options_.min_count, std::move(f));
+  last_is_key_ = true;
+  return d;
+}
+
 std::vector<KeyImageDecision> KeyImageSelector::finish() {
   std::vector<KeyImageDecision> out;
   if (!has_key_ || last_is_key_ || last_frame_.image.empty()) return out;

@@ -1,6 +1,7 @@
 // PathRecorder: key image selection along one taught path, with the odometry of
 // the frames that become key images.
 
+#include <cmath>
 #include <deque>
 
 #include "vmnav/teach/teach_pipeline.h"
@@ -12,6 +13,7 @@ struct PathRecorder::Impl {
   std::unique_ptr<KeyImageSelector> selector;
   std::deque<std::pair<int, Odometry>> odometry;  // frames of the path: index -> odometry
   RecordedPath path;
+  double max_key_rotation = 0.0;  // (rad)
 
   Odometry odometryOf(int frame_index) const {
     for (auto it = odometry.rbegin(); it != odometry.rend(); ++it)
@@ -39,6 +41,7 @@ PathRecorder::PathRecorder(const CameraRig& rig, const TeachOptions& options, co
   impl_->source = makeCorrespondenceSource(options.tracker, rig.camera, options.homography.seed);
   impl_->selector = std::make_unique<KeyImageSelector>(rig.camera, *impl_->source, options.selector);
   impl_->path.name = name;
+  impl_->max_key_rotation = options.max_key_rotation;
 }
 
 PathRecorder::~PathRecorder() = default;
@@ -47,7 +50,11 @@ bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
   ++impl_->path.frames;
   impl_->odometry.emplace_back(frame.index, odometry);
   if (frame.image.empty()) return false;
-  const KeyImageDecision d = impl_->selector->process(frame);
+  KeyImageDecision d = impl_->selector->process(frame);
+  if (!d.store && impl_->max_key_rotation > 0 && !impl_->path.keys.empty()) {
+    const double turned = odometryDelta(impl_->path.keys.back().odometry, odometry).z();
+    if (std::abs(turned) >= impl_->max_key_rotation) d = impl_->selector->storeLastFrame();
+  }
   impl_->keep(d);
   return d.store;
 }

@@ -54,6 +54,7 @@ inline KeyImage texturedKey(unsigned seed, const CameraRig& rig) {
   k.odo_from_previous = Eigen::Vector3d(0.3 + 0.2 * u(rng), 0.05 * u(rng), 0.1 * u(rng));
   k.dk = 1.0 + 0.5 * (u(rng) + 1.0);
   k.dk_estimated = (seed % 2) == 0;
+  if (k.dk_estimated) k.nk = Eigen::Vector3d(0.3 * u(rng), 0.1 * u(rng), 1.0).normalized();
   return k;
 }
 

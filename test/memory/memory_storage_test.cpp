@@ -98,6 +98,7 @@ void expectSameMemory(const VisualMemory& a, const VisualMemory& b) {
     for (int j = 0; j < 3; ++j) EXPECT_EQ(x.odo_from_previous[j], y.odo_from_previous[j]);
     EXPECT_EQ(x.dk, y.dk);
     EXPECT_EQ(x.dk_estimated, y.dk_estimated);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(x.nk[j], y.nk[j], 1e-15);
   }
   // Junctions.
   ASSERT_EQ(a.junctions().size(), b.junctions().size());
@@ -237,6 +238,15 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
   expectCorruption("nan_distance", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["key_images"][3]["dk"] = ".nan"; });
   }, {"memory.yaml", "key_images[3].dk", "nan"});
+  expectCorruption("plane_normal_nan", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["key_images"][0]["plane_normal"] = std::vector<std::string>{"0", ".nan", "1"}; });
+  }, {"memory.yaml", "plane_normal"});
+  expectCorruption("plane_normal_not_unit", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["key_images"][0]["plane_normal"] = std::vector<double>{0.0, 0.0, 2.0}; });
+  }, {"memory.yaml", "plane_normal", "unit"});
+  expectCorruption("plane_normal_short", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["key_images"][0]["plane_normal"] = std::vector<double>{0.0, 1.0}; });
+  }, {"memory.yaml", "key_images[0].plane_normal"});
   expectCorruption("negative_distance", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["key_images"][0]["dk"] = -2.0; });
   }, {"memory.yaml", "key_images[0].dk", "-2"});

@@ -23,11 +23,13 @@ struct Offset {
 };
 
 void checkCamera(const std::string& preset, double tol_pos_m, double tol_rel, double tol_theta_deg,
-                 double tol_direction_deg) {
+                 double tol_direction_deg, bool refine_epipolar = true) {
   const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
   const CameraRig rig = loadCameraRig(preset);
   Renderer renderer(world, rig.camera);
-  KeyStateEstimator estimator(rig);
+  KeyStateEstimatorOptions eo;
+  eo.refine_epipolar = refine_epipolar;
+  KeyStateEstimator estimator(rig, eo);
   // Key poses along the default paths (room A, corridor, room B).
   const Pose2D keys[] = {{3.4, 2.4, M_PI / 2}, {6.0, 3.8, 0.0}, {9.5, 5.2, M_PI / 2}};
   const Offset offsets[] = {{-0.8, 0.0, 0.0},  {-0.5, 0.2, 10.0},  {-0.5, -0.2, -10.0}, {-0.3, 0.1, 15.0},
@@ -57,9 +59,10 @@ void checkCamera(const std::string& preset, double tol_pos_m, double tol_rel, do
       const double dth = (est.state.theta - o.theta_deg * M_PI / 180) * 180 / M_PI;
       const double dist = std::hypot(o.s, o.y);
       std::printf("[figures] %s key(%.1f,%.1f) offset s=%+.2f y=%+.2f th=%+5.1f: est s=%+.3f y=%+.3f th=%+6.2f "
-                  "(err %.1f mm, %.2f deg, floor=%d, inliers=%d)\n",
+                  "(err %.1f mm, %.2f deg, floor=%d, inliers=%d, epipolar=%d)\n",
                   preset.c_str(), k.x, k.y, o.s, o.y, o.theta_deg, est.state.s, est.state.y,
-                  est.state.theta * 180 / M_PI, 1000 * std::hypot(ds, dy), dth, est.floor_plane, est.inliers);
+                  est.state.theta * 180 / M_PI, 1000 * std::hypot(ds, dy), dth, est.floor_plane, est.inliers,
+                  est.epipolar_refined);
       EXPECT_LE(std::abs(dth), tol_theta_deg) << preset;
       if (est.floor_plane) {
         // The floor's distance is the camera height: the estimate is metric.
@@ -89,3 +92,7 @@ TEST(KeyStateEstimator, PerspectiveRenderedViews) { checkCamera("perspective", 0
 // and a 27 deg error of the translation direction (a wall plane at a grazing
 // angle, unknown distance); the bounds are set just above them.
 TEST(KeyStateEstimator, CatadioptricRenderedViews) { checkCamera("catadioptric", 0.01, 0.03, 3.0, 30.0); }
+
+TEST(KeyStateEstimator, PerspectiveRenderedViewsHomographyOnly) {
+  checkCamera("perspective", 0.01, 0.03, 3.0, 30.0, false);
+}

@@ -57,7 +57,12 @@ class ChainedFormController {
   /// @param state        robot state in the target key frame (s < 0 before it)
   /// @param final_target the target is the last key image of the route
   /// @param dt           time since the previous call (s), for the acceleration limit
-  ControlOutput compute(const PlanarState& state, bool final_target, double dt);
+  /// @param curvature    curvature of the reference path at the robot (1/m, left
+  ///                     positive), `state` then being relative to the path (s
+  ///                     along it, y the distance to it, theta the heading error):
+  ///                     adds the feedforward `v c cos(theta) / (1 - c y)` of path
+  ///                     following. 0: the straight line Γ through the key pose (paper).
+  ControlOutput compute(const PlanarState& state, bool final_target, double dt, double curvature = 0.0);
   /// Resets the speed memory (after a stop).
   void reset();
   /// Speed (m/s) of the approach profile at `distance_to_go` (m) from the final

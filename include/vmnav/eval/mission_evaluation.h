@@ -30,8 +30,10 @@ struct MissionSummary {
   double final_heading_error_deg = 0.0;  ///< robot heading minus the goal key image's true heading (deg)
   double final_longitudinal_error_m = 0.0;  ///< along the goal heading (signed, + = past it)
   double final_lateral_error_m = 0.0;       ///< across it (signed, + = left)
-  /// Distance to the taught path, once the start transient is over (from the moment
-  /// the route's second key image is reached) (m).
+  /// Distance to the taught path once the start transient is over: from the first
+  /// frame closer than MissionEvaluator::kConvergedLateral to it (the start offset
+  /// is the initial condition, not a tracking error); every frame when the robot
+  /// never gets that close (m).
   double max_lateral_error_m = 0.0;
   double rms_lateral_error_m = 0.0;     ///< same frames
   double max_lateral_error_including_start_m = 0.0;  ///< every frame
@@ -51,6 +53,8 @@ struct MissionSummary {
 /// Accumulates a run frame by frame.
 class MissionEvaluator {
  public:
+  /// The start transient ends when the robot first comes this close to the taught path (m).
+  static constexpr double kConvergedLateral = 0.05;
   /// `truth` may be null (no ground truth: only the navigator's own figures).
   MissionEvaluator(const VisualMemory& memory, const TeachGroundTruth* truth);
   /// The state of `wPr` relative to key image `key_id`'s true pose; nullopt without truth.
@@ -70,6 +74,7 @@ class MissionEvaluator {
   std::vector<std::vector<Eigen::Vector2d>> polylines_;
   std::vector<double> frame_ms_;
   std::vector<double> lateral_after_start_;
+  std::vector<double> lateral_all_;
   double max_lateral_all_ = 0.0;
   bool first_reached_ = false;
   std::optional<Pose2D> first_pose_, last_pose_;

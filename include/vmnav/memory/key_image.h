@@ -31,6 +31,11 @@ struct KeyImage {
   Eigen::Vector3d odo_from_previous = Eigen::Vector3d::Zero();
   double dk = 1.0;            ///< distance of the reference plane to this key camera (m), > 0
   bool dk_estimated = false;  ///< true when `dk` was estimated (odometry + homography), false: nominal
+  /// Unit normal of that plane in the key camera frame, estimated with `dk` at
+  /// teach time (odometry + homography); zero when unknown. Navigation keeps it
+  /// fixed when it sees the same plane, which removes the yaw / lateral ambiguity
+  /// of a distant plane and gives the state the metric scale of `dk`.
+  Eigen::Vector3d nk = Eigen::Vector3d::Zero();
 };
 
 /// An ordered sequence of key images taught in one go (paper's Ψ_p). Its weight

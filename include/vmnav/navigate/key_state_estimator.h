@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vmnav/camera/camera_rig.h"
+#include "vmnav/geometry/planar_epipolar.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/geometry/ray_homography.h"
 #include "vmnav/tracking/correspondences.h"
@@ -32,6 +33,22 @@ struct KeyStateEstimatorOptions {
   double floor_min_depression = 0.09;  ///< (rad), about 5 deg
   double floor_max_tilt = 0.17;        ///< (rad), about 10 deg
   double nominal_dk = 2.0;             ///< plane distance when the key image has no estimate (m)
+  /// Refine the heading and the direction of travel of a (non-floor) homography
+  /// estimate on every correspondence with the planar-motion epipolar constraint
+  /// (planar_epipolar.h); the distance travelled stays the homography's. Removes
+  /// the lateral/rotation confusion of a distant dominant plane.
+  bool refine_epipolar = false;
+  PlanarEpipolarOptions epipolar;      ///< the refinement
+  /// Refine only when the cameras are this far apart (m): closer, the direction
+  /// of travel is not observable and the homography is accurate anyway.
+  double epipolar_min_baseline = 0.15;
+  /// The refinement is rejected when it moves theta by more than this (rad) ...
+  double epipolar_max_theta_change = 0.15;
+  /// ... or the direction of travel by more than this (rad).
+  double epipolar_max_direction_change = 0.6;
+  /// The fitted plane is the key image's taught plane when their normals are
+  /// within this angle (rad, about 17 deg).
+  double max_key_normal_angle = 0.3;
   /// Throws InputError naming every bad field.
   void validate() const;
 };
@@ -44,6 +61,8 @@ struct KeyStateEstimate {
   bool floor_plane = false;     ///< the floor's homography was used (metric scale from rMc)
   double dk_used = 0.0;         ///< plane distance used (m)
   double median_bearing = 0.0;  ///< median azimuth offset (current - key) of the inliers about z_r (rad)
+  bool epipolar_refined = false;  ///< the state was refined with the epipolar constraint
+  bool key_plane = false;         ///< the key image's taught plane (normal fixed) was used
   std::vector<std::size_t> inlier_indices;  ///< into the correspondences
 };
 
@@ -55,7 +74,20 @@ class KeyStateEstimator {
   KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options = {});
   /// `dk`, `dk_estimated`: the key image's taught plane distance; `seed_offset`
   /// varies the RANSAC seed deterministically (e.g. the frame index).
-  KeyStateEstimate estimate(const Correspondences& pairs, double dk, bool dk_estimated, std::uint64_t seed_offset);
+  /// `prior`, when given, is the state predicted otherwise (e.g. from the previous
+  /// key image and the taught odometry): on a new key image (no previous normal)
+  /// the decomposition solution whose state is closest to it is chosen, instead
+  /// of the plane facing the key camera; both physical solutions of a vertical
+  /// plane are planar motions, and in turns the facing-plane tie-break can pick
+  /// the wrong one.
+  ///
+  /// `key_normal`, when not zero, is the unit normal of the key image's taught
+  /// plane (KeyImage::nk, key camera frame): the decomposition solution closest to
+  /// it is chosen and, when the fitted plane is that plane (normals within
+  /// `max_key_normal_angle`), the state is refined with the normal fixed to it.
+  KeyStateEstimate estimate(const Correspondences& pairs, double dk, bool dk_estimated, std::uint64_t seed_offset,
+                            const PlanarState* prior = nullptr,
+                            const Eigen::Vector3d& key_normal = Eigen::Vector3d::Zero());
   /// Forgets the previous normal (new key image).
   void reset() { previous_normal_.setZero(); }
   /// The options in use.
@@ -66,6 +98,8 @@ class KeyStateEstimator {
   KeyStateEstimatorOptions options_;
   Eigen::Matrix3d rRc_;
   Eigen::Vector3d previous_normal_ = Eigen::Vector3d::Zero();
+  /// refine_epipolar on `state`; true when the refinement was accepted.
+  bool refineEpipolar(const Correspondences& pairs, PlanarState& state) const;
 };
 
 }  // namespace vmnav

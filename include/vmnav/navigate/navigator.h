@@ -51,11 +51,33 @@ struct NavigatorOptions {
   int min_correspondences = 20;   ///< fewer homography inliers: no safe estimate this frame
   double max_state_jump = 0.15;   ///< larger frame-to-frame change of s or y: estimate rejected (m)
   double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
-  double switch_distance = 0.25;  ///< an intermediate key image is reached when s > -this (m)
+  /// An intermediate key image is reached when s > -this (m); at most half the
+  /// taught distance from the previous key image, so that close key images (in
+  /// turns) are each followed.
+  double switch_distance = 0.25;
+  /// In turns, regulate onto the arc through the previous and the target key
+  /// image (curvature from the taught odometry between them, tangent to the
+  /// target's axis at its pose) with the path-following feedforward, instead of
+  /// onto the straight line through the target key pose: the robot then follows
+  /// the taught turn instead of cutting it and arrives aligned. Used when the
+  /// target follows the previous route step on the same path and turned by at
+  /// least `min_turn` since it.
+  bool follow_taught_curvature = true;
+  double min_turn = 0.05;  ///< (rad)
+  /// Once stopped on the goal key image, turn in place until |theta| is below
+  /// this (rad, about 0.3 deg); 0: no in-place turn (e.g. a car-like robot).
+  double final_heading_tolerance = 0.005;
+  double align_gain = 1.5;        ///< in-place turn: omega = -align_gain * theta (1/s)
+  double align_min_omega = 0.02;  ///< slowest in-place turn rate (rad/s), to overcome friction
+  double align_timeout = 15.0;    ///< give up the in-place turn after this long, still a success (s)
   double hold_time = 0.4;         ///< keep the last command this long without an estimate (s)
   /// Without a visual estimate, keep steering on the state predicted from the
   /// last estimate and wheel odometry for at most this distance (m); 0: never.
   double max_dead_reckoning = 0.8;
+  /// ... and for at most this long (s): without odometry (a replayed sequence, a
+  /// robot that reports none) the distance never grows, the time does. Past it,
+  /// the robot stops and relocalizes (DESIGN §2.5).
+  double max_dead_reckoning_time = 2.0;
   double lost_timeout = 1.0;      ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0;///< relocalization attempts this long before giving up (s)
   int max_relocalizations = 20;   ///< give up after this many stop/relocalize cycles
@@ -150,6 +172,8 @@ class Navigator {
  private:
   struct Impl;
   void stopWith(StopReason reason, NavigationStepReport& report, const std::string& event);
+  /// One frame of the in-place turn on the goal key image (final_heading_tolerance).
+  void alignStep(bool measured, double timestamp, NavigationStepReport& report);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
   void setTarget(int route_position);
   bool measure(const cv::Mat& image, NavigationStepReport& report);

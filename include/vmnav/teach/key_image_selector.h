@@ -92,6 +92,11 @@ class KeyImageSelector {
   /// verify against the previous key image, the newest frame in between that does
   /// is stored first: zero, one or two decisions, in path order.
   std::vector<KeyImageDecision> finish();
+  /// Stores the last processed frame as a key image now (e.g. because the robot
+  /// turned too much since the previous one, TeachOptions::max_key_rotation).
+  /// Nothing when there is no processed frame or it already is the last key image.
+  /// The decision records whether it verifies against the previous key image.
+  KeyImageDecision storeLastFrame();
 
   /// Key images stored so far.
   int keyImageCount() const { return count_; }

@@ -32,6 +32,11 @@ struct TeachOptions {
   double max_dk = 30.0;         ///< (m)
   double min_dk_baseline = 0.1; ///< odometric baseline needed for an estimate (m)
   double max_curvature = 2.5;   ///< Hypothesis 1: |dyaw| / distance between key images bound (1/m)
+  /// A key image is also stored when the odometric heading has turned this much
+  /// since the previous one (rad, 0: no limit). Keeps consecutive key images of a
+  /// turn close enough in heading for navigation to follow the turn (the
+  /// controller regulates onto each key image's axis in turn).
+  double max_key_rotation = 0.35;
   /// Throws InputError naming every bad field.
   void validate() const;
 };

@@ -1,0 +1,165 @@
+// Navigate-cycle benchmark: the per-frame work of the navigator while it follows a
+// key image (correspondences + homography + planar state + control law), on frames
+// rendered beforehand ("recorded"), for the perspective (640×480) and catadioptric
+// (640×640) cameras. The key-image switch (new target: detection, matching,
+// anchoring) is measured apart. Single-threaded (cv::setNumThreads(1)).
+//   build/bench/vmnav_bench_navigate
+// Counters: median_ms / p90_ms over all cycles (targets: perspective <= 4 ms,
+// catadioptric <= 8 ms median), inliers per cycle, estimate_ok fraction.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/navigate/key_state_estimator.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/sim/pose2d.h"
+#include "vmnav/sim/renderer.h"
+#include "vmnav/sim/world.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/tracker_kind.h"
+
+namespace vmnav {
+namespace {
+
+/// A key image in the default world's corridor and the frames of an approach to
+/// it: from 1 m before, 5 cm to the side and 5 deg off, to 0.1 m before it, at
+/// the speed and rate of a mission (0.2 m/s, 30 Hz).
+struct RecordedApproach {
+  CameraRig rig;
+  cv::Mat key;
+  KeyFeatures key_features;
+  std::vector<cv::Mat> frames;
+};
+
+const RecordedApproach& approach(const std::string& camera) {
+  static std::map<std::string, RecordedApproach> cache;
+  auto it = cache.find(camera);
+  if (it != cache.end()) return it->second;
+  cv::setNumThreads(1);
+  static const World world = loadWorld("default");
+  RecordedApproach a;
+  a.rig = loadCameraRig(camera);
+  Renderer renderer(world, a.rig.camera);
+  const Pose2D wPk{6.0, 3.8, 0.0};
+  a.key = renderer.renderGray(toHomogeneous(wPk) * a.rig.rMc);
+  a.key_features = detectFeatures(a.key, a.rig.camera.fieldOfViewMask());
+  const int n = 135;  // 0.9 m at 0.2 m/s and 30 Hz
+  for (int i = 0; i < n; ++i) {
+    const double u = static_cast<double>(i) / (n - 1);
+    const Pose2D wPr{wPk.x - 1.0 + 0.9 * u, wPk.y + 0.05 * (1 - u), 0.087 * (1 - u)};
+    a.frames.push_back(renderer.renderGray(toHomogeneous(wPr) * a.rig.rMc));
+  }
+  return cache.emplace(camera, std::move(a)).first->second;
+}
+
+/// The navigator's components, configured as Navigator configures them.
+struct Cycle {
+  explicit Cycle(const CameraRig& rig) : options(), controller(options.control) {
+    KeyStateEstimatorOptions eo;
+    eo.homography.seed = options.homography.seed;
+    eo.min_inliers = options.min_correspondences;
+    eo.prefer_floor_plane = options.prefer_floor_plane;
+    estimator = std::make_unique<KeyStateEstimator>(rig, eo);
+    source = makeCorrespondenceSource(options.tracker, rig.camera, options.homography.seed,
+                                      /*all_tracked=*/options.prefer_floor_plane);
+  }
+  /// One frame: correspondences, homography and state, control; true with an estimate.
+  bool step(const cv::Mat& frame, std::uint64_t index, int* inliers) {
+    const CorrespondenceResult corr = source->update(frame);
+    if (corr.lost || static_cast<int>(corr.pairs.size()) < options.min_correspondences) return false;
+    const KeyStateEstimate est = estimator->estimate(corr.pairs, 2.0, false, index);
+    if (!est.ok) return false;
+    const ControlOutput out = controller.compute(est.state, false, 1.0 / 30);
+    benchmark::DoNotOptimize(out);
+    *inliers = est.inliers;
+    return true;
+  }
+  NavigatorOptions options;
+  ChainedFormController controller;
+  std::unique_ptr<KeyStateEstimator> estimator;
+  std::unique_ptr<CorrespondenceSource> source;
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+/// Steady state: every iteration is one cycle on the next recorded frame. At the
+/// end of the approach the target is set again (untimed) and the approach replayed.
+void cycleBench(benchmark::State& state, const std::string& camera) {
+  const RecordedApproach& a = approach(camera);
+  Cycle c(a.rig);
+  std::vector<double> ms;
+  long ok = 0, inliers = 0;
+  std::size_t i = 0;
+  auto retarget = [&] {
+    c.source->setTarget(TrackingTarget{0, a.key, a.key_features});
+    c.estimator->reset();
+    int n = 0;
+    c.step(a.frames[0], 0, &n);  // the switch itself (detection + matching) is measured apart
+    i = 1;
+  };
+  retarget();
+  for (auto _ : state) {
+    if (i >= a.frames.size()) {
+      state.PauseTiming();
+      retarget();
+      state.ResumeTiming();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    int n = 0;
+    const bool good = c.step(a.frames[i], i, &n);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ok += good;
+    inliers += n;
+    ++i;
+  }
+  const double iters = static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+  state.counters["median_ms"] = percentile(ms, 0.5);
+  state.counters["p90_ms"] = percentile(ms, 0.9);
+  state.counters["estimate_ok"] = static_cast<double>(ok) / iters;
+  state.counters["inliers"] = static_cast<double>(inliers) / iters;
+}
+
+void BM_NavigateCyclePerspective640x480(benchmark::State& state) { cycleBench(state, "perspective"); }
+BENCHMARK(BM_NavigateCyclePerspective640x480)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_NavigateCycleCatadioptric640x640(benchmark::State& state) { cycleBench(state, "catadioptric"); }
+BENCHMARK(BM_NavigateCycleCatadioptric640x640)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+/// The first cycle on a new target key image (what a key image switch costs).
+void switchBench(benchmark::State& state, const std::string& camera) {
+  const RecordedApproach& a = approach(camera);
+  Cycle c(a.rig);
+  long ok = 0;
+  for (auto _ : state) {
+    c.source->setTarget(TrackingTarget{0, a.key, a.key_features});
+    c.estimator->reset();
+    int n = 0;
+    ok += c.step(a.frames[10], 10, &n);
+  }
+  state.counters["estimate_ok"] =
+      static_cast<double>(ok) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+}
+
+void BM_NavigateSwitchPerspective(benchmark::State& state) { switchBench(state, "perspective"); }
+BENCHMARK(BM_NavigateSwitchPerspective)->Unit(benchmark::kMillisecond);
+
+void BM_NavigateSwitchCatadioptric(benchmark::State& state) { switchBench(state, "catadioptric"); }
+BENCHMARK(BM_NavigateSwitchCatadioptric)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace vmnav
+
+BENCHMARK_MAIN();
