@@ -102,8 +102,6 @@ void NavigatorOptions::validate() const {
   check(std::isfinite(align_timeout) && align_timeout >= 0, "align_timeout", align_timeout, "must be >= 0 s");
   check(std::isfinite(max_dead_reckoning) && max_dead_reckoning >= 0, "max_dead_reckoning", max_dead_reckoning,
         "must be >= 0 m");
-  check(std::isfinite(max_dead_reckoning_time) && max_dead_reckoning_time >= 0, "max_dead_reckoning_time",
-        max_dead_reckoning_time, "must be >= 0 s");
   check(std::isfinite(hold_time) && hold_time >= 0, "hold_time", hold_time, "must be >= 0 s");
   check(std::isfinite(lost_timeout) && lost_timeout > 0, "lost_timeout", lost_timeout, "must be > 0 s");
   check(std::isfinite(relocalize_timeout) && relocalize_timeout > 0, "relocalize_timeout", relocalize_timeout,
@@ -141,9 +139,10 @@ struct Navigator::Impl {
   double curvature = 0.0;    // of the taught arc into the target (1/m), 0: straight line
   double pred_travel = 0.0;  // m driven since the last visual estimate
   double pred_time = 0.0;    // (s) time of the last visual estimate
-  /// Dead reckoning may go on: a prediction, not too far nor too long ago.
+  /// Dead reckoning may go on: a prediction, not too far nor too long ago (also
+  /// without odometry, e.g. a replayed sequence, where the distance never grows).
   bool canDeadReckon(const NavigatorOptions& o, double now) const {
-    return have_pred && pred_travel < o.max_dead_reckoning && now - pred_time <= o.max_dead_reckoning_time;
+    return have_pred && pred_travel < o.max_dead_reckoning && now - pred_time <= o.lost_timeout;
   }
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;

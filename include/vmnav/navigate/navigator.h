@@ -74,10 +74,6 @@ struct NavigatorOptions {
   /// Without a visual estimate, keep steering on the state predicted from the
   /// last estimate and wheel odometry for at most this distance (m); 0: never.
   double max_dead_reckoning = 0.8;
-  /// ... and for at most this long (s): without odometry (a replayed sequence, a
-  /// robot that reports none) the distance never grows, the time does. Past it,
-  /// the robot stops and relocalizes (DESIGN §2.5).
-  double max_dead_reckoning_time = 2.0;
   double lost_timeout = 1.0;      ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0;///< relocalization attempts this long before giving up (s)
   int max_relocalizations = 20;   ///< give up after this many stop/relocalize cycles
