@@ -9,8 +9,10 @@ set(cl_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 # bounds yet are registered DISABLED (ctest lists them as "Not Run (Disabled)");
 # run one by hand with: ctest -R closed_loop_<name> -C ... after removing it from
 # the list below. Measured figures are in the project notes.
-set(cl_disabled perspective_mission catadioptric_mission calibration_error_perspective
-  calibration_error_catadioptric pattern_tracker bearing_baseline)
+# - pattern_tracker: the condensation source verifies one pattern's 12 points at a
+#   time (the patterns lie on different planes), fewer than the navigator's 20:
+#   lost at the start (0 m travelled, 223 ms per frame).
+set(cl_disabled catadioptric_mission calibration_error_catadioptric pattern_tracker)
 foreach(cam perspective catadioptric)
   add_test(NAME closed_loop_teach_${cam}
     COMMAND ${CMAKE_COMMAND} -E env VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR}
@@ -33,7 +35,6 @@ target_compile_definitions(closed_loop_test PRIVATE
 # name : gtest filter : fixtures
 set(cl_cases
   "perspective_mission:ClosedLoop.PerspectiveDefaultMission:teach_perspective"
-  "perspective_mission_completes:ClosedLoop.PerspectiveMissionCompletes:teach_perspective"
   "catadioptric_mission:ClosedLoop.CatadioptricDefaultMission:teach_catadioptric"
   "calibration_error_perspective:ClosedLoop.PerspectiveCalibrationError:teach_perspective"
   "calibration_error_catadioptric:ClosedLoop.CatadioptricCalibrationError:teach_catadioptric"

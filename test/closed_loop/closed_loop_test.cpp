@@ -96,23 +96,6 @@ TEST(ClosedLoop, PerspectiveDefaultMission) {
   checkMission(r.summary, 0.02, 1.0, 0.10);
 }
 
-// What the perspective camera achieves today on the default mission: it reaches
-// the goal key image, the route is >= 10 m over >= 2 visual paths, and it stops
-// within the paper's 5 cm of the goal's true position. (The acceptance bounds of
-// PerspectiveDefaultMission are not met yet: heading and lateral errors.)
-TEST(ClosedLoop, PerspectiveMissionCompletes) {
-  RunResult r = navigate("--memory " + quote(memory("perspective")), kWork + "/run_perspective_completes");
-  printFigures("perspective (completes)", r.summary);
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
-  ASSERT_FALSE(r.summary.is_null());
-  EXPECT_TRUE(r.summary.value("success", false)) << r.summary.value("stop_reason", std::string());
-  EXPECT_GE(r.summary.value("distance_m", 0.0), 10.0);
-  EXPECT_GE(r.summary.value("route_paths", 0), 2);
-  EXPECT_LE(r.summary.value("final_position_error_m", 1e9), 0.05);
-  EXPECT_TRUE(r.summary.value("commands_finite", false));
-  EXPECT_LE(r.summary.value("max_abs_omega", 1e9), 0.6 + 1e-9);
-}
-
 TEST(ClosedLoop, CatadioptricDefaultMission) {
   RunResult r = navigate("--memory " + quote(memory("catadioptric")), kWork + "/run_catadioptric");
   printFigures("catadioptric", r.summary);
@@ -182,11 +165,10 @@ TEST(ClosedLoop, GroundTruthIndependence) {
   std::cout << "[figures] ground truth independence: " << a.size() << " identical rows" << std::endl;
 }
 
+// The bearing-only baseline on the default mission (ours: PerspectiveDefaultMission).
 TEST(ClosedLoop, BearingBaseline) {
-  RunResult ours = navigate("--memory " + quote(memory("perspective")), kWork + "/run_baseline_ours");
   RunResult base = navigate("--memory " + quote(memory("perspective")) + " --controller bearing",
                             kWork + "/run_baseline_bearing");
-  printFigures("chained-form (ours)", ours.summary);
   printFigures("bearing-only baseline", base.summary);
   // The baseline may fail; it must still stop cleanly and say why.
   ASSERT_FALSE(base.summary.is_null());
