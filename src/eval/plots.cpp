@@ -20,7 +20,12 @@ std::string shellQuote(const std::string& s) {
 }
 std::string gpEscape(std::string s) {
   std::string out;
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += std::string("\\") + c;
+    else if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~')
+      out += std::string("\\\\") + c;  // literal in gnuplot's enhanced text mode
+    else out += c;
+  }
   return out;
 }
 }  // namespace
