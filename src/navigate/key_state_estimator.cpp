@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "vmnav/core/error.h"
@@ -31,6 +32,7 @@ void KeyStateEstimatorOptions::validate() const {
   check(std::isfinite(floor_max_tilt) && floor_max_tilt > 0 && floor_max_tilt < 1.5, "floor_max_tilt",
         floor_max_tilt, "must be in (0, 1.5) rad");
   check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
+  check(max_planes >= 1, "max_planes", max_planes, "must be >= 1");
   check(std::isfinite(max_key_normal_angle) && max_key_normal_angle > 0 && max_key_normal_angle < 1.6,
         "max_key_normal_angle", max_key_normal_angle, "must be in (0, 1.6) rad");
   check(std::isfinite(epipolar_min_baseline) && epipolar_min_baseline >= 0, "epipolar_min_baseline",
@@ -98,22 +100,33 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
 
   // Candidate subsets: the floor first (when asked), then every correspondence.
   std::vector<std::vector<std::size_t>> subsets;
+  std::vector<bool> floor_subset;
   if (options_.prefer_floor_plane && camera_height > 0.05) {
     std::vector<std::size_t> floor;
     const double sin_dep = std::sin(options_.floor_min_depression);
     for (std::size_t i = 0; i < pairs.size(); ++i)
       if ((rRc_ * pairs.key_rays[i]).z() < -sin_dep) floor.push_back(i);
-    if (static_cast<int>(floor.size()) >= options_.min_inliers) subsets.push_back(std::move(floor));
+    if (static_cast<int>(floor.size()) >= options_.min_inliers) {
+      subsets.push_back(std::move(floor));
+      floor_subset.push_back(true);
+    }
   }
   {
     std::vector<std::size_t> all(pairs.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     subsets.push_back(std::move(all));
+    floor_subset.push_back(false);
   }
+  // When the plane fitted to every correspondence is not the key image's taught
+  // plane, the next planes are fitted to what is left (up to max_planes); the
+  // first plane's estimate is the fallback.
+  std::optional<KeyStateEstimate> fallback;
+  Eigen::Vector3d fallback_normal = Eigen::Vector3d::Zero();
+  int planes = 0;
 
   for (std::size_t attempt = 0; attempt < subsets.size(); ++attempt) {
-    const std::vector<std::size_t>& idx = subsets[attempt];
-    const bool floor_attempt = options_.prefer_floor_plane && attempt + 1 < subsets.size();
+    const std::vector<std::size_t> idx = subsets[attempt];
+    const bool floor_attempt = floor_subset[attempt];
     std::vector<Eigen::Vector3d> cur, key;
     cur.reserve(idx.size());
     key.reserve(idx.size());
@@ -187,6 +200,17 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
       if (!est.ok) continue;
     }
     if (!std::isfinite(est.state.s) || !std::isfinite(est.state.y) || !std::isfinite(est.state.theta)) continue;
+    const bool search_on = know_plane && !used_key_plane && !is_floor && ++planes < options_.max_planes;
+    if (search_on) {
+      std::vector<std::size_t> rest;
+      for (std::size_t j = 0; j < idx.size(); ++j)
+        if (!H.inliers[j]) rest.push_back(idx[j]);
+      if (static_cast<int>(rest.size()) >= options_.min_inliers) {
+        subsets.push_back(std::move(rest));
+        floor_subset.push_back(false);
+      }
+    }
+    out = KeyStateEstimate{};
     out.ok = true;
     out.state = est.state;
     if (options_.refine_epipolar && !is_floor) out.epipolar_refined = refineEpipolar(pairs, out.state);
@@ -205,10 +229,26 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
       std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
       out.median_bearing = bearings[bearings.size() / 2];
     }
+    if (search_on && attempt + 1 < subsets.size()) {
+      if (!fallback) {
+        fallback = out;
+        fallback_normal = est.solution.nk;
+      }
+      continue;
+    }
+    if (fallback && !used_key_plane) {
+      // No plane matched the taught one: the largest plane's estimate.
+      previous_normal_ = fallback_normal;
+      return *fallback;
+    }
     previous_normal_ = est.solution.nk;
     return out;
   }
-  return out;
+  if (fallback) {
+    previous_normal_ = fallback_normal;
+    return *fallback;
+  }
+  return KeyStateEstimate{};
 }
 
 }  // namespace vmnav

@@ -23,7 +23,7 @@ struct Offset {
 };
 
 void checkCamera(const std::string& preset, double tol_pos_m, double tol_rel, double tol_theta_deg,
-                 double tol_direction_deg, bool refine_epipolar = true) {
+                 double tol_direction_deg, bool refine_epipolar = false) {
   const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
   const CameraRig rig = loadCameraRig(preset);
   Renderer renderer(world, rig.camera);
@@ -93,6 +93,10 @@ TEST(KeyStateEstimator, PerspectiveRenderedViews) { checkCamera("perspective", 0
 // angle, unknown distance); the bounds are set just above them.
 TEST(KeyStateEstimator, CatadioptricRenderedViews) { checkCamera("catadioptric", 0.01, 0.03, 3.0, 30.0); }
 
-TEST(KeyStateEstimator, PerspectiveRenderedViewsHomographyOnly) {
-  checkCamera("perspective", 0.01, 0.03, 3.0, 30.0, false);
+// The planar epipolar refinement (off by default): on a perspective camera it
+// helps some views (-2.0 -> -0.01 deg) and hurts others (0.01 -> -2.57 deg): with
+// a 74 deg field of view, a sideways translation and a rotation about z are
+// confused by the epipolar constraint too.
+TEST(KeyStateEstimator, PerspectiveRenderedViewsEpipolar) {
+  checkCamera("perspective", 0.01, 0.03, 3.0, 30.0, true);
 }

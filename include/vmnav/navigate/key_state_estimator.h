@@ -36,7 +36,9 @@ struct KeyStateEstimatorOptions {
   /// Refine the heading and the direction of travel of a (non-floor) homography
   /// estimate on every correspondence with the planar-motion epipolar constraint
   /// (planar_epipolar.h); the distance travelled stays the homography's. Removes
-  /// the lateral/rotation confusion of a distant dominant plane.
+  /// the lateral/rotation confusion of a distant dominant plane when the field of
+  /// view is wide. Off by default: with a perspective camera the epipolar
+  /// constraint confuses them too (bas-relief ambiguity), see the rendered-view test.
   bool refine_epipolar = false;
   PlanarEpipolarOptions epipolar;      ///< the refinement
   /// Refine only when the cameras are this far apart (m): closer, the direction
@@ -49,6 +51,11 @@ struct KeyStateEstimatorOptions {
   /// The fitted plane is the key image's taught plane when their normals are
   /// within this angle (rad, about 17 deg).
   double max_key_normal_angle = 0.3;
+  /// Planes fitted in turn (each to the correspondences the previous ones left)
+  /// while looking for the key image's taught plane (count, >= 1; 1: only the
+  /// dominant plane). A catadioptric view sees many planes; the dominant one is
+  /// often not the one whose distance dk is known.
+  int max_planes = 3;
   /// Throws InputError naming every bad field.
   void validate() const;
 };
