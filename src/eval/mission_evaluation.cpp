@@ -69,6 +69,8 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
   if (t0_ < 0) t0_ = report.timestamp;
   t1_ = report.timestamp;
   frame_ms_.push_back(report.frame_ms);
+  if (report.target_key >= 0 && (targeted_.empty() || targeted_.back() != report.target_key))
+    targeted_.push_back(report.target_key);
   if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) finite_ = false;
   max_v_ = std::max(max_v_, std::abs(report.command.v));
   max_omega_ = std::max(max_omega_, std::abs(report.command.omega));
@@ -94,11 +96,18 @@ MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_
   s.success = navigator.stopReason() == StopReason::kGoalReached;
   s.stop_reason = toString(navigator.stopReason());
   s.goal_key = goal_key;
+  // The key images actually targeted, in order, over every route followed (a
+  // relocalization replans from where the robot is).
   std::set<int> paths;
-  for (const RouteStep& st : navigator.route().steps) {
-    s.route_keyimages.push_back(st.key_id);
-    paths.insert(st.path_id);
+  for (int id : targeted_) {
+    s.route_keyimages.push_back(id);
+    if (memory_.hasKeyImage(id)) paths.insert(memory_.keyImage(id).path_id);
   }
+  if (targeted_.empty())
+    for (const RouteStep& st : navigator.route().steps) {
+      s.route_keyimages.push_back(st.key_id);
+      paths.insert(st.path_id);
+    }
   s.route_paths = static_cast<int>(paths.size());
   s.relocalizations = navigator.relocalizations();
   s.frames = frames_;

@@ -44,7 +44,7 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
   auto on_frame = [&](const Frame& frame, const NavigationStepReport& report) {
     // The navigator (re)plans exactly when it localizes: the taught segments of
     // every route it follows count for the lateral error.
-    if (report.event.find("localized at key image") != std::string::npos) evaluator.setRoute(navigator.route());
+    if (report.route_planned) evaluator.setRoute(navigator.route());
     const Pose2D wPr = sim.groundTruthPose();
     collided = collided || sim.collided();
     evaluator.add(report, wPr, drive.odometry());

@@ -102,6 +102,10 @@ void NavigatorOptions::validate() const {
   check(std::isfinite(align_timeout) && align_timeout >= 0, "align_timeout", align_timeout, "must be >= 0 s");
   check(std::isfinite(max_dead_reckoning) && max_dead_reckoning >= 0, "max_dead_reckoning", max_dead_reckoning,
         "must be >= 0 m");
+  check(std::isfinite(max_prediction_gap) && max_prediction_gap > 0, "max_prediction_gap", max_prediction_gap,
+        "must be > 0 m");
+  check(std::isfinite(max_prediction_heading_gap) && max_prediction_heading_gap > 0, "max_prediction_heading_gap",
+        max_prediction_heading_gap, "must be > 0 rad");
   check(std::isfinite(hold_time) && hold_time >= 0, "hold_time", hold_time, "must be >= 0 s");
   check(std::isfinite(lost_timeout) && lost_timeout > 0, "lost_timeout", lost_timeout, "must be > 0 s");
   check(std::isfinite(relocalize_timeout) && relocalize_timeout > 0, "relocalize_timeout", relocalize_timeout,
@@ -260,6 +264,7 @@ bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& repo
   os << "localized at key image " << loc.key_id << " (score " << loc.score << "), route of " << route_.size()
      << " key images";
   report.event = os.str();
+  report.route_planned = true;
   setTarget(0);
   impl_->controller.reset();
   return true;
@@ -288,7 +293,21 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                       std::abs(est.state.y - impl_->last_state.y) > options_.max_state_jump ||
                       std::abs(est.state.theta - impl_->last_state.theta) > options_.max_heading_jump;
     if (jump && ++impl_->rejected < 5) {
-      report.event = "estimate rejected (jump)";
+      report.event += std::string(report.event.empty() ? "" : "; ") + "estimate rejected (jump)";
+      return false;
+    }
+  }
+  // Gate on a new target: the first estimates must agree with the state predicted
+  // from the previous target and the taught odometry (a wrong plane or scale
+  // would otherwise pass the target, or several, in one frame).
+  if (!impl_->has_last_state && impl_->have_pred) {
+    const bool off = std::abs(est.state.s - impl_->pred.x()) > options_.max_prediction_gap ||
+                     std::abs(est.state.y - impl_->pred.y()) > options_.max_prediction_gap ||
+                     std::abs(std::remainder(est.state.theta - impl_->pred.z(), 2 * M_PI)) >
+                         options_.max_prediction_heading_gap;
+    if (off && ++impl_->rejected < 5) {
+      report.event += std::string(report.event.empty() ? "" : "; ") +
+                      "estimate rejected (disagrees with the odometric prediction)";
       return false;
     }
   }

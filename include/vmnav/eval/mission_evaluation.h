@@ -18,7 +18,7 @@ struct MissionSummary {
   bool success = false;                 ///< goal reached (navigator's verdict)
   std::string stop_reason;              ///< toString(StopReason)
   int goal_key = -1;                    ///< goal key image id
-  std::vector<int> route_keyimages;     ///< the last planned route
+  std::vector<int> route_keyimages;     ///< key images targeted, in order, over every route followed
   int route_paths = 0;                  ///< number of visual paths the route crosses
   int relocalizations = 0;              ///< stop / relocalize / replan cycles
   int frames = 0;                       ///< frames processed
@@ -75,6 +75,7 @@ class MissionEvaluator {
   std::vector<double> frame_ms_;
   std::vector<double> lateral_after_start_;
   std::vector<double> lateral_all_;
+  std::vector<int> targeted_;  // key images targeted, in order
   double max_lateral_all_ = 0.0;
   bool first_reached_ = false;
   std::optional<Pose2D> first_pose_, last_pose_;

@@ -51,6 +51,10 @@ struct NavigatorOptions {
   int min_correspondences = 20;   ///< fewer homography inliers: no safe estimate this frame
   double max_state_jump = 0.15;   ///< larger frame-to-frame change of s or y: estimate rejected (m)
   double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
+  /// On a new target, the first estimates are rejected (up to 5 frames in a row)
+  /// when s or y differ from the odometric prediction by more than this (m) ...
+  double max_prediction_gap = 0.3;
+  double max_prediction_heading_gap = 0.3;  ///< ... or theta by more than this (rad)
   /// An intermediate key image is reached when s > -this (m); at most half the
   /// taught distance from the previous key image, so that close key images (in
   /// turns) are each followed.
@@ -131,6 +135,7 @@ struct NavigationStepReport {
   PlanarState state;                   ///< estimated (s, y, theta) wrt the target
   VelocityCommand command;             ///< what to send (finite, within limits)
   bool switched = false;               ///< the target advanced this frame
+  bool route_planned = false;          ///< a route was (re)planned this frame (Navigator::route())
   bool dropped_frame = false;          ///< the frame had no image
   double frame_ms = 0.0;               ///< perception + estimation + control time (ms)
   std::string event;                   ///< e.g. "localized at 3", "lost", "replanned"
