@@ -216,6 +216,11 @@ void Navigator::setTarget(int route_position) {
   }
 }
 
+double Navigator::switchDistance() const {
+  return target_odometric_distance_ > 0 ? std::min(options_.switch_distance, 0.5 * target_odometric_distance_)
+                                        : options_.switch_distance;
+}
+
 void Navigator::alignStep(bool measured, double timestamp, NavigationStepReport& report) {
   Impl& im = *impl_;
   report.target_key = route_.steps[route_pos_].key_id;
@@ -300,7 +305,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   // Gate on a new target: the first estimates must agree with the state predicted
   // from the previous target and the taught odometry (a wrong plane or scale
   // would otherwise pass the target, or several, in one frame).
-  if (!impl_->has_last_state && impl_->have_pred) {
+  if (!impl_->has_last_state && impl_->have_pred && options_.controller == ControllerKind::kChainedForm) {
     const bool off = std::abs(est.state.s - impl_->pred.x()) > options_.max_prediction_gap ||
                      std::abs(est.state.y - impl_->pred.y()) > options_.max_prediction_gap ||
                      std::abs(std::remainder(est.state.theta - impl_->pred.z(), 2 * M_PI)) >
@@ -333,7 +338,7 @@ VelocityCommand Navigator::bearingCommand(const NavigationStepReport& report, co
   const double travelled =
       std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
   const double remaining = target_odometric_distance_ - travelled;
-  reached = remaining <= (final_target ? options_.control.stop_tolerance : options_.switch_distance);
+  reached = remaining <= (final_target ? options_.control.stop_tolerance : switchDistance());
   PlanarState pseudo;
   pseudo.s = -std::max(remaining, 0.0);
   ControlOutput out = impl_->controller.compute(pseudo, final_target, report.frame_index > 0 ? 1.0 / 30 : 0.0);
@@ -435,15 +440,13 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     if (final_target) break;
     bool reached = false;
     if (chained) {
-      const double sd = target_odometric_distance_ > 0
-                            ? std::min(options_.switch_distance, 0.5 * target_odometric_distance_)
-                            : options_.switch_distance;
+      const double sd = switchDistance();
       const bool dead_reckoning = !ok && im.canDeadReckon(options_, frame.timestamp);
       reached = (ok && report.state.s > -sd) || (dead_reckoning && im.pred.x() > -sd);
     } else {
       const double travelled =
           std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
-      reached = travelled >= target_odometric_distance_ - options_.switch_distance;
+      reached = travelled >= target_odometric_distance_ - switchDistance();
     }
     if (!reached) break;
     // The predicted pose in the next key image's frame, when the taught odometry links them.

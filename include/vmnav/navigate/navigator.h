@@ -173,6 +173,9 @@ class Navigator {
  private:
   struct Impl;
   void stopWith(StopReason reason, NavigationStepReport& report, const std::string& event);
+  /// The switch distance for the current target: NavigatorOptions::switch_distance,
+  /// at most half the taught distance from the previous key image (m).
+  double switchDistance() const;
   /// One frame of the in-place turn on the goal key image (final_heading_tolerance).
   void alignStep(bool measured, double timestamp, NavigationStepReport& report);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
