@@ -24,6 +24,8 @@
 #include "vmnav/sim/pose2d.h"
 #include "vmnav/sim/renderer.h"
 #include "vmnav/sim/world.h"
+#include "vmnav/geometry/planar_state.h"
+#include "vmnav/tracking/feature_correspondence_source.h"
 #include "vmnav/tracking/feature_detector.h"
 #include "vmnav/tracking/tracker_kind.h"
 
@@ -38,6 +40,8 @@ struct RecordedApproach {
   cv::Mat key;
   KeyFeatures key_features;
   std::vector<cv::Mat> frames;
+  double dk = 2.0;                                 ///< taught plane distance (m), as teach finds it
+  Eigen::Vector3d nk = Eigen::Vector3d::Zero();   ///< taught plane normal (key camera frame)
 };
 
 const RecordedApproach& approach(const std::string& camera) {
@@ -58,6 +62,23 @@ const RecordedApproach& approach(const std::string& camera) {
     const Pose2D wPr{wPk.x - 1.0 + 0.9 * u, wPk.y + 0.05 * (1 - u), 0.087 * (1 - u)};
     a.frames.push_back(renderer.renderGray(toHomogeneous(wPr) * a.rig.rMc));
   }
+  // The key image's plane as teach finds it: the homography with a view 0.5 m
+  // before it and the (here exact) odometry between them.
+  {
+    const Pose2D wPb{wPk.x - 0.5, wPk.y, 0.0};
+    const cv::Mat before = renderer.renderGray(toHomogeneous(wPb) * a.rig.rMc);
+    FeatureCorrespondenceSource src(a.rig.camera);
+    src.setTarget(TrackingTarget{0, a.key, a.key_features});
+    const CorrespondenceResult r = src.update(before);
+    const RayHomographyResult& H = src.stats().homography;
+    if (!r.lost && H.ok) {
+      const PlaneFromMotion p = estimatePlaneFromMotion(H.cHk, toHomogeneous(Pose2D{-0.5, 0.0, 0.0}), a.rig.rMc);
+      if (p.ok) {
+        a.dk = p.dk;
+        a.nk = p.nk;
+      }
+    }
+  }
   return cache.emplace(camera, std::move(a)).first->second;
 }
 
@@ -73,10 +94,10 @@ struct Cycle {
                                       /*all_tracked=*/options.prefer_floor_plane);
   }
   /// One frame: correspondences, homography and state, control; true with an estimate.
-  bool step(const cv::Mat& frame, std::uint64_t index, int* inliers) {
+  bool step(const cv::Mat& frame, std::uint64_t index, int* inliers, const RecordedApproach& a) {
     const CorrespondenceResult corr = source->update(frame);
     if (corr.lost || static_cast<int>(corr.pairs.size()) < options.min_correspondences) return false;
-    const KeyStateEstimate est = estimator->estimate(corr.pairs, 2.0, false, index);
+    const KeyStateEstimate est = estimator->estimate(corr.pairs, a.dk, !a.nk.isZero(), index, nullptr, a.nk);
     if (!est.ok) return false;
     const ControlOutput out = controller.compute(est.state, false, 1.0 / 30);
     benchmark::DoNotOptimize(out);
@@ -107,7 +128,7 @@ void cycleBench(benchmark::State& state, const std::string& camera) {
     c.source->setTarget(TrackingTarget{0, a.key, a.key_features});
     c.estimator->reset();
     int n = 0;
-    c.step(a.frames[0], 0, &n);  // the switch itself (detection + matching) is measured apart
+    c.step(a.frames[0], 0, &n, a);  // the switch itself (detection + matching) is measured apart
     i = 1;
   };
   retarget();
@@ -119,7 +140,7 @@ void cycleBench(benchmark::State& state, const std::string& camera) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     int n = 0;
-    const bool good = c.step(a.frames[i], i, &n);
+    const bool good = c.step(a.frames[i], i, &n, a);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ok += good;
     inliers += n;
@@ -130,6 +151,7 @@ void cycleBench(benchmark::State& state, const std::string& camera) {
   state.counters["p90_ms"] = percentile(ms, 0.9);
   state.counters["estimate_ok"] = static_cast<double>(ok) / iters;
   state.counters["inliers"] = static_cast<double>(inliers) / iters;
+  state.counters["key_plane_known"] = a.nk.isZero() ? 0 : 1;
 }
 
 void BM_NavigateCyclePerspective640x480(benchmark::State& state) { cycleBench(state, "perspective"); }
@@ -147,7 +169,7 @@ void switchBench(benchmark::State& state, const std::string& camera) {
     c.source->setTarget(TrackingTarget{0, a.key, a.key_features});
     c.estimator->reset();
     int n = 0;
-    ok += c.step(a.frames[10], 10, &n);
+    ok += c.step(a.frames[10], 10, &n, a);
   }
   state.counters["estimate_ok"] =
       static_cast<double>(ok) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
