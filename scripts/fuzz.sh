@@ -21,6 +21,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
 for t in $TARGETS; do
   work="$BUILD/fuzz-work/$t"
+  rm -rf "$work/artifacts"  # findings of earlier runs are already in test/fuzz/regressions
   mkdir -p "$work/corpus" "$work/artifacts"
   echo "== fuzz_$t: ${SECONDS_PER_TARGET}s" >&2
   set +e
