@@ -16,7 +16,7 @@ struct RouteStep {
 };
 
 /// A maximal run of consecutive key images of one visual path inside a route:
-/// key images `first_index .. last_index` (inclusive, increasing) of `path_id`.
+/// key images from `first_index` to `last_index` (inclusive, increasing) of `path_id`.
 struct RouteSegment {
   int path_id = -1;      ///< the visual path
   int first_index = -1;  ///< index in the path of the segment's first key image
