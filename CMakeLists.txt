@@ -47,4 +47,9 @@ if(DOXYGEN_FOUND)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "API documentation -> ${VMNAV_DOC_OUTPUT_DIR}/html/index.html"
     VERBATIM)
+  if(BUILD_TESTING)
+    # Every public item documented: the doc target fails on any doxygen warning.
+    add_test(NAME api_docs COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target doc)
+    set_tests_properties(api_docs PROPERTIES LABELS docs TIMEOUT 600)
+  endif()
 endif()
