@@ -102,6 +102,8 @@ void NavigatorOptions::validate() const {
   check(std::isfinite(align_timeout) && align_timeout >= 0, "align_timeout", align_timeout, "must be >= 0 s");
   check(std::isfinite(max_dead_reckoning) && max_dead_reckoning >= 0, "max_dead_reckoning", max_dead_reckoning,
         "must be >= 0 m");
+  check(std::isfinite(min_progress_fraction) && min_progress_fraction >= 0 && min_progress_fraction <= 1,
+        "min_progress_fraction", min_progress_fraction, "must be in [0, 1]");
   check(std::isfinite(max_prediction_gap) && max_prediction_gap > 0, "max_prediction_gap", max_prediction_gap,
         "must be > 0 m");
   check(std::isfinite(max_prediction_heading_gap) && max_prediction_heading_gap > 0, "max_prediction_heading_gap",
@@ -443,6 +445,21 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
       const double sd = switchDistance();
       const bool dead_reckoning = !ok && im.canDeadReckon(options_, frame.timestamp);
       reached = (ok && report.state.s > -sd) || (dead_reckoning && im.pred.x() > -sd);
+      if (reached && route_pos_ > 0 && options_.min_progress_fraction > 0) {
+        // Plausibility: a key image linked to the previous one by the taught
+        // odometry is not reached before the wheels have covered a good part of
+        // that distance (a wrong plane or scale would pass several at once).
+        const RouteStep& prev = route_.steps[route_pos_ - 1];
+        const RouteStep& cur = route_.steps[route_pos_];
+        const double travelled =
+            std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
+        if (prev.path_id == cur.path_id && prev.index + 1 == cur.index &&
+            travelled < options_.min_progress_fraction * target_odometric_distance_ - sd) {
+          reached = false;
+          report.event += std::string(report.event.empty() ? "" : "; ") + "switch refused (odometry: " +
+                          formatValue(travelled) + " m of " + formatValue(target_odometric_distance_) + " m)";
+        }
+      }
     } else {
       const double travelled =
           std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);

@@ -54,6 +54,10 @@ struct NavigatorOptions {
   /// On a new target, the first estimates are rejected (up to 5 frames in a row)
   /// when s or y differ from the odometric prediction by more than this (m) ...
   double max_prediction_gap = 0.3;
+  /// A key image linked to the previous one by the taught odometry counts as
+  /// reached only after the wheels covered this fraction of the taught distance
+  /// between them (minus the switch distance) since the previous switch; 0: no check.
+  double min_progress_fraction = 0.5;
   double max_prediction_heading_gap = 0.3;  ///< ... or theta by more than this (rad)
   /// An intermediate key image is reached when s > -this (m); at most half the
   /// taught distance from the previous key image, so that close key images (in
