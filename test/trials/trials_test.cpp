@@ -1,0 +1,220 @@
+// vmnav-trials as a user runs it, on the memory taught by the closed-loop
+// fixture: a few randomized missions must all end safely (finite commands within
+// the limits, every failure on a stop with a named reason), the outputs must be
+// complete, and the same seed must give the same trials (also one trial alone).
+// The success-rate acceptance (>= 98 % of 50 missions) is a separate, long case.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kWork = VMNAV_TRIALS_DIR;
+const std::string kClDir = VMNAV_CL_DIR;
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+/// Runs vmnav-trials with `args` and `--out out`; returns its exit code.
+int trials(const std::string& args, const std::string& out) {
+  fs::create_directories(kWork);
+  const std::string cmd = std::string(VMNAV_TRIALS_BIN) + " " + args + " --out " + quote(out) + " > " +
+                          quote(out + ".stdout") + " 2> " + quote(out + ".stderr");
+  const int rc = std::system(cmd.c_str());
+  for (const std::string& f : {out + ".stderr", out + ".stdout"}) {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::cout << ss.str();  // (an empty rdbuf() would put std::cout in a failed state)
+  }
+  std::cout << std::flush;
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+using Row = std::map<std::string, std::string>;
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> cells;
+  std::vector<Row> rows;
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) out.push_back(c);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+Csv readCsv(const std::string& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return csv;
+  csv.header = split(line);
+  while (std::getline(in, line)) {
+    csv.cells.push_back(split(line));
+    Row r;
+    for (std::size_t i = 0; i < csv.header.size() && i < csv.cells.back().size(); ++i)
+      r[csv.header[i]] = csv.cells.back()[i];
+    csv.rows.push_back(r);
+  }
+  return csv;
+}
+
+double num(const Row& r, const std::string& key) {
+  auto it = r.find(key);
+  if (it == r.end() || it->second.empty()) return std::nan("");
+  return std::stod(it->second);
+}
+
+/// The columns before the timings (mean_frame_ms, max_frame_ms, wall_time_s), which vary between runs.
+std::vector<std::string> reproducible(const Csv& csv, std::size_t row) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < csv.header.size() && i < csv.cells[row].size(); ++i) {
+    if (csv.header[i] == "mean_frame_ms") break;
+    out.push_back(csv.cells[row][i]);
+  }
+  return out;
+}
+
+nlohmann::json readJson(const std::string& path) {
+  nlohmann::json j;
+  std::ifstream in(path);
+  if (in) in >> j;
+  return j;
+}
+
+/// The safety properties and the outputs of a run of `n` trials.
+void checkSafety(const std::string& out, int n) {
+  const Csv csv = readCsv(out + "/trials.csv");
+  ASSERT_EQ(static_cast<int>(csv.rows.size()), n) << "one row per trial";
+  const std::set<std::string> named = {"false_success", "collision", "lost", "timeout", "unreachable_goal",
+                                       "not_localized", "end_of_stream"};
+  int successes = 0;
+  for (int i = 0; i < n; ++i) {
+    const Row& r = csv.rows[i];
+    SCOPED_TRACE("trial " + r.at("index"));
+    EXPECT_EQ(static_cast<int>(num(r, "index")), i);
+    EXPECT_EQ(num(r, "non_finite_commands"), 0.0);
+    EXPECT_EQ(num(r, "commands_over_limits"), 0.0);
+    // NavigatorOptions defaults: speed 0.2 m/s, |omega| <= 0.6 rad/s.
+    EXPECT_LE(num(r, "max_abs_v_mps"), 0.2 + 1e-9);
+    EXPECT_LE(num(r, "max_abs_omega_radps"), 0.6 + 1e-9);
+    EXPECT_TRUE(std::isfinite(num(r, "final_position_error_m")));
+    EXPECT_TRUE(std::isfinite(num(r, "final_heading_error_deg")));
+    const std::string outcome = r.at("outcome");
+    ASSERT_TRUE(outcome == "success" || outcome == "failure") << outcome << ": " << r.at("error");
+    if (outcome == "success") {
+      ++successes;
+      EXPECT_EQ(r.at("failure_reason"), "");
+      EXPECT_EQ(r.at("stop_reason"), "goal_reached");
+      EXPECT_LE(num(r, "final_position_error_m"), 0.03);
+      EXPECT_LE(num(r, "final_heading_error_deg"), 1.5);
+    } else {
+      EXPECT_TRUE(named.count(r.at("failure_reason"))) << "unnamed failure '" << r.at("failure_reason") << "'";
+    }
+    // Every trial, failed or not, ends with the robot commanded to a stop.
+    EXPECT_EQ(num(r, "final_v_mps"), 0.0);
+    EXPECT_EQ(num(r, "final_omega_radps"), 0.0);
+    EXPECT_EQ(num(r, "stopped_at_end"), 1.0);
+    // The draws stay in their ranges.
+    EXPECT_LE(std::abs(num(r, "lateral_offset_m")), 0.3);
+    EXPECT_LE(std::abs(num(r, "heading_offset_deg")), 15.0);
+    EXPECT_LE(std::abs(num(r, "focal_scale") - 1.0), 0.05);
+    EXPECT_LE(std::abs(num(r, "du_px")), 5.0);
+    EXPECT_GE(num(r, "gain"), 0.6);
+    EXPECT_LE(num(r, "gain"), 1.4);
+  }
+  const nlohmann::json s = readJson(out + "/summary.json");
+  ASSERT_FALSE(s.is_null()) << "no summary.json";
+  EXPECT_EQ(s.value("trials", -1), n);
+  EXPECT_EQ(s.value("ran", -1), n);
+  EXPECT_EQ(s.value("successes", -1), successes);
+  EXPECT_EQ(s.value("safe_stops", -1), n);
+  int failures = 0;
+  for (const auto& [reason, count] : s["failure_reasons"].items()) failures += count.get<int>();
+  EXPECT_EQ(failures + successes, n);
+  for (const char* key : {"final_position_error_m", "final_heading_error_deg", "frame_ms"}) {
+    ASSERT_TRUE(s.contains(key)) << key;
+    EXPECT_EQ(s[key].value("count", 0) > 0, true) << key;
+    EXPECT_LE(s[key].value("p50", 0.0), s[key].value("p90", 0.0)) << key;
+    EXPECT_LE(s[key].value("p90", 0.0), s[key].value("max", 0.0)) << key;
+  }
+  for (const char* f : {"final_errors.png", "final_errors.gp", "final_errors.dat"})
+    EXPECT_GT(fs::exists(out + "/" + f) ? fs::file_size(out + "/" + f) : 0u, 100u) << f;
+  std::cout << "[figures] " << out << ": " << successes << "/" << n << " successes, failures "
+            << s["failure_reasons"].dump() << ", final position p50 " << s["final_position_error_m"]["p50"]
+            << " m, heading p50 " << s["final_heading_error_deg"]["p50"] << " deg" << std::endl;
+}
+
+void safetyAndDeterminism(const std::string& camera) {
+  const std::string memory = kClDir + "/memory_" + camera;
+  ASSERT_TRUE(fs::exists(memory)) << "run the fixture closed_loop_teach_" << camera << " first";
+  // Short routes (<= 10 key images) keep the run within a few minutes.
+  const std::string args = "--memory " + quote(memory) + " --trials 6 --seed 7 --max-route-keys 10";
+  const std::string a = kWork + "/" + camera + "_a", b = kWork + "/" + camera + "_b",
+                    one = kWork + "/" + camera + "_one";
+  ASSERT_EQ(trials(args + " --jobs 2", a), 0);
+  checkSafety(a, 6);
+  // The same seed, again: the same trials.csv (timings aside).
+  ASSERT_EQ(trials(args + " --jobs 2", b), 0);
+  const Csv ca = readCsv(a + "/trials.csv"), cb = readCsv(b + "/trials.csv");
+  ASSERT_EQ(ca.header, cb.header);
+  ASSERT_EQ(ca.rows.size(), cb.rows.size());
+  for (std::size_t i = 0; i < ca.rows.size(); ++i) EXPECT_EQ(reproducible(ca, i), reproducible(cb, i)) << "row " << i;
+  // One trial alone, in one thread, gives its row of the full run.
+  ASSERT_EQ(trials(args + " --jobs 1 --only 4", one), 0);
+  const Csv c1 = readCsv(one + "/trials.csv");
+  ASSERT_EQ(c1.rows.size(), 1u);
+  EXPECT_EQ(reproducible(c1, 0), reproducible(ca, 4));
+}
+
+TEST(Trials, PerspectiveSafetyAndDeterminism) { safetyAndDeterminism("perspective"); }
+TEST(Trials, CatadioptricSafetyAndDeterminism) { safetyAndDeterminism("catadioptric"); }
+
+TEST(Trials, BadInputsExitWith2AndLeaveTheOutput) {
+  const std::string out = kWork + "/bad_out";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out + "/keep.txt") << "an earlier run";
+  const std::string memory = kClDir + "/memory_perspective";
+  for (const std::string& args :
+       {"--memory " + quote(kWork + "/missing"), "--memory " + quote(memory) + " --trials 0",
+        "--memory " + quote(memory) + " --jobs 0", "--memory " + quote(memory) + " --camera catadioptric",
+        "--memory " + quote(memory) + " --groundtruth " + quote(kWork + "/missing_gt"),
+        "--memory " + quote(memory) + " --trials 3 --only 5"}) {
+    EXPECT_EQ(trials(args, out), 2) << args;
+    EXPECT_TRUE(fs::exists(out + "/keep.txt")) << args;
+    EXPECT_FALSE(fs::exists(out + "/trials.csv")) << args;
+  }
+}
+
+// The acceptance of the issue: >= 98 % of 50 missions within 3 cm and 1.5 deg.
+TEST(Trials, PerspectiveSuccessRate) {
+  const std::string memory = kClDir + "/memory_perspective";
+  ASSERT_TRUE(fs::exists(memory));
+  const std::string out = kWork + "/acceptance_perspective";
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --jobs 2 --seed 1", out), 0);
+  checkSafety(out, 50);
+  const nlohmann::json s = readJson(out + "/summary.json");
+  EXPECT_GE(s.value("success_rate", 0.0), 0.98);
+}
+
+}  // namespace
