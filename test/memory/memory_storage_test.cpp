@@ -17,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "memory_fixtures.h"
+#include "support/text_files.h"
 #include "vmnav/core/error.h"
 #include "vmnav/memory/memory_storage.h"
 
@@ -32,17 +33,8 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeText(const fs::path& p, const std::string& s) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << s;
-}
+using test::readText;
+using test::writeText;
 
 bool sameDouble(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 

@@ -21,6 +21,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "memory/memory_fixtures.h"
+#include "support/text_files.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
 #include "vmnav/memory/memory_storage.h"
@@ -42,17 +43,8 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeText(const fs::path& p, const std::string& s) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << s;
-}
+using test::readText;
+using test::writeText;
 
 /// `text` with the first occurrence of `from` replaced by `to` (which must exist).
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
