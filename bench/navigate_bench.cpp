@@ -85,11 +85,7 @@ const RecordedApproach& approach(const std::string& camera) {
 /// The navigator's components, configured as Navigator configures them.
 struct Cycle {
   explicit Cycle(const CameraRig& rig) : options(), controller(options.control) {
-    KeyStateEstimatorOptions eo;
-    eo.homography.seed = options.homography.seed;
-    eo.min_inliers = options.min_correspondences;
-    eo.prefer_floor_plane = options.prefer_floor_plane;
-    estimator = std::make_unique<KeyStateEstimator>(rig, eo);
+    estimator = std::make_unique<KeyStateEstimator>(rig, options.estimatorOptions());
     source = makeCorrespondenceSource(options.tracker, rig.camera, options.homography.seed,
                                       /*all_tracked=*/options.prefer_floor_plane);
   }

@@ -81,12 +81,10 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
     if (!first_pose_) first_pose_ = wPr;
     last_pose_ = wPr;
     if (auto lat = lateralError(*wPr)) {
-      max_lateral_all_ = std::max(max_lateral_all_, *lat);
-      lateral_all_.push_back(*lat);
+      lateral_.push_back(*lat);
       // The start transient (converging from the start offset) ends when the
       // robot first comes close to the taught path.
-      if (!first_reached_ && *lat < kConvergedLateral) first_reached_ = true;
-      if (first_reached_) lateral_after_start_.push_back(*lat);
+      if (converged_from_ < 0 && *lat < kConvergedLateral) converged_from_ = static_cast<long>(lateral_.size()) - 1;
     }
   }
 }
@@ -128,15 +126,16 @@ MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_
       s.final_lateral_error_m = st->y;
     }
   }
-  s.max_lateral_error_including_start_m = max_lateral_all_;
-  const std::vector<double>& lateral = first_reached_ ? lateral_after_start_ : lateral_all_;
-  if (!lateral.empty()) {
+  for (double e : lateral_) s.max_lateral_error_including_start_m = std::max(s.max_lateral_error_including_start_m, e);
+  // After the start transient (every frame when the robot never converged).
+  const std::size_t from = converged_from_ < 0 ? 0 : static_cast<std::size_t>(converged_from_);
+  if (from < lateral_.size()) {
     double sum2 = 0;
-    for (double e : lateral) {
-      s.max_lateral_error_m = std::max(s.max_lateral_error_m, e);
-      sum2 += e * e;
+    for (std::size_t i = from; i < lateral_.size(); ++i) {
+      s.max_lateral_error_m = std::max(s.max_lateral_error_m, lateral_[i]);
+      sum2 += lateral_[i] * lateral_[i];
     }
-    s.rms_lateral_error_m = std::sqrt(sum2 / lateral.size());
+    s.rms_lateral_error_m = std::sqrt(sum2 / static_cast<double>(lateral_.size() - from));
   }
   if (!frame_ms_.empty()) {
     std::vector<double> v = frame_ms_;

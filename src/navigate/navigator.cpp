@@ -86,6 +86,17 @@ std::string toString(NavigationPhase phase) {
   return "failed";
 }
 
+KeyStateEstimatorOptions NavigatorOptions::estimatorOptions() const {
+  KeyStateEstimatorOptions eo;
+  eo.homography.seed = homography.seed;
+  eo.min_inliers = min_correspondences;
+  eo.prefer_floor_plane = prefer_floor_plane;
+  eo.floor_min_depression = floor_min_depression;
+  eo.floor_max_tilt = floor_max_tilt;
+  eo.nominal_dk = nominal_dk;
+  return eo;
+}
+
 void NavigatorOptions::validate() const {
   std::vector<std::string> bad;
   auto check = [&bad](bool ok, const std::string& field, double v, const std::string& rule) {
@@ -145,11 +156,10 @@ struct Navigator::Impl {
   double curvature = 0.0;    // of the taught arc into the target (1/m), 0: straight line
   double pred_travel = 0.0;  // m driven since the last visual estimate
   double pred_time = 0.0;    // (s) time of the last visual estimate
-  /// Dead reckoning may go on: a prediction, not too far nor too long ago (also
-  /// without odometry, e.g. a replayed sequence, where the distance never grows).
-  bool canDeadReckon(const NavigatorOptions& o, double now) const {
-    return have_pred && pred_travel < o.max_dead_reckoning && now - pred_time <= o.lost_timeout;
-  }
+  /// Dead reckoning may go on: a prediction, not driven too far on. (Its age is
+  /// bounded where step() drops it after lost_timeout, which also covers a robot
+  /// without odometry, whose distance never grows.)
+  bool canDeadReckon(const NavigatorOptions& o) const { return have_pred && pred_travel < o.max_dead_reckoning; }
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
   Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
@@ -160,14 +170,7 @@ Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const Nav
     : memory_(memory), rig_(rig), options_(options) {
   options_.validate();
   if (memory_.empty()) throw InputError("memory", "", "the visual memory holds no key image");
-  KeyStateEstimatorOptions eo;
-  eo.homography.seed = options_.homography.seed;
-  eo.min_inliers = options_.min_correspondences;
-  eo.prefer_floor_plane = options_.prefer_floor_plane;
-  eo.floor_min_depression = options_.floor_min_depression;
-  eo.floor_max_tilt = options_.floor_max_tilt;
-  eo.nominal_dk = options_.nominal_dk;
-  impl_ = std::make_unique<Impl>(options_.control, rig_, eo);
+  impl_ = std::make_unique<Impl>(options_.control, rig_, options_.estimatorOptions());
   impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed,
                                             /*all_tracked=*/options_.prefer_floor_plane);
   impl_->localizer = std::make_unique<Localizer>(memory_, options_.localizer);
@@ -207,15 +210,19 @@ void Navigator::setTarget(int route_position) {
   impl_->rejected = 0;
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
   impl_->curvature = 0.0;
-  if (options_.follow_taught_curvature && route_pos_ > 0) {
-    const RouteStep& prev = route_.steps[route_pos_ - 1];
-    const RouteStep& cur = route_.steps[route_pos_];
+  if (options_.follow_taught_curvature && linkedToPrevious(route_pos_)) {
     const double turn = key.odo_from_previous.z();
     const double chord = key.odo_from_previous.head<2>().norm();
-    if (prev.path_id == cur.path_id && prev.index + 1 == cur.index && std::abs(turn) >= options_.min_turn &&
-        chord > 0.05)
+    if (std::abs(turn) >= options_.min_turn && chord > 0.05)
       impl_->curvature = 2.0 * std::sin(turn / 2.0) / chord;
   }
+}
+
+bool Navigator::linkedToPrevious(int route_position) const {
+  if (route_position <= 0 || route_position >= route_.size()) return false;
+  const RouteStep& prev = route_.steps[route_position - 1];
+  const RouteStep& cur = route_.steps[route_position];
+  return prev.path_id == cur.path_id && prev.index + 1 == cur.index;
 }
 
 double Navigator::switchDistance() const {
@@ -443,18 +450,15 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     bool reached = false;
     if (chained) {
       const double sd = switchDistance();
-      const bool dead_reckoning = !ok && im.canDeadReckon(options_, frame.timestamp);
+      const bool dead_reckoning = !ok && im.canDeadReckon(options_);
       reached = (ok && report.state.s > -sd) || (dead_reckoning && im.pred.x() > -sd);
-      if (reached && route_pos_ > 0 && options_.min_progress_fraction > 0) {
+      if (reached && options_.min_progress_fraction > 0 && linkedToPrevious(route_pos_)) {
         // Plausibility: a key image linked to the previous one by the taught
         // odometry is not reached before the wheels have covered a good part of
         // that distance (a wrong plane or scale would pass several at once).
-        const RouteStep& prev = route_.steps[route_pos_ - 1];
-        const RouteStep& cur = route_.steps[route_pos_];
         const double travelled =
             std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
-        if (prev.path_id == cur.path_id && prev.index + 1 == cur.index &&
-            travelled < options_.min_progress_fraction * target_odometric_distance_ - sd) {
+        if (travelled < options_.min_progress_fraction * target_odometric_distance_ - sd) {
           reached = false;
           report.event += std::string(report.event.empty() ? "" : "; ") + "switch refused (odometry: " +
                           formatValue(travelled) + " m of " + formatValue(target_odometric_distance_) + " m)";
@@ -467,11 +471,9 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     }
     if (!reached) break;
     // The predicted pose in the next key image's frame, when the taught odometry links them.
-    const RouteStep& cur_step = route_.steps[route_pos_];
     const RouteStep& next_step = route_.steps[route_pos_ + 1];
-    const bool linked = next_step.path_id == cur_step.path_id && next_step.index == cur_step.index + 1;
     const Eigen::Vector3d next_in_cur = memory_.keyImage(next_step.key_id).odo_from_previous;
-    const bool keep_pred = im.have_pred && linked;
+    const bool keep_pred = im.have_pred && linkedToPrevious(route_pos_ + 1);
     const Eigen::Vector3d pred_next = compose(inversePose(next_in_cur), im.pred);
     setTarget(route_pos_ + 1);
     im.have_pred = keep_pred;
@@ -485,7 +487,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     ok = measure(frame.image, report);
     if (ok) updatePrediction();
   }
-  const bool dead_reckoning = !ok && chained && im.canDeadReckon(options_, frame.timestamp);
+  const bool dead_reckoning = !ok && chained && im.canDeadReckon(options_);
   if (!ok && !dead_reckoning && route_pos_ + 1 < route_.size() && chained &&
       frame.timestamp - last_estimate_time_ > options_.hold_time) {
     // The target is not usable: try the next key image of the route.

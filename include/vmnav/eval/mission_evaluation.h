@@ -73,11 +73,9 @@ class MissionEvaluator {
   const TeachGroundTruth* truth_;
   std::vector<std::vector<Eigen::Vector2d>> polylines_;
   std::vector<double> frame_ms_;
-  std::vector<double> lateral_after_start_;
-  std::vector<double> lateral_all_;
+  std::vector<double> lateral_;  // true lateral error, every frame with ground truth (m)
   std::vector<int> targeted_;  // key images targeted, in order
-  double max_lateral_all_ = 0.0;
-  bool first_reached_ = false;
+  long converged_from_ = -1;     // index in lateral_ where the start transient ended (-1: not yet)
   std::optional<Pose2D> first_pose_, last_pose_;
   double distance_gt_ = 0.0, distance_odo_ = 0.0;
   std::optional<Odometry> last_odo_;

@@ -15,6 +15,7 @@
 #include "vmnav/core/image_source.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/geometry/ray_homography.h"
+#include "vmnav/navigate/key_state_estimator.h"
 #include "vmnav/memory/localizer.h"
 #include "vmnav/memory/visual_memory.h"
 #include "vmnav/tracking/correspondences.h"
@@ -96,6 +97,9 @@ struct NavigatorOptions {
   bool prefer_floor_plane = true;
   double floor_min_depression = 0.09;  ///< (rad), about 5 deg
   double floor_max_tilt = 0.17;        ///< (rad), about 10 deg
+  /// The options of the KeyStateEstimator the navigator runs (seed, inlier count,
+  /// floor plane and nominal dk taken from these).
+  KeyStateEstimatorOptions estimatorOptions() const;
   /// Throws InputError naming every bad field.
   void validate() const;
 };
@@ -180,6 +184,9 @@ class Navigator {
   /// The switch distance for the current target: NavigatorOptions::switch_distance,
   /// at most half the taught distance from the previous key image (m).
   double switchDistance() const;
+  /// The route step at `route_position` follows the previous one on the same
+  /// visual path, so the taught odometry links them.
+  bool linkedToPrevious(int route_position) const;
   /// One frame of the in-place turn on the goal key image (final_heading_tolerance).
   void alignStep(bool measured, double timestamp, NavigationStepReport& report);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
