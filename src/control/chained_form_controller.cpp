@@ -34,6 +34,8 @@ void ChainedFormControllerOptions::validate() const {
     add("min_speed", min_speed, "must be finite, > 0 and <= speed (" + formatValue(speed) + ") m/s");
   if (!finite(stop_tolerance) || stop_tolerance < 0.0)
     add("stop_tolerance", stop_tolerance, "must be finite and >= 0 m");
+  if (!finite(reverse_speed) || reverse_speed <= 0.0)
+    add("reverse_speed", reverse_speed, "must be finite and > 0 m/s");
   if (bad.tellp() > 0) throw InputError("ChainedFormControllerOptions: " + bad.str());
 }
 
@@ -54,31 +56,50 @@ double ChainedFormController::profileSpeed(double distance_to_go) const {
   return std::sqrt(o.min_speed * o.min_speed + (o.speed * o.speed - o.min_speed * o.min_speed) * f);
 }
 
+ControlOutput ChainedFormController::stopOutput(const std::string& why, bool reached) {
+  ControlOutput out;
+  out.stopped = true;
+  out.goal_reached = reached;
+  out.reason = why;
+  last_v_ = 0.0;
+  return out;
+}
+
+std::string ChainedFormController::badInput(const PlanarState& state, double dt, double curvature) {
+  if (!finite(state.s) || !finite(state.y) || !finite(state.theta)) return "non-finite state";
+  if (!finite(dt) || dt < 0.0) return "invalid time step dt = " + formatValue(dt) + " s";
+  if (!finite(curvature)) return "non-finite curvature";
+  return {};
+}
+
 ControlOutput ChainedFormController::compute(const PlanarState& state, bool final_target, double dt,
                                              double curvature) {
-  ControlOutput out;
-  auto stop = [&](const std::string& why, bool goal) {
-    out.command = VelocityCommand{};
-    out.stopped = true;
-    out.goal_reached = goal;
-    out.reason = why;
-    last_v_ = 0.0;
-    return out;
-  };
-  if (!finite(state.s) || !finite(state.y) || !finite(state.theta)) return stop("non-finite state", false);
-  if (!finite(dt) || dt < 0.0) return stop("invalid time step dt = " + formatValue(dt) + " s", false);
-  if (!finite(curvature)) return stop("non-finite curvature", false);
-
+  if (const std::string bad = badInput(state, dt, curvature); !bad.empty()) return stopOutput(bad, false);
   const ChainedFormControllerOptions& o = options_;
   double v_des = o.speed;
   if (final_target) {
-    if (state.s >= -o.stop_tolerance) return stop("goal reached", true);
+    if (state.s >= -o.stop_tolerance) return stopOutput("goal reached", true);
     v_des = profileSpeed(-state.s);
   }
   // Acceleration limit.
   const double dv = o.max_accel * dt;
   const double v = std::clamp(v_des, std::max(0.0, last_v_ - dv), last_v_ + dv);
+  return steer(state, v, curvature);
+}
 
+ControlOutput ChainedFormController::computeReverse(const PlanarState& state, double dt, double curvature) {
+  if (const std::string bad = badInput(state, dt, curvature); !bad.empty()) return stopOutput(bad, false);
+  const ChainedFormControllerOptions& o = options_;
+  if (state.s <= o.stop_tolerance) return stopOutput("retreat pose reached", true);
+  const double v_des = -std::min(o.reverse_speed, profileSpeed(state.s));
+  const double dv = o.max_accel * dt;
+  const double v = std::clamp(v_des, last_v_ - dv, std::min(0.0, last_v_ + dv));
+  return steer(state, v, curvature);
+}
+
+ControlOutput ChainedFormController::steer(const PlanarState& state, double v, double curvature) {
+  ControlOutput out;
+  const ChainedFormControllerOptions& o = options_;
   // Law (4), with |v cos^3| tan(theta) written as |v| cos^2 sin sign(cos) to stay
   // finite for every theta.
   const double th = std::remainder(state.theta, 2.0 * 3.14159265358979323846);
@@ -94,7 +115,7 @@ ControlOutput ChainedFormController::compute(const PlanarState& state, bool fina
     const double denom = std::max(0.2, 1.0 - curvature * state.y);
     omega += v * curvature * std::cos(th) / denom;
   }
-  if (std::isnan(omega)) return stop("non-finite command", false);  // only with absurd |y|
+  if (std::isnan(omega)) return stopOutput("non-finite command", false);  // only with absurd |y|
   if (std::abs(omega) > o.max_omega) {
     omega = std::copysign(o.max_omega, omega);
     out.saturated = true;

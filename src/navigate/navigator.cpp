@@ -71,6 +71,7 @@ std::string toString(StopReason reason) {
     case StopReason::kUnreachableGoal: return "unreachable_goal";
     case StopReason::kNotLocalized: return "not_localized";
     case StopReason::kEndOfStream: return "end_of_stream";
+    case StopReason::kGoalMissed: return "goal_missed";
   }
   return "none";
 }
@@ -111,6 +112,16 @@ void NavigatorOptions::validate() const {
   check(std::isfinite(align_min_omega) && align_min_omega >= 0 && align_min_omega <= control.max_omega,
         "align_min_omega", align_min_omega, "must be in [0, control.max_omega] rad/s");
   check(std::isfinite(align_timeout) && align_timeout >= 0, "align_timeout", align_timeout, "must be >= 0 s");
+  check(std::isfinite(goal_lateral_tolerance) && goal_lateral_tolerance > 0, "goal_lateral_tolerance",
+        goal_lateral_tolerance, "must be > 0 m");
+  check(std::isfinite(goal_longitudinal_tolerance) && goal_longitudinal_tolerance >= control.stop_tolerance,
+        "goal_longitudinal_tolerance", goal_longitudinal_tolerance,
+        "must be >= control.stop_tolerance (" + formatValue(control.stop_tolerance) + " m)");
+  check(goal_retries >= 0, "goal_retries", goal_retries, "must be >= 0");
+  check(std::isfinite(retreat_distance) && retreat_distance > 0 && retreat_distance <= 2, "retreat_distance",
+        retreat_distance, "must be in (0, 2] m");
+  check(std::isfinite(retreat_convergence_distance) && retreat_convergence_distance > 0,
+        "retreat_convergence_distance", retreat_convergence_distance, "must be > 0 m");
   check(std::isfinite(max_dead_reckoning) && max_dead_reckoning >= 0, "max_dead_reckoning", max_dead_reckoning,
         "must be >= 0 m");
   check(std::isfinite(min_progress_fraction) && min_progress_fraction >= 0 && min_progress_fraction <= 1,
@@ -142,11 +153,14 @@ struct Navigator::Impl {
   std::unique_ptr<CorrespondenceSource> source;
   std::unique_ptr<Localizer> localizer;
   ChainedFormController controller;
+  ChainedFormController retreat_controller;  // law (4) backwards, tighter L
   KeyStateEstimator estimator;
   PlanarState last_state;
   bool has_last_state = false;
   bool aligning = false;      // stopped on the goal, turning in place
   double align_start = 0.0;   // (s)
+  bool retreating = false;    // backing up along the taught path for a new approach of the goal
+  int goal_attempts = 0;      // retreats started so far
   int rejected = 0;
   // Dead reckoning between visual estimates: the robot's pose in the target key
   // frame, propagated with wheel odometry.
@@ -162,15 +176,21 @@ struct Navigator::Impl {
   bool canDeadReckon(const NavigatorOptions& o) const { return have_pred && pred_travel < o.max_dead_reckoning; }
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
-  Impl(const ChainedFormControllerOptions& c, const CameraRig& rig, const KeyStateEstimatorOptions& e)
-      : controller(c), estimator(rig, e) {}
+  Impl(const ChainedFormControllerOptions& c, double retreat_l, const CameraRig& rig,
+       const KeyStateEstimatorOptions& e)
+      : controller(c), retreat_controller(withConvergence(c, retreat_l)), estimator(rig, e) {}
+  static ChainedFormControllerOptions withConvergence(ChainedFormControllerOptions c, double l) {
+    c.convergence_distance = l;
+    return c;
+  }
 };
 
 Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options)
     : memory_(memory), rig_(rig), options_(options) {
   options_.validate();
   if (memory_.empty()) throw InputError("memory", "", "the visual memory holds no key image");
-  impl_ = std::make_unique<Impl>(options_.control, rig_, options_.estimatorOptions());
+  impl_ = std::make_unique<Impl>(options_.control, options_.retreat_convergence_distance, rig_,
+                                 options_.estimatorOptions());
   impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed,
                                             /*all_tracked=*/options_.prefer_floor_plane);
   impl_->localizer = std::make_unique<Localizer>(memory_, options_.localizer);
@@ -230,24 +250,74 @@ double Navigator::switchDistance() const {
                                         : options_.switch_distance;
 }
 
+bool Navigator::withinGoalTolerance(const PlanarState& state) const {
+  return std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
+         std::abs(state.y) <= options_.goal_lateral_tolerance;
+}
+
+void Navigator::retryOrMiss(const PlanarState& state, NavigationStepReport& report) {
+  Impl& im = *impl_;
+  const std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) + " m";
+  if (im.goal_attempts >= options_.goal_retries) {
+    stopWith(StopReason::kGoalMissed, report,
+             "stopped on the goal key image outside the goal tolerances after " +
+                 std::to_string(im.goal_attempts) + " retries (" + off + ")");
+    return;
+  }
+  ++im.goal_attempts;
+  im.aligning = false;
+  im.retreating = true;
+  im.controller.reset();
+  im.retreat_controller.reset();
+  report.command = stopCommand();
+  last_command_ = report.command;
+  report.event = "goal missed (" + off + "): backing up " + formatValue(options_.retreat_distance) +
+                 " m for approach " + std::to_string(im.goal_attempts + 1);
+}
+
+void Navigator::onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report) {
+  Impl& im = *impl_;
+  if (!withinGoalTolerance(state)) {
+    retryOrMiss(state, report);
+    return;
+  }
+  im.aligning = true;
+  im.align_start = timestamp;
+  alignStep(true, timestamp, report);
+}
+
 void Navigator::alignStep(bool measured, double timestamp, NavigationStepReport& report) {
   Impl& im = *impl_;
   report.target_key = route_.steps[route_pos_].key_id;
   report.route_position = route_pos_;
-  // The heading error from this frame's estimate, else predicted with odometry.
+  // The heading error from this frame's estimate, else predicted with odometry
+  // (to keep turning); the goal is declared on a visual estimate only.
   const bool known = measured || im.have_pred;
   const double theta = measured ? report.state.theta : im.pred.z();
-  if (options_.final_heading_tolerance <= 0 || (known && std::abs(theta) <= options_.final_heading_tolerance)) {
+  if (measured && (options_.final_heading_tolerance <= 0 || std::abs(theta) <= options_.final_heading_tolerance)) {
+    // The camera is not on the rotation axis: the turn moved it a little.
+    if (!withinGoalTolerance(report.state)) {
+      retryOrMiss(report.state, report);
+      return;
+    }
     stopWith(StopReason::kGoalReached, report, "goal key image reached");
     return;
   }
-  if (!known || !std::isfinite(theta)) {
-    stopWith(StopReason::kGoalReached, report, "goal key image reached; heading not aligned (no estimate)");
+  if (timestamp - im.align_start > options_.align_timeout) {
+    if (measured && withinGoalTolerance(report.state)) {
+      stopWith(StopReason::kGoalReached, report,
+               "goal key image reached; heading alignment timed out at " + formatValue(theta) + " rad");
+    } else {
+      stopWith(StopReason::kGoalMissed, report,
+               "heading alignment on the goal timed out " +
+                   std::string(measured ? "at " + formatValue(theta) + " rad" : "without a visual estimate"));
+    }
     return;
   }
-  if (timestamp - im.align_start > options_.align_timeout) {
-    stopWith(StopReason::kGoalReached, report,
-             "goal key image reached; heading alignment timed out at " + formatValue(theta) + " rad");
+  if (!known || !std::isfinite(theta) || options_.final_heading_tolerance <= 0) {
+    report.command = stopCommand();  // wait for a visual estimate
+    if (report.event.empty()) report.event = "on the goal: waiting for a visual estimate";
+    last_command_ = report.command;
     return;
   }
   const double rate = std::clamp(options_.align_gain * std::abs(theta), options_.align_min_omega,
@@ -274,6 +344,7 @@ bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& repo
   route_ = std::move(route);
   impl_->have_pred = false;
   impl_->aligning = false;
+  impl_->retreating = false;
   std::ostringstream os;
   os << "localized at key image " << loc.key_id << " (score " << loc.score << "), route of " << route_.size()
      << " key images";
@@ -356,6 +427,20 @@ VelocityCommand Navigator::bearingCommand(const NavigationStepReport& report, co
   cmd.omega = std::clamp(cmd.omega, -options_.control.max_omega, options_.control.max_omega);
   if (final_target && reached) cmd = stopCommand();
   return cmd;
+}
+
+ControlOutput Navigator::approachCommand(const PlanarState& state, bool final_target, double dt) {
+  Impl& im = *impl_;
+  // A retreat from the goal and the approach after it follow the straight line
+  // through the goal pose, along its optical axis: the goal key image stays in
+  // view (backing along a taught turn would turn away from it).
+  const double c = final_target && im.goal_attempts > 0 ? 0.0 : im.curvature;
+  PlanarState rel = relativeToArc(state, c);
+  if (final_target && im.retreating) {
+    rel.s += options_.retreat_distance;  // relative to the pose retreat_distance before the goal
+    return im.retreat_controller.computeReverse(rel, dt, c);
+  }
+  return im.controller.compute(rel, final_target, dt, c);
 }
 
 NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometry) {
@@ -513,17 +598,16 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     predicted.y = im.pred.y();
     predicted.theta = im.pred.z();
     const bool final_target = route_pos_ + 1 >= route_.size();
-    ControlOutput out =
-        impl_->controller.compute(relativeToArc(predicted, im.curvature), final_target, dt, im.curvature);
+    const ControlOutput out = approachCommand(predicted, final_target, dt);
     report.command = out.goal_reached ? VelocityCommand{0.0, 0.0} : out.command;
     report.target_key = route_.steps[route_pos_].key_id;
     report.route_position = route_pos_;
     if (report.event.empty()) report.event = "dead reckoning";
     if (final_target && out.goal_reached) {
-      im.aligning = true;
-      im.align_start = frame.timestamp;
-      alignStep(false, frame.timestamp, report);
-      return finish();
+      // Predicted on the goal (or the retreat pose): stop there; only a visual
+      // estimate decides whether the goal is reached.
+      if (im.retreating) im.retreating = false;
+      report.event = "dead reckoning: stopped, waiting for a visual estimate";
     }
     last_estimate_time_ = frame.timestamp;
     last_command_ = report.command;
@@ -535,14 +619,16 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     last_estimate_time_ = frame.timestamp;
     lost_since_ = -1;
     if (chained) {
-      ControlOutput out =
-          impl_->controller.compute(relativeToArc(report.state, im.curvature), final_target, dt, im.curvature);
+      const ControlOutput out = approachCommand(report.state, final_target, dt);
       report.command = out.command;
       if (final_target && out.goal_reached) {
-        im.aligning = true;
-        im.align_start = frame.timestamp;
-        alignStep(true, frame.timestamp, report);
-        return finish();
+        if (im.retreating) {
+          im.retreating = false;  // at the retreat pose: approach the goal again
+          report.event = "backed up: approaching the goal again";
+        } else {
+          onGoalStop(report.state, frame.timestamp, report);
+          return finish();
+        }
       }
     } else {
       bool reached = false;

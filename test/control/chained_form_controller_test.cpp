@@ -257,6 +257,53 @@ TEST(ChainedFormController, OutputsAlwaysWithinLimits) {
   }
 }
 
+TEST(ChainedFormController, ReverseRegulatesOntoThePoseBehind) {
+  // Backwards, law (4) with the damping on |V| is still the critically damped
+  // y'' + Kd y' + Kp y = 0 in the distance driven: from seeded random offsets the
+  // robot backs onto the pose behind it with y and theta reduced, never moving
+  // forward, and stops on it.
+  ChainedFormControllerOptions o;
+  o.convergence_distance = 0.3;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ys(-0.2, 0.2), ths(-15 * kDeg, 15 * kDeg);
+  for (int trial = 0; trial < 20; ++trial) {
+    ChainedFormController c(o);
+    // Target pose at the origin, the robot 1 m ahead of it, facing +x.
+    UnicyclePose p{1.0, ys(rng), ths(rng)};
+    const double y0 = std::abs(p.y);
+    bool reached = false;
+    double prev_v = 0.0;
+    for (int i = 0; i < 5000 && !reached; ++i) {
+      const ControlOutput out = c.computeReverse({p.x, p.y, p.yaw}, kDt);
+      if (out.goal_reached) {
+        reached = true;
+        EXPECT_EQ(out.command.v, 0.0);
+        break;
+      }
+      ASSERT_LE(out.command.v, 0.0);
+      EXPECT_GE(out.command.v, -o.reverse_speed - 1e-12);
+      EXPECT_LE(std::abs(out.command.v - prev_v), o.max_accel * kDt + 1e-12);
+      EXPECT_LE(std::abs(out.command.omega), o.max_omega);
+      prev_v = out.command.v;
+      p = integrateUnicycle(p, out.command, kDt);
+    }
+    ASSERT_TRUE(reached) << "trial " << trial;
+    EXPECT_LE(p.x, o.stop_tolerance + 1e-9);
+    EXPECT_GE(p.x, -0.01);
+    // Over 1 m with L = 0.3 m the response decays below (1 + 1/L) e^(-1/L) ~ 0.15
+    // of the offset (plus the heading's contribution).
+    EXPECT_LT(std::abs(p.y), 0.2 * y0 + 0.02) << "trial " << trial << " y0 " << y0;
+    EXPECT_LT(std::abs(p.yaw), 6 * kDeg) << "trial " << trial;
+  }
+  // Already on or behind the pose: a stop.
+  ChainedFormController c(o);
+  EXPECT_TRUE(c.computeReverse({0.0, 0.05, 0.0}, kDt).goal_reached);
+  EXPECT_TRUE(c.computeReverse({-0.3, 0.0, 0.0}, kDt).goal_reached);
+  const ControlOutput bad = c.computeReverse({std::nan(""), 0.0, 0.0}, kDt);
+  EXPECT_TRUE(bad.stopped);
+  EXPECT_FALSE(bad.goal_reached);
+}
+
 TEST(ChainedFormController, OptionsValidationNamesEveryBadField) {
   ChainedFormControllerOptions o;
   EXPECT_NO_THROW(o.validate());
@@ -267,13 +314,14 @@ TEST(ChainedFormController, OptionsValidationNamesEveryBadField) {
   o.decel_distance = -1.0;
   o.min_speed = 5.0;
   o.stop_tolerance = -0.01;
+  o.reverse_speed = 0.0;
   try {
     ChainedFormController c(o);
     FAIL();
   } catch (const InputError& e) {
     const std::string m = e.what();
     for (const char* f : {"convergence_distance", "speed", "max_omega", "max_accel", "decel_distance", "min_speed",
-                          "stop_tolerance", "-0.2", "nan", "-0.01"})
+                          "stop_tolerance", "reverse_speed", "-0.2", "nan", "-0.01"})
       EXPECT_NE(m.find(f), std::string::npos) << f << " in: " << m;
   }
 }

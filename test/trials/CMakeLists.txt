@@ -19,6 +19,12 @@ vmnav_add_test(NAME tracking_loss_test SOURCES tracking_loss_test.cpp LABELS tri
 target_compile_definitions(tracking_loss_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
 set_tests_properties(tracking_loss_test PROPERTIES FIXTURES_REQUIRED teach_perspective)
 
+# Goal retry: stopped off the goal -> back up, approach again, goal within the tolerances.
+vmnav_add_test(NAME goal_retry_test SOURCES goal_retry_test.cpp LABELS trials closed_loop LIBS vmnav::sim
+  TIMEOUT 600)
+target_compile_definitions(goal_retry_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
+set_tests_properties(goal_retry_test PROPERTIES FIXTURES_REQUIRED teach_perspective)
+
 # vmnav-trials end to end. name : gtest filter : fixture
 add_executable(trials_test trials_test.cpp)
 target_compile_options(trials_test PRIVATE ${VMNAV_WARNINGS})

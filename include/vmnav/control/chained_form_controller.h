@@ -23,6 +23,7 @@ struct ChainedFormControllerOptions {
   double decel_distance = 0.6;        ///< start slowing this far before the final key image (m)
   double min_speed = 0.02;            ///< slowest approach speed before stopping (m/s)
   double stop_tolerance = 0.005;      ///< stop when the final key image is within this along s (m)
+  double reverse_speed = 0.1;         ///< top speed backwards, computeReverse() (m/s)
   /// Throws InputError naming every bad field.
   void validate() const;
 };
@@ -63,6 +64,13 @@ class ChainedFormController {
   ///                     adds the feedforward `v c cos(theta) / (1 - c y)` of path
   ///                     following. 0: the straight line Γ through the key pose (paper).
   ControlOutput compute(const PlanarState& state, bool final_target, double dt, double curvature = 0.0);
+  /// Law (4) driving backwards onto a pose behind the robot (a retreat before a
+  /// new approach of the goal): `state` is in that pose's frame, with s > 0 while
+  /// the pose is behind. The speed is `-min(reverse_speed, profileSpeed(s))`; the
+  /// same law then also regulates y and theta to 0 (with V < 0 the damping term
+  /// keeps its sign, Kd |V|). Stops with `goal_reached` when s <= stop_tolerance.
+  /// `curvature` as in compute() (the reference path followed backwards).
+  ControlOutput computeReverse(const PlanarState& state, double dt, double curvature = 0.0);
   /// Resets the speed memory (after a stop).
   void reset();
   /// Speed (m/s) of the approach profile at `distance_to_go` (m) from the final
@@ -77,6 +85,12 @@ class ChainedFormController {
   double kd() const { return kd_; }  ///< (1/m)
 
  private:
+  /// Law (4) plus the curvature feedforward at signed speed `v`.
+  ControlOutput steer(const PlanarState& state, double v, double curvature);
+  /// A stop (resets the speed memory).
+  ControlOutput stopOutput(const std::string& why, bool reached);
+  /// Why the inputs cannot be used (empty: they can).
+  static std::string badInput(const PlanarState& state, double dt, double curvature);
   ChainedFormControllerOptions options_;
   double kp_ = 1.0, kd_ = 2.0;
   double last_v_ = 0.0;

@@ -78,7 +78,24 @@ struct NavigatorOptions {
   double final_heading_tolerance = 0.005;
   double align_gain = 1.5;        ///< in-place turn: omega = -align_gain * theta (1/s)
   double align_min_omega = 0.02;  ///< slowest in-place turn rate (rad/s), to overcome friction
-  double align_timeout = 15.0;    ///< give up the in-place turn after this long, still a success (s)
+  double align_timeout = 15.0;    ///< give up the in-place turn after this long (s)
+  /// The goal counts as reached only when a visual estimate, once stopped and
+  /// aligned on it, has |y| within this (m) ...
+  double goal_lateral_tolerance = 0.02;
+  /// ... and |s| within this (m). Where the image matches the goal key image
+  /// (s = y = theta = 0) the homography is the identity whatever the calibration
+  /// error, so these tolerances hold the robot to the taught pose itself.
+  double goal_longitudinal_tolerance = 0.02;
+  /// Outside the goal tolerances, back up `retreat_distance` along the straight
+  /// line through the goal pose (its optical axis, so that the goal key image
+  /// stays in view; law (4) backwards, which also reduces y and theta) and
+  /// approach the goal again along it, at most this many times; then stop with
+  /// StopReason::kGoalMissed.
+  int goal_retries = 2;
+  double retreat_distance = 0.5;  ///< (m)
+  /// L of law (4) while backing up (m): tighter than control.convergence_distance,
+  /// so that one retreat removes most of the lateral offset.
+  double retreat_convergence_distance = 0.15;
   double hold_time = 0.4;         ///< keep the last command this long without an estimate (s)
   /// Without a visual estimate, keep steering on the state predicted from the
   /// last estimate and wheel odometry for at most this distance (m); 0: never.
@@ -122,9 +139,11 @@ enum class StopReason {
   kUnreachableGoal,  ///< no route from the localized key image to the goal
   kNotLocalized,     ///< the first image matches no key image
   kEndOfStream,      ///< the image source ended before the goal
+  kGoalMissed,       ///< stopped on the goal key image, outside the goal tolerances after every retry
 };
 
-/// "goal_reached", "lost", "timeout", "unreachable_goal", "not_localized", "end_of_stream", "none".
+/// "goal_reached", "lost", "timeout", "unreachable_goal", "not_localized", "end_of_stream", "goal_missed",
+/// "none".
 std::string toString(StopReason reason);
 /// "localizing", "following", "relocalizing", "goal_reached", "failed".
 std::string toString(NavigationPhase phase);
@@ -189,7 +208,18 @@ class Navigator {
   bool linkedToPrevious(int route_position) const;
   /// One frame of the in-place turn on the goal key image (final_heading_tolerance).
   void alignStep(bool measured, double timestamp, NavigationStepReport& report);
+  /// Stopped on the goal with the visual estimate `state`: within the goal
+  /// tolerances, turn in place (or finish); else back up for a new approach, or
+  /// stop with kGoalMissed when the retries are spent.
+  void onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report);
+  /// |s| and |y| of `state` are within the goal tolerances.
+  bool withinGoalTolerance(const PlanarState& state) const;
+  /// Starts a retreat (goal_retries left) or stops with kGoalMissed; `why` for the event.
+  void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
+  /// Law (4) on `state` (relative to the taught arc into the target): forward,
+  /// or backwards onto the retreat pose while retreating from the goal.
+  ControlOutput approachCommand(const PlanarState& state, bool final_target, double dt);
   void setTarget(int route_position);
   bool measure(const cv::Mat& image, NavigationStepReport& report);
   VelocityCommand bearingCommand(const NavigationStepReport& report, const Odometry& odometry, bool final_target,
