@@ -219,7 +219,15 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::v
   const Eigen::Matrix3d rRc = rotationOf(options.rMc);
   sel.planar_axis_c = rRc.transpose().col(2);
   sel.previous_normal_k = options.previous_normal_k;
-  const std::optional<HomographySolution> chosen = selectHomographySolution(solutions, key_rays, cur_rays, sel);
+  std::optional<HomographySolution> chosen = selectHomographySolution(solutions, key_rays, cur_rays, sel);
+  const bool known_normal = options.fix_normal && options.refine_planar && !options.previous_normal_k.isZero();
+  if (!chosen && known_normal) {
+    // Near the identity the decomposition's normals are noise and may all fail
+    // the visibility test; with the normal known, refine from no motion.
+    HomographySolution seed;
+    seed.nk = options.previous_normal_k.normalized();
+    chosen = seed;
+  }
   if (!chosen) {
     out.reason = "no decomposition puts the points in front of both views";
     return out;

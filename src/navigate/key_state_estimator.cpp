@@ -48,6 +48,7 @@ void KeyStateEstimatorOptions::validate() const {
   }
   homography.validate();
   epipolar.validate();
+  floor.validate();
 }
 
 bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state) const {
@@ -98,6 +99,36 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
   hopt.seed = options_.homography.seed + seed_offset;
   const double camera_height = rig_.rMc[2][3];
 
+  auto medianBearing = [&](const std::vector<std::size_t>& in_idx) {
+    std::vector<double> bearings;
+    bearings.reserve(in_idx.size());
+    for (std::size_t i : in_idx) {
+      const Eigen::Vector3d rc = rRc_ * pairs.cur_rays[i], rk = rRc_ * pairs.key_rays[i];
+      bearings.push_back(wrapPi(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
+    }
+    if (bearings.empty()) return 0.0;
+    std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
+    return bearings[bearings.size() / 2];
+  };
+  if (options_.prefer_floor_plane && options_.floor_motion && camera_height > 0.05) {
+    // The floor's points registered directly: metric, and no lateral/rotation
+    // confusion (they lie at every depth).
+    FloorMotionOptions fo = options_.floor;
+    fo.min_depression = options_.floor_min_depression;
+    fo.seed = options_.floor.seed + seed_offset;
+    const FloorMotionResult fm = estimateFloorMotion(pairs.key_rays, pairs.cur_rays, rig_.rMc, fo);
+    if (fm.ok) {
+      out.ok = true;
+      out.state = fm.state;
+      out.inliers = fm.num_inliers;
+      out.floor_plane = true;
+      out.dk_used = camera_height;
+      for (std::size_t i = 0; i < fm.inliers.size(); ++i)
+        if (fm.inliers[i]) out.inlier_indices.push_back(i);
+      out.median_bearing = medianBearing(out.inlier_indices);
+      return out;
+    }
+  }
   // Candidate subsets: the floor first (when asked), then every correspondence.
   std::vector<std::vector<std::size_t>> subsets;
   std::vector<bool> floor_subset;
@@ -154,9 +185,12 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     if (know_plane && previous_normal_.isZero()) sopt.previous_normal_k = key_normal.normalized();
     PlanarStateEstimate est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
     bool used_key_plane = false;
-    if (know_plane && est.ok &&
-        std::acos(std::clamp(est.solution.nk.normalized().dot(key_normal.normalized()), -1.0, 1.0)) <
-            options_.max_key_normal_angle) {
+    // The taught plane when the fitted normal is close to it, or when no
+    // decomposition could be chosen (near the identity, where the normal is not
+    // observable but the motion is).
+    if (know_plane &&
+        (!est.ok || std::acos(std::clamp(est.solution.nk.normalized().dot(key_normal.normalized()), -1.0, 1.0)) <
+                        options_.max_key_normal_angle)) {
       // The taught plane: keep its normal (and its metric distance dk).
       PlanarStateOptions o = sopt;
       o.previous_normal_k = key_normal.normalized();
@@ -219,16 +253,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     out.key_plane = used_key_plane;
     out.dk_used = sopt.dk;
     out.inlier_indices = in_idx;
-    std::vector<double> bearings;
-    bearings.reserve(in_idx.size());
-    for (std::size_t i : in_idx) {
-      const Eigen::Vector3d rc = rRc_ * pairs.cur_rays[i], rk = rRc_ * pairs.key_rays[i];
-      bearings.push_back(wrapPi(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
-    }
-    if (!bearings.empty()) {
-      std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
-      out.median_bearing = bearings[bearings.size() / 2];
-    }
+    out.median_bearing = medianBearing(in_idx);
     if (search_on && attempt + 1 < subsets.size()) {
       if (!fallback) {
         fallback = out;

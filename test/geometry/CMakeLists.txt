@@ -2,3 +2,4 @@ vmnav_add_test(NAME geometry_ray_homography_test SOURCES ray_homography_test.cpp
 vmnav_add_test(NAME geometry_homography_decomposition_test SOURCES homography_decomposition_test.cpp LABELS unit)
 vmnav_add_test(NAME geometry_planar_state_test SOURCES planar_state_test.cpp LABELS unit)
 vmnav_add_test(NAME geometry_planar_epipolar_test SOURCES planar_epipolar_test.cpp LABELS unit)
+vmnav_add_test(NAME geometry_floor_motion_test SOURCES floor_motion_test.cpp LABELS unit)

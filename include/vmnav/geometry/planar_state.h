@@ -53,7 +53,9 @@ struct PlanarStateOptions {
   /// normal instead of refining it. Use it when the key image's normal is known
   /// (e.g. estimated at teach time): driving along the normal makes the yaw and the
   /// normal's azimuth indistinguishable to first order, and a known normal removes
-  /// that degeneracy.
+  /// that degeneracy. When no decomposition solution passes the visibility test
+  /// (near the identity, where the normals are noise), the refinement then starts
+  /// from no motion with that normal.
   bool fix_normal = false;
   /// Throws InputError on non-finite or non-positive dk, a non-rotation or
   /// non-finite rMc, or a non-finite previous normal.

@@ -11,13 +11,17 @@
 #include "vmnav/geometry/planar_epipolar.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/geometry/ray_homography.h"
+#include "vmnav/geometry/floor_motion.h"
 #include "vmnav/tracking/correspondences.h"
 
 namespace vmnav {
 
 /// Options of KeyStateEstimator.
 struct KeyStateEstimatorOptions {
-  KeyStateEstimatorOptions() { homography.inlier_angle = 0.0025; }
+  KeyStateEstimatorOptions() {
+    homography.inlier_angle = 0.0025;
+    floor.min_inliers = 15;
+  }
   /// Robust estimation (its seed is offset per call). The inlier threshold is
   /// tight (0.0025 rad, about 1 px at f = 420 px) so that a plane seen far away
   /// cannot pass for the floor seen close.
@@ -32,6 +36,14 @@ struct KeyStateEstimatorOptions {
   bool prefer_floor_plane = true;
   double floor_min_depression = 0.09;  ///< (rad), about 5 deg
   double floor_max_tilt = 0.17;        ///< (rad), about 10 deg
+  /// With `prefer_floor_plane`, first estimate the motion from the floor
+  /// correspondences alone by registering their floor points (floor_motion.h;
+  /// needs fewer pairs than a homography: `floor.min_inliers`, 15 here, as a
+  /// wide view also sees the foot of walls and boxes below the horizon, whose
+  /// wrong "floor points" can agree by chance in small numbers). Its
+  /// `min_depression` is `floor_min_depression`.
+  bool floor_motion = true;
+  FloorMotionOptions floor;            ///< the floor registration (its seed is offset per call)
   double nominal_dk = 2.0;             ///< plane distance when the key image has no estimate (m)
   /// Refine the heading and the direction of travel of a (non-floor) homography
   /// estimate on every correspondence with the planar-motion epipolar constraint
