@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "uniform_index.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
@@ -42,17 +43,6 @@ Eigen::Vector3d predictedRay(const Eigen::Vector2d& pk, const Eigen::Vector3d& x
 
 double rayAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
-}
-
-std::size_t pick(std::mt19937_64& rng, std::size_t n) {
-  // Rejection sampling: unbiased and identical on every platform for a seed.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % static_cast<std::uint64_t>(n);
-  std::uint64_t v;
-  do {
-    v = rng();
-  } while (v >= limit);
-  return static_cast<std::size_t>(v % n);
 }
 
 }  // namespace
@@ -141,7 +131,7 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
   int best_n = -1;
   double best_sum = std::numeric_limits<double>::infinity();
   for (int it = 0; it < options.iterations; ++it) {
-    const std::size_t a = idx[pick(rng, idx.size())], b = idx[pick(rng, idx.size())];
+    const std::size_t a = idx[detail::uniformIndex(rng, idx.size())], b = idx[detail::uniformIndex(rng, idx.size())];
     const Eigen::Vector2d dk = pk[b] - pk[a], dc = pc[b] - pc[a];
     if (a == b || dk.norm() < 0.05 || dc.norm() < 0.05) continue;
     const double theta = std::atan2(dk.y(), dk.x()) - std::atan2(dc.y(), dc.x());

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "uniform_index.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
@@ -318,16 +319,6 @@ double raySpread(const std::vector<Eigen::Vector3d>& rays, const std::vector<int
   return std::sqrt(makeConditioner(rays, idx).min_eigen);
 }
 
-std::uint64_t boundedRandom(std::mt19937_64& rng, std::uint64_t n) {
-  // Rejection sampling: unbiased and identical on every platform for a given seed.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
-  std::uint64_t x;
-  do {
-    x = rng();
-  } while (x >= limit);
-  return x % n;
-}
-
 int requiredIterations(double inlier_ratio, double confidence, int max_iterations) {
   if (inlier_ratio <= 0.0) return max_iterations;
   const double w4 = std::pow(std::min(inlier_ratio, 1.0), kSampleSize);
@@ -429,7 +420,7 @@ RayHomographyResult estimateRayHomography(const std::vector<Eigen::Vector3d>& cu
     for (int j = 0; j < kSampleSize; ++j) {
       bool dup;
       do {
-        sample[j] = valid[boundedRandom(rng, nv)];
+        sample[j] = valid[detail::uniformIndex(rng, nv)];
         dup = false;
         for (int q = 0; q < j; ++q) dup = dup || sample[q] == sample[j];
       } while (dup);
