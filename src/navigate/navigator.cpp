@@ -95,6 +95,7 @@ KeyStateEstimatorOptions NavigatorOptions::estimatorOptions() const {
   eo.floor_min_depression = floor_min_depression;
   eo.floor_max_tilt = floor_max_tilt;
   eo.nominal_dk = nominal_dk;
+  eo.floor_motion = false;  // on the goal only: Navigator::setTarget()
   return eo;
 }
 
@@ -226,6 +227,8 @@ void Navigator::setTarget(int route_position) {
   target.features = key.features;
   impl_->source->setTarget(target);
   impl_->estimator.reset();
+  impl_->estimator.setFloorMotion(options_.floor_motion_on_goal && options_.prefer_floor_plane &&
+                                  route_pos_ + 1 >= route_.size());
   impl_->has_last_state = false;
   impl_->rejected = 0;
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();

@@ -109,6 +109,9 @@ class KeyStateEstimator {
                             const Eigen::Vector3d& key_normal = Eigen::Vector3d::Zero());
   /// Forgets the previous normal (new key image).
   void reset() { previous_normal_.setZero(); }
+  /// Turns the floor registration (KeyStateEstimatorOptions::floor_motion) on or off
+  /// for the next calls (e.g. only on the final approach of a goal).
+  void setFloorMotion(bool on) { options_.floor_motion = on; }
   /// The options in use.
   const KeyStateEstimatorOptions& options() const { return options_; }
 

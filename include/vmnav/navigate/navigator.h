@@ -114,6 +114,13 @@ struct NavigatorOptions {
   bool prefer_floor_plane = true;
   double floor_min_depression = 0.09;  ///< (rad), about 5 deg
   double floor_max_tilt = 0.17;        ///< (rad), about 10 deg
+  /// On the goal key image (final approach, retreats), estimate the state from
+  /// the floor correspondences first (KeyStateEstimatorOptions::floor_motion):
+  /// floor points lie at every depth, so a lateral offset is not mistaken for a
+  /// rotation as with one distant plane, which is what the goal tolerances need.
+  /// Along the route the key image's plane is kept (fewer floor pairs survive
+  /// matching there, and the plane's estimate is smoother).
+  bool floor_motion_on_goal = true;
   /// The options of the KeyStateEstimator the navigator runs (seed, inlier count,
   /// floor plane and nominal dk taken from these).
   KeyStateEstimatorOptions estimatorOptions() const;
