@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "vmnav/core/error.h"
+#include "vmnav/geometry/floor_motion.h"
+#include "vmnav/geometry/planar_state.h"
 #include "vmnav/navigate/key_state_estimator.h"
 
 namespace vmnav {
@@ -161,6 +163,8 @@ struct Navigator::Impl {
   bool aligning = false;      // stopped on the goal, turning in place
   double align_start = 0.0;   // (s)
   bool retreating = false;    // backing up along the taught path for a new approach of the goal
+  std::vector<bool> floor_mask;  // key features of the target on the floor (guided matching)
+  bool guide_floor = false;
   int goal_attempts = 0;      // retreats started so far
   int rejected = 0;
   // Dead reckoning between visual estimates: the robot's pose in the target key
@@ -227,8 +231,25 @@ void Navigator::setTarget(int route_position) {
   target.features = key.features;
   impl_->source->setTarget(target);
   impl_->estimator.reset();
-  impl_->estimator.setFloorMotion(options_.floor_motion_on_goal && options_.prefer_floor_plane &&
-                                  route_pos_ + 1 >= route_.size());
+  const bool floor_on_goal =
+      options_.floor_motion_on_goal && options_.prefer_floor_plane && route_pos_ + 1 >= route_.size();
+  impl_->estimator.setFloorMotion(floor_on_goal);
+  // The goal key image's features on the floor, searched where the floor's
+  // homography for the predicted motion puts them (descriptors rarely match the
+  // floor seen at a grazing angle).
+  impl_->guide_floor = false;
+  impl_->floor_mask.assign(key.features.keypoints.size(), false);
+  if (floor_on_goal && options_.tracker == TrackerKind::kFeatures) {
+    Eigen::Vector2d p;
+    for (std::size_t i = 0; i < key.features.keypoints.size(); ++i) {
+      const cv::Point2f& kp = key.features.keypoints[i].pt;
+      const auto ray = rig_.camera.lift(Eigen::Vector2d(kp.x, kp.y));
+      if (ray && floorPoint(*ray, rig_.rMc, options_.floor_min_depression, p)) {
+        impl_->floor_mask[i] = true;
+        impl_->guide_floor = true;
+      }
+    }
+  }
   impl_->has_last_state = false;
   impl_->rejected = 0;
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
@@ -432,6 +453,16 @@ VelocityCommand Navigator::bearingCommand(const NavigationStepReport& report, co
   return cmd;
 }
 
+void Navigator::guideOnFloor() {
+  const Impl& im = *impl_;
+  vpHomogeneousMatrix rkMrc;
+  rkMrc.buildFrom(vpTranslationVector(im.pred.x(), im.pred.y(), 0.0),
+                  vpRotationMatrix(vpRxyzVector(0.0, 0.0, im.pred.z())));
+  const vpRotationMatrix R = rig_.rMc.getRotationMatrix();
+  const Eigen::Vector3d n_k(-R[2][0], -R[2][1], -R[2][2]);  // the floor's normal (down) in the key camera frame
+  impl_->source->guide(homographyFromMotion(rkMrc, rig_.rMc, n_k, rig_.rMc[2][3]), im.floor_mask);
+}
+
 ControlOutput Navigator::approachCommand(const PlanarState& state, bool final_target, double dt) {
   Impl& im = *impl_;
   // A retreat from the goal and the approach after it follow the straight line
@@ -456,6 +487,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
   last_time_ = frame.timestamp;
   auto finish = [&]() {
     report.phase = phase_;
+    if (impl_->guide_floor && impl_->have_pred && !finished()) guideOnFloor();
     if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) report.command = stopCommand();
     report.frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

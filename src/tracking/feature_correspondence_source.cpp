@@ -34,6 +34,9 @@ void FeatureCorrespondenceOptions::validate() const {
   e.require(min_tracked_fraction >= 0.0 && min_tracked_fraction <= 1.0, "min_tracked_fraction",
             min_tracked_fraction, "must be in [0, 1]");
   e.require(min_verified >= 4, "min_verified", min_verified, "must be >= 4");
+  e.require(guide_max_points >= 0, "guide_max_points", guide_max_points, "must be >= 0");
+  e.require(guide_max_shift > 0.0 && std::isfinite(guide_max_shift), "guide_max_shift", guide_max_shift,
+            "must be finite and > 0 px");
   e.require(border_margin >= 0.0 && std::isfinite(border_margin), "border_margin", border_margin,
             "must be >= 0 px");
   e.throwIfAny();
@@ -73,6 +76,7 @@ void FeatureCorrespondenceSource::setTarget(const TrackingTarget& target) {
   if (!target.features.consistent())
     throw InputError("", "target.features", "keypoint and descriptor counts differ");
   target_ = target;
+  has_guide_ = false;
   if (target_.features.keypoints.empty())
     target_.features = detectFeatures(target_.image, mask_, options_.detector);
   const auto& kps = target_.features.keypoints;
@@ -204,23 +208,6 @@ void FeatureCorrespondenceSource::anchor(std::vector<Track>& tracks, const cv::M
   frames_since_anchor_ = 0;
 }
 
-void FeatureCorrespondenceSource::output(const std::vector<Track>& tracks,
-                                         CorrespondenceResult& out) const {
-  Correspondences& c = out.pairs;
-  c = Correspondences{};
-  out.tracked_px.clear();
-  for (const auto& t : tracks) {
-    out.tracked_px.push_back(t.cur);
-    if (!t.inlier && !options_.output_all_tracked) continue;
-    auto r = camera_.lift(Eigen::Vector2d(t.cur.x, t.cur.y));
-    if (!r) continue;
-    c.key_px.push_back(target_.features.keypoints[static_cast<std::size_t>(t.key_idx)].pt);
-    c.cur_px.push_back(t.cur);
-    c.key_rays.push_back(key_rays_[static_cast<std::size_t>(t.key_idx)]);
-    c.cur_rays.push_back(r->normalized());
-  }
-}
-
 namespace {
 
 // Keeps at most `n` tracks, spread by round robin over an 8×6 grid of the image.
@@ -242,6 +229,74 @@ void capSpread(std::vector<T>& v, int n, int w, int h) {
 }
 
 }  // namespace
+
+void FeatureCorrespondenceSource::guide(const Eigen::Matrix3d& cHk, const std::vector<bool>& key_mask) {
+  if (!cHk.allFinite() || key_mask.size() != target_.features.keypoints.size()) return;
+  guide_H_ = cHk;
+  guide_mask_ = key_mask;
+  has_guide_ = true;
+}
+
+void FeatureCorrespondenceSource::addGuided(const cv::Mat& image) {
+  if (target_.image.empty() || options_.guide_max_points <= 0) return;
+  const auto& kps = target_.features.keypoints;
+  std::vector<char> have(kps.size(), 0);
+  for (const auto& t : tracks_) have[static_cast<std::size_t>(t.key_idx)] = 1;
+  auto map = [&](const Eigen::Vector2d& kp) -> std::optional<Eigen::Vector2d> {
+    auto r = camera_.lift(kp);
+    if (!r) return std::nullopt;
+    return camera_.projectUnbounded(guide_H_ * *r);
+  };
+  // Candidates: flagged, untracked, predicted inside the mask; spread over the image.
+  struct Candidate {
+    int key_idx;
+    cv::Point2f cur;
+    Eigen::Matrix2f A;  // d cur / d key
+  };
+  std::vector<Candidate> cand;
+  for (std::size_t i = 0; i < kps.size(); ++i) {
+    if (!guide_mask_[i] || have[i] || !key_ray_ok_[i]) continue;
+    const Eigen::Vector2d k(kps[i].pt.x, kps[i].pt.y);
+    auto m0 = map(k), mx = map(k + Eigen::Vector2d(1, 0)), my = map(k + Eigen::Vector2d(0, 1));
+    if (!m0 || !mx || !my) continue;
+    const cv::Point2f p(static_cast<float>(m0->x()), static_cast<float>(m0->y()));
+    if (!insideMask(p)) continue;
+    Eigen::Matrix2f A;
+    A.col(0) = (*mx - *m0).cast<float>();
+    A.col(1) = (*my - *m0).cast<float>();
+    if (std::abs(A.determinant()) < 1e-3f) continue;
+    cand.push_back({static_cast<int>(i), p, A});
+  }
+  capSpread(cand, options_.guide_max_points, image.cols, image.rows);
+  const int half = options_.klt_window / 2;
+  int added = 0;
+  for (const Candidate& c : cand) {
+    auto p = internal::alignPatch(target_.image, kps[static_cast<std::size_t>(c.key_idx)].pt, c.A.inverse(), image,
+                                  c.cur, half, 20, static_cast<float>(options_.guide_max_shift));
+    if (!p || !insideMask(*p)) continue;
+    tracks_.push_back({c.key_idx, *p, false});
+    ++added;
+  }
+  stats_.guided = added;
+}
+
+void FeatureCorrespondenceSource::output(const std::vector<Track>& tracks,
+                                         CorrespondenceResult& out) const {
+  Correspondences& c = out.pairs;
+  c = Correspondences{};
+  out.tracked_px.clear();
+  for (const auto& t : tracks) {
+    out.tracked_px.push_back(t.cur);
+    if (!t.inlier && !options_.output_all_tracked) continue;
+    auto r = camera_.lift(Eigen::Vector2d(t.cur.x, t.cur.y));
+    if (!r) continue;
+    c.key_px.push_back(target_.features.keypoints[static_cast<std::size_t>(t.key_idx)].pt);
+    c.cur_px.push_back(t.cur);
+    c.key_rays.push_back(key_rays_[static_cast<std::size_t>(t.key_idx)]);
+    c.cur_rays.push_back(r->normalized());
+  }
+}
+
 
 CorrespondenceResult FeatureCorrespondenceSource::update(const cv::Mat& image) {
   CorrespondenceResult out;
@@ -307,6 +362,8 @@ CorrespondenceResult FeatureCorrespondenceSource::update(const cv::Mat& image) {
     ref_count_ = std::max(0, n);
     need_match_ = false;
   }
+  if (verified && has_guide_) addGuided(image);
+  has_guide_ = false;
   output(tracks_, out);
   out.verified = verified;
   stats_.verified = verified ? static_cast<int>(out.pairs.size()) : 0;

@@ -118,8 +118,9 @@ struct NavigatorOptions {
   /// the floor correspondences first (KeyStateEstimatorOptions::floor_motion):
   /// floor points lie at every depth, so a lateral offset is not mistaken for a
   /// rotation as with one distant plane, which is what the goal tolerances need.
-  /// Along the route the key image's plane is kept (fewer floor pairs survive
-  /// matching there, and the plane's estimate is smoother).
+  /// Along the route the key image's plane is kept. The goal key image's floor
+  /// features are also searched where the floor's homography for the predicted
+  /// state puts them (guided matching, CorrespondenceSource::guide()).
   bool floor_motion_on_goal = true;
   /// The options of the KeyStateEstimator the navigator runs (seed, inlier count,
   /// floor plane and nominal dk taken from these).
@@ -227,6 +228,9 @@ class Navigator {
   /// Law (4) on `state` (relative to the taught arc into the target): forward,
   /// or backwards onto the retreat pose while retreating from the goal.
   ControlOutput approachCommand(const PlanarState& state, bool final_target, double dt);
+  /// Guided matching of the goal key image's floor features for the next frame,
+  /// with the floor's homography for the predicted state.
+  void guideOnFloor();
   void setTarget(int route_position);
   bool measure(const cv::Mat& image, NavigationStepReport& report);
   VelocityCommand bearingCommand(const NavigationStepReport& report, const Odometry& odometry, bool final_target,

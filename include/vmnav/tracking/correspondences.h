@@ -52,6 +52,14 @@ class CorrespondenceSource {
   virtual void setTarget(const TrackingTarget& target) = 0;
   /// Processes the current image (8-bit gray) and returns the correspondences.
   virtual CorrespondenceResult update(const cv::Mat& image) = 0;
+  /// Guided matching hint for the next update(): `cHk` (rays, current ← key)
+  /// predicts where the key features flagged in `key_mask` (indexed like
+  /// TrackingTarget::features) are; a source may search for the ones it does not
+  /// track there. Default: ignored.
+  virtual void guide(const Eigen::Matrix3d& cHk, const std::vector<bool>& key_mask) {
+    (void)cHk;
+    (void)key_mask;
+  }
 };
 
 }  // namespace vmnav

@@ -54,6 +54,11 @@ struct FeatureCorrespondenceOptions {
   /// Points closer than this to the image border or the edge of the field-of-view
   /// mask are dropped (px).
   double border_margin = 4.0;
+  /// Guided matching (guide()): at most this many untracked key features are
+  /// searched per update, well spread (count, >= 0) ...
+  int guide_max_points = 60;
+  /// ... each at most this far from its predicted position (px).
+  double guide_max_shift = 6.0;
   /// Throws InputError naming every bad field and value (nested options included).
   void validate() const;
 };
@@ -65,6 +70,7 @@ struct FeatureTrackingStats {
   int matched = 0;          ///< descriptor matches on re-matching (0 when none happened)
   int verified = 0;         ///< after the homography check
   int anchored = 0;         ///< points re-aligned on the key image this frame
+  int guided = 0;           ///< points added by guided matching this frame
   int key_features = 0;     ///< features of the target key image
   RayHomographyResult homography;  ///< last homography estimate (current ← key)
 };
@@ -90,6 +96,14 @@ class FeatureCorrespondenceSource : public CorrespondenceSource {
   /// (dropped frame) returns `lost` with a reason and keeps the state.
   CorrespondenceResult update(const cv::Mat& image) override;
 
+  /// Guided matching for the next update(): the key features flagged in
+  /// `key_mask` that are not tracked are predicted with `cHk` (rays, current ←
+  /// key; e.g. the floor's homography for the estimated motion) and aligned on
+  /// the image (the key patch warped by the homography's local derivative,
+  /// Lucas-Kanade with gain and bias); those that converge within
+  /// `guide_max_shift` join the tracks. For textures that descriptors do not
+  /// match under strong perspective, such as a floor seen at a grazing angle.
+  void guide(const Eigen::Matrix3d& cHk, const std::vector<bool>& key_mask) override;
   /// Details of the last update().
   const FeatureTrackingStats& stats() const { return stats_; }
   /// The field-of-view mask used (the camera's, CV_8UC1).
@@ -104,6 +118,11 @@ class FeatureCorrespondenceSource : public CorrespondenceSource {
     bool inlier = true; // passed the last homography check
   };
   std::vector<Track> matchFromScratch(const cv::Mat& image);
+  // Adds the guided key features (guide()) aligned on `image` to tracks_.
+  void addGuided(const cv::Mat& image);
+  bool has_guide_ = false;
+  Eigen::Matrix3d guide_H_ = Eigen::Matrix3d::Identity();
+  std::vector<bool> guide_mask_;
   bool insideMask(const cv::Point2f& p) const;
   // Lifts and verifies; marks the inliers (and drops the outliers unless
   // keep_unverified). Returns the number of inliers, -1 when not verified.
