@@ -5,7 +5,10 @@
 #include "tracking_scenes.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
+#include "vmnav/geometry/floor_motion.h"
+#include "vmnav/geometry/planar_state.h"
 #include "vmnav/tracking/feature_correspondence_source.h"
+#include "vmnav/tracking/feature_detector.h"
 
 namespace vmnav {
 namespace {
@@ -38,6 +41,7 @@ TEST(FeatureCorrespondenceSource, OptionsValidation) {
   EXPECT_NO_THROW(o.validate());
   o.klt_window = 4;
   o.min_verified = 1;
+  o.guide_max_shift = 0.0;
   o.detector.max_features = -1;
   try {
     o.validate();
@@ -54,6 +58,7 @@ TEST(FeatureCorrespondenceSource, OptionsValidation) {
     const std::string m = e.what();
     EXPECT_NE(m.find("klt_window"), std::string::npos) << m;
     EXPECT_NE(m.find("min_verified"), std::string::npos) << m;
+    EXPECT_NE(m.find("guide_max_shift"), std::string::npos) << m;
   }
   FeatureCorrespondenceSource src(CentralCamera::pinhole(64, 48, 50));
   EXPECT_TRUE(src.update(cv::Mat(48, 64, CV_8U, cv::Scalar(0))).lost);  // no target yet
@@ -97,6 +102,55 @@ TEST(FeatureCorrespondenceSource, PerspectiveAccurateAgainstGroundTruth) {
   std::printf("perspective: %d pairs, %.2f %% right, RMS %.3f px, %d re-matches\n", all.pairs,
               100.0 * all.right() / all.pairs, all.rms(), rematches);
   EXPECT_LE(all.rms(), 0.5);
+}
+
+// Guided matching: in a corridor whose floor descriptors match poorly, the floor
+// key features predicted with the floor's homography for the true motion are
+// aligned where the exact transfer puts them.
+TEST(FeatureCorrespondenceSource, GuidedMatchingAddsAccurateFloorPairs) {
+  const CameraRig rig = loadCameraRig("perspective");
+  const CentralCamera& cam = rig.camera;
+  const test::RayCastScene scene = test::texturedCorridor();
+  test::RayCastRenderer renderer(cam, 2);
+  const vpHomogeneousMatrix wMrk = test::robotPose(2.0, 0.0, 0.0), wMrc = test::robotPose(1.75, 0.06, 0.04);
+  const vpHomogeneousMatrix wMk = wMrk * rig.rMc, wMc = wMrc * rig.rMc;
+  FeatureCorrespondenceOptions o;
+  o.output_all_tracked = true;
+  FeatureCorrespondenceSource src(cam, o);
+  const cv::Mat key = renderer.render(scene, wMk), cur = renderer.render(scene, wMc);
+  TrackingTarget target{0, key, detectFeatures(key, src.mask(), o.detector)};
+  std::vector<bool> floor(target.features.keypoints.size(), false);
+  int floor_features = 0;
+  for (std::size_t i = 0; i < floor.size(); ++i) {
+    Eigen::Vector2d p;
+    const auto ray = cam.lift(Eigen::Vector2d(target.features.keypoints[i].pt.x, target.features.keypoints[i].pt.y));
+    floor[i] = ray && floorPoint(*ray, rig.rMc, 0.09, p);
+    floor_features += floor[i];
+  }
+  src.setTarget(target);
+  const CorrespondenceResult plain = src.update(cur);
+  ASSERT_FALSE(plain.lost) << plain.reason;
+  EXPECT_EQ(src.stats().guided, 0);
+  // A mask of the wrong size is ignored.
+  src.guide(Eigen::Matrix3d::Identity(), std::vector<bool>(3, true));
+  src.update(cur);
+  EXPECT_EQ(src.stats().guided, 0);
+
+  const vpRotationMatrix R = rig.rMc.getRotationMatrix();
+  const Eigen::Vector3d n_k(-R[2][0], -R[2][1], -R[2][2]);
+  src.guide(homographyFromMotion(wMrk.inverse() * wMrc, rig.rMc, n_k, rig.rMc[2][3]), floor);
+  const CorrespondenceResult guided = src.update(cur);
+  ASSERT_FALSE(guided.lost) << guided.reason;
+  const int added = src.stats().guided;
+  EXPECT_GE(added, 20) << "of " << floor_features << " floor features";
+  Errors e;
+  score(scene, cam, wMk, wMc, guided.pairs, &e);
+  std::printf("[figures] guided floor matching: %zu pairs before, %zu after (%d guided of %d floor features), "
+              "%d wrong, RMS %.3f px\n",
+              plain.pairs.size(), guided.pairs.size(), added, floor_features, e.wrong, e.rms());
+  EXPECT_GT(guided.pairs.size(), plain.pairs.size());
+  EXPECT_LE(e.wrong, e.pairs / 10);
+  EXPECT_LE(e.rms(), 1.0);
 }
 
 // Catadioptric camera (axis down, floor is the dominant plane) driving through
