@@ -33,6 +33,8 @@ void KeyStateEstimatorOptions::validate() const {
         floor_max_tilt, "must be in (0, 1.5) rad");
   check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
   check(max_planes >= 1, "max_planes", max_planes, "must be >= 1");
+  check(std::isfinite(floor_max_prior_gap) && floor_max_prior_gap > 0, "floor_max_prior_gap", floor_max_prior_gap,
+        "must be > 0");
   check(std::isfinite(max_key_normal_angle) && max_key_normal_angle > 0 && max_key_normal_angle < 1.6,
         "max_key_normal_angle", max_key_normal_angle, "must be in (0, 1.6) rad");
   check(std::isfinite(epipolar_min_baseline) && epipolar_min_baseline >= 0, "epipolar_min_baseline",
@@ -110,6 +112,12 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
     return bearings[bearings.size() / 2];
   };
+  // A floor estimate far from the prior is not used (a tiled floor repeats).
+  auto nearPrior = [&](const PlanarState& st) {
+    return !prior || (std::abs(st.s - prior->s) <= options_.floor_max_prior_gap &&
+                      std::abs(st.y - prior->y) <= options_.floor_max_prior_gap &&
+                      std::abs(wrapPi(st.theta - prior->theta)) <= options_.floor_max_prior_gap);
+  };
   if (options_.prefer_floor_plane && options_.floor_motion && camera_height > 0.05) {
     // The floor's points registered directly: metric, and no lateral/rotation
     // confusion (they lie at every depth).
@@ -117,7 +125,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     fo.min_depression = options_.floor_min_depression;
     fo.seed = options_.floor.seed + seed_offset;
     const FloorMotionResult fm = estimateFloorMotion(pairs.key_rays, pairs.cur_rays, rig_.rMc, fo);
-    if (fm.ok) {
+    if (fm.ok && nearPrior(fm.state)) {
       out.ok = true;
       out.state = fm.state;
       out.inliers = fm.num_inliers;
@@ -231,7 +239,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
       sopt.refine_planar = true;
       sopt.fix_normal = true;
       est = estimatePlanarState(H.cHk, key_in, cur_in, sopt);
-      if (!est.ok) continue;
+      if (!est.ok || !nearPrior(est.state)) continue;
     }
     if (!std::isfinite(est.state.s) || !std::isfinite(est.state.y) || !std::isfinite(est.state.theta)) continue;
     const bool search_on = know_plane && !used_key_plane && !is_floor && ++planes < options_.max_planes;

@@ -121,6 +121,8 @@ void NavigatorOptions::validate() const {
         "goal_longitudinal_tolerance", goal_longitudinal_tolerance,
         "must be >= control.stop_tolerance (" + formatValue(control.stop_tolerance) + " m)");
   check(goal_retries >= 0, "goal_retries", goal_retries, "must be >= 0");
+  check(std::isfinite(goal_max_image_shift) && goal_max_image_shift >= 0, "goal_max_image_shift",
+        goal_max_image_shift, "must be >= 0 px");
   check(std::isfinite(retreat_distance) && retreat_distance > 0 && retreat_distance <= 2, "retreat_distance",
         retreat_distance, "must be in (0, 2] m");
   check(std::isfinite(retreat_convergence_distance) && retreat_convergence_distance > 0,
@@ -164,6 +166,10 @@ struct Navigator::Impl {
   double align_start = 0.0;   // (s)
   bool retreating = false;    // backing up along the taught path for a new approach of the goal
   std::vector<bool> floor_mask;  // key features of the target on the floor (guided matching)
+  // Median image displacement (px) of this frame's pairs off the floor, and how
+  // many there were: an independent check that the view matches the goal.
+  double off_floor_shift = 0.0;
+  int off_floor_pairs = 0;
   bool guide_floor = false;
   int goal_attempts = 0;      // retreats started so far
   int rejected = 0;
@@ -275,13 +281,17 @@ double Navigator::switchDistance() const {
 }
 
 bool Navigator::withinGoalTolerance(const PlanarState& state) const {
+  const Impl& im = *impl_;
+  const bool image_agrees = options_.goal_max_image_shift <= 0 || im.off_floor_pairs < 8 ||
+                            im.off_floor_shift <= options_.goal_max_image_shift;
   return std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
-         std::abs(state.y) <= options_.goal_lateral_tolerance;
+         std::abs(state.y) <= options_.goal_lateral_tolerance && image_agrees;
 }
 
 void Navigator::retryOrMiss(const PlanarState& state, NavigationStepReport& report) {
   Impl& im = *impl_;
-  const std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) + " m";
+  const std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) +
+                          " m, image shift off the floor " + formatValue(im.off_floor_shift) + " px";
   if (im.goal_attempts >= options_.goal_retries) {
     stopWith(StopReason::kGoalMissed, report,
              "stopped on the goal key image outside the goal tolerances after " +
@@ -386,6 +396,20 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   report.route_position = route_pos_;
   report.correspondences = static_cast<int>(corr.pairs.size());
   impl_->bearing_ok = false;
+  {
+    std::vector<double> shifts;
+    Eigen::Vector2d p;
+    for (std::size_t i = 0; i < corr.pairs.size(); ++i)
+      if (!floorPoint(corr.pairs.key_rays[i], rig_.rMc, options_.floor_min_depression, p))
+        shifts.push_back(std::hypot(corr.pairs.cur_px[i].x - corr.pairs.key_px[i].x,
+                                    corr.pairs.cur_px[i].y - corr.pairs.key_px[i].y));
+    impl_->off_floor_pairs = static_cast<int>(shifts.size());
+    impl_->off_floor_shift = 0.0;
+    if (!shifts.empty()) {
+      std::nth_element(shifts.begin(), shifts.begin() + shifts.size() / 2, shifts.end());
+      impl_->off_floor_shift = shifts[shifts.size() / 2];
+    }
+  }
   if (corr.lost || static_cast<int>(corr.pairs.size()) < options_.min_correspondences) return false;
 
   PlanarState prior;

@@ -44,6 +44,10 @@ struct KeyStateEstimatorOptions {
   /// `min_depression` is `floor_min_depression`.
   bool floor_motion = true;
   FloorMotionOptions floor;            ///< the floor registration (its seed is offset per call)
+  /// With a prior, a floor estimate (registration or homography) farther from it
+  /// than this in s or y (m) or in theta (rad) is not used: a tiled floor
+  /// repeats, and its points can agree with a motion one tile away.
+  double floor_max_prior_gap = 0.3;
   double nominal_dk = 2.0;             ///< plane distance when the key image has no estimate (m)
   /// Refine the heading and the direction of travel of a (non-floor) homography
   /// estimate on every correspondence with the planar-motion epipolar constraint

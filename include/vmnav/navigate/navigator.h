@@ -86,6 +86,12 @@ struct NavigatorOptions {
   /// (s = y = theta = 0) the homography is the identity whatever the calibration
   /// error, so these tolerances hold the robot to the taught pose itself.
   double goal_longitudinal_tolerance = 0.02;
+  /// ... and the view agrees with the goal key image: the median image
+  /// displacement (px) of the correspondences off the floor (key rays above
+  /// `floor_min_depression`) is below this. Independent of the estimate and of
+  /// the calibration (a check against a state confirmed by floor points guided
+  /// from a wrong prediction); skipped with fewer than 8 such pairs; 0: off.
+  double goal_max_image_shift = 10.0;
   /// Outside the goal tolerances, back up `retreat_distance` along the straight
   /// line through the goal pose (its optical axis, so that the goal key image
   /// stays in view; law (4) backwards, which also reduces y and theta) and
@@ -220,7 +226,8 @@ class Navigator {
   /// tolerances, turn in place (or finish); else back up for a new approach, or
   /// stop with kGoalMissed when the retries are spent.
   void onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report);
-  /// |s| and |y| of `state` are within the goal tolerances.
+  /// |s| and |y| of `state` are within the goal tolerances, and the view agrees
+  /// with the goal key image (goal_max_image_shift).
   bool withinGoalTolerance(const PlanarState& state) const;
   /// Starts a retreat (goal_retries left) or stops with kGoalMissed; `why` for the event.
   void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
