@@ -280,9 +280,9 @@ double Navigator::switchDistance() const {
                                         : options_.switch_distance;
 }
 
-bool Navigator::withinGoalTolerance(const PlanarState& state) const {
+bool Navigator::withinGoalTolerance(const PlanarState& state, bool check_image) const {
   const Impl& im = *impl_;
-  const bool image_agrees = options_.goal_max_image_shift <= 0 || im.off_floor_pairs < 8 ||
+  const bool image_agrees = !check_image || options_.goal_max_image_shift <= 0 || im.off_floor_pairs < 8 ||
                             im.off_floor_shift <= options_.goal_max_image_shift;
   return std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
          std::abs(state.y) <= options_.goal_lateral_tolerance && image_agrees;
@@ -311,7 +311,9 @@ void Navigator::retryOrMiss(const PlanarState& state, NavigationStepReport& repo
 
 void Navigator::onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report) {
   Impl& im = *impl_;
-  if (!withinGoalTolerance(state)) {
+  // Before the in-place turn the heading error still shifts the image: the image
+  // check waits for the final decision, unless there is no turn.
+  if (!withinGoalTolerance(state, options_.final_heading_tolerance <= 0)) {
     retryOrMiss(state, report);
     return;
   }
@@ -330,7 +332,7 @@ void Navigator::alignStep(bool measured, double timestamp, NavigationStepReport&
   const double theta = measured ? report.state.theta : im.pred.z();
   if (measured && (options_.final_heading_tolerance <= 0 || std::abs(theta) <= options_.final_heading_tolerance)) {
     // The camera is not on the rotation axis: the turn moved it a little.
-    if (!withinGoalTolerance(report.state)) {
+    if (!withinGoalTolerance(report.state, true)) {
       retryOrMiss(report.state, report);
       return;
     }
@@ -338,7 +340,7 @@ void Navigator::alignStep(bool measured, double timestamp, NavigationStepReport&
     return;
   }
   if (timestamp - im.align_start > options_.align_timeout) {
-    if (measured && withinGoalTolerance(report.state)) {
+    if (measured && withinGoalTolerance(report.state, true)) {
       stopWith(StopReason::kGoalReached, report,
                "goal key image reached; heading alignment timed out at " + formatValue(theta) + " rad");
     } else {

@@ -86,8 +86,8 @@ struct NavigatorOptions {
   /// (s = y = theta = 0) the homography is the identity whatever the calibration
   /// error, so these tolerances hold the robot to the taught pose itself.
   double goal_longitudinal_tolerance = 0.02;
-  /// ... and the view agrees with the goal key image: the median image
-  /// displacement (px) of the correspondences off the floor (key rays above
+  /// ... and, once aligned, the view agrees with the goal key image: the median
+  /// image displacement (px) of the correspondences off the floor (key rays above
   /// `floor_min_depression`) is below this. Independent of the estimate and of
   /// the calibration (a check against a state confirmed by floor points guided
   /// from a wrong prediction); skipped with fewer than 8 such pairs; 0: off.
@@ -226,9 +226,9 @@ class Navigator {
   /// tolerances, turn in place (or finish); else back up for a new approach, or
   /// stop with kGoalMissed when the retries are spent.
   void onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report);
-  /// |s| and |y| of `state` are within the goal tolerances, and the view agrees
-  /// with the goal key image (goal_max_image_shift).
-  bool withinGoalTolerance(const PlanarState& state) const;
+  /// |s| and |y| of `state` are within the goal tolerances and, with
+  /// `check_image`, the view agrees with the goal key image (goal_max_image_shift).
+  bool withinGoalTolerance(const PlanarState& state, bool check_image) const;
   /// Starts a retreat (goal_retries left) or stops with kGoalMissed; `why` for the event.
   void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
