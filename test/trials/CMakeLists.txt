@@ -43,11 +43,11 @@ set(trials_cases
 # - safety_catadioptric needs the catadioptric memory, whose teach fixture
 #   (closed_loop_teach_catadioptric) is disabled;
 # - acceptance_perspective (>= 98 % of 50 missions within 3 cm / 1.5 deg) does
-#   not pass today: measured 45/50 = 90 % (seed 1, commit cf6a7d9, freshly
-#   taught memory); 4 failures stop with goal_missed (the navigator's estimate
-#   stayed outside the 2 cm goal tolerance after two retries), 1 is a false
-#   success at 3.9 cm; none lost, no collision, every trial ended on a stop.
-#   Run it by hand after removing it from this list (about 15 min with 2 jobs
+#   not pass today: measured 48/50 = 96 % (seed 1, commit 03f9d9f, freshly
+#   taught memory); both failures stop with goal_missed on the goal P1:9 (the
+#   navigator's estimate stayed outside the goal tolerances after two retries);
+#   no false success, none lost, no collision, every trial ended on a stop.
+#   Run it by hand after removing it from this list (about 16 min with 2 jobs
 #   on this 2-core machine).
 set(trials_disabled safety_catadioptric acceptance_perspective)
 foreach(c ${trials_cases})
