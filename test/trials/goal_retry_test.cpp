@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "taught_mission.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_mission.h"
@@ -34,12 +35,7 @@ TEST(GoalRetry, BacksUpAndApproachesAgainWhenStoppedOffTheGoal) {
   const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
 
   const int goal = resolveGoal(memory, "P0:16");  // on the straight stretch of P0
-  SimMissionConfig cfg;
-  cfg.world = &world;
-  cfg.memory = &memory;
-  cfg.truth = &truth;
-  cfg.sim_rig = memory.rig;
-  cfg.nav_rig = memory.rig;
+  SimMissionConfig cfg = test::taughtMission(world, memory, truth);
   const Pose2D k = truth.key_images.at(goal).wPr;
   const double back = 0.45, side = 0.10;  // (m)
   cfg.start = {k.x - back * std::cos(k.yaw) - side * std::sin(k.yaw),

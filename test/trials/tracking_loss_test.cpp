@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "taught_mission.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_mission.h"
@@ -57,12 +58,7 @@ TEST(TrackingLoss, StopsWhileBlindRelocalizesAndReachesTheGoal) {
   // A straight stretch of P0 (key images 9 to 16, about 4.2 m along x).
   const int start_key = resolveGoal(memory, "P0:9"), goal = resolveGoal(memory, "P0:16");
   const double t_block = 6.0, t_unblock = 9.0;  // 3 s blind, about 1.2 m into the route (s)
-  SimMissionConfig cfg;
-  cfg.world = &world;
-  cfg.memory = &memory;
-  cfg.truth = &truth;
-  cfg.sim_rig = memory.rig;
-  cfg.nav_rig = memory.rig;
+  SimMissionConfig cfg = test::taughtMission(world, memory, truth);
   const Pose2D k = truth.key_images.at(start_key).wPr;
   cfg.start = {k.x - 0.05 * std::sin(k.yaw), k.y + 0.05 * std::cos(k.yaw), k.yaw + 0.05};
   cfg.goal_key = goal;
