@@ -41,6 +41,17 @@ Eigen::Vector3d predictedRay(const Eigen::Vector2d& pk, const Eigen::Vector3d& x
   return (f.rRc.transpose() * dir_r).normalized();
 }
 
+/// floorPoint() with the hand-eye frames already extracted.
+bool floorPointIn(const Eigen::Vector3d& ray_c, const Frames& f, double min_depression, Eigen::Vector2d& point_r) {
+  if (!ray_c.allFinite() || ray_c.norm() <= 0) return false;
+  if (!(f.rtc.z() > 1e-3)) return false;
+  const Eigen::Vector3d d = f.rRc * ray_c.normalized();
+  if (!(-d.z() > std::sin(min_depression))) return false;
+  const double lambda = -f.rtc.z() / d.z();
+  point_r = (f.rtc + lambda * d).head<2>();
+  return true;
+}
+
 double rayAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
@@ -70,14 +81,7 @@ void FloorMotionOptions::validate() const {
 
 bool floorPoint(const Eigen::Vector3d& ray_c, const vpHomogeneousMatrix& rMc, double min_depression,
                 Eigen::Vector2d& point_r) {
-  if (!ray_c.allFinite() || ray_c.norm() <= 0) return false;
-  const Frames f = framesOf(rMc);
-  if (!(f.rtc.z() > 1e-3)) return false;
-  const Eigen::Vector3d d = f.rRc * ray_c.normalized();
-  if (!(-d.z() > std::sin(min_depression))) return false;
-  const double lambda = -f.rtc.z() / d.z();
-  point_r = (f.rtc + lambda * d).head<2>();
-  return true;
+  return floorPointIn(ray_c, framesOf(rMc), min_depression, point_r);
 }
 
 FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_rays,
@@ -95,8 +99,8 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
   std::vector<Eigen::Vector2d> pk(key_rays.size()), pc(key_rays.size());
   std::vector<Eigen::Vector3d> cur_unit(key_rays.size());
   for (std::size_t i = 0; i < key_rays.size(); ++i) {
-    if (!floorPoint(key_rays[i], rMc, options.min_depression, pk[i]) ||
-        !floorPoint(cur_rays[i], rMc, options.min_depression, pc[i]))
+    if (!floorPointIn(key_rays[i], f, options.min_depression, pk[i]) ||
+        !floorPointIn(cur_rays[i], f, options.min_depression, pc[i]))
       continue;
     cur_unit[i] = cur_rays[i].normalized();
     idx.push_back(i);

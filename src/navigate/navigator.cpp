@@ -398,7 +398,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   report.route_position = route_pos_;
   report.correspondences = static_cast<int>(corr.pairs.size());
   impl_->bearing_ok = false;
-  {
+  if (route_pos_ + 1 >= route_.size()) {  // used by the goal checks only
     std::vector<double> shifts;
     Eigen::Vector2d p;
     for (std::size_t i = 0; i < corr.pairs.size(); ++i)
@@ -667,7 +667,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     if (final_target && out.goal_reached) {
       // Predicted on the goal (or the retreat pose): stop there; only a visual
       // estimate decides whether the goal is reached.
-      if (im.retreating) im.retreating = false;
+      im.retreating = false;
       report.event = "dead reckoning: stopped, waiting for a visual estimate";
     }
     last_estimate_time_ = frame.timestamp;
