@@ -41,8 +41,16 @@ void ChainedFormControllerOptions::validate() const {
 
 ChainedFormController::ChainedFormController(const ChainedFormControllerOptions& options) : options_(options) {
   options_.validate();
-  kp_ = 1.0 / (options_.convergence_distance * options_.convergence_distance);
-  kd_ = 2.0 / options_.convergence_distance;
+  setConvergenceDistance(options_.convergence_distance);
+}
+
+void ChainedFormController::setConvergenceDistance(double convergence_distance) {
+  if (!std::isfinite(convergence_distance) || convergence_distance <= 0.0)
+    throw InputError("ChainedFormController: field 'convergence_distance' must be finite and > 0 m, got " +
+                     formatValue(convergence_distance));
+  options_.convergence_distance = convergence_distance;
+  kp_ = 1.0 / (convergence_distance * convergence_distance);
+  kd_ = 2.0 / convergence_distance;
 }
 
 void ChainedFormController::reset() { last_v_ = 0.0; }

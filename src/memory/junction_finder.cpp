@@ -128,6 +128,17 @@ struct Finder {
     po.selection.max_behind_fraction = o.max_behind_fraction;
     // current view = from (A), key view = to (B): the state is A's pose in B's robot frame.
     PlanarStateEstimate st = estimatePlanarState(ev.cHk, ev.key_inlier_rays, ev.cur_inlier_rays, po);
+    const Eigen::Vector3d& nk_taught = m.keyImage(to).nk;
+    if (!st.ok && nk_taught.norm() > 0.5) {
+      // Near the identity (two views of one place, the end of a path and the
+      // start of the next) the decomposition's normals are noise and none may
+      // pass the visibility test: refine from no motion with B's taught plane.
+      PlanarStateOptions fixed = po;
+      fixed.previous_normal_k = nk_taught.normalized();
+      fixed.fix_normal = true;
+      const PlanarStateEstimate near = estimatePlanarState(ev.cHk, ev.key_inlier_rays, ev.cur_inlier_rays, fixed);
+      if (near.ok) st = near;
+    }
     if (!st.ok) return reject("homography decomposition failed: " + st.reason);
     // The floor's distance is known: when the homography's plane is the floor, use
     // the camera height rather than B's dk (which may belong to another plane).

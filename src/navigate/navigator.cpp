@@ -121,6 +121,8 @@ void NavigatorOptions::validate() const {
         "goal_longitudinal_tolerance", goal_longitudinal_tolerance,
         "must be >= control.stop_tolerance (" + formatValue(control.stop_tolerance) + " m)");
   check(goal_retries >= 0, "goal_retries", goal_retries, "must be >= 0");
+  check(std::isfinite(final_convergence_distance) && final_convergence_distance >= 0, "final_convergence_distance",
+        final_convergence_distance, "must be >= 0 m (0: control.convergence_distance)");
   check(std::isfinite(goal_max_image_shift) && goal_max_image_shift >= 0, "goal_max_image_shift",
         goal_max_image_shift, "must be >= 0 px");
   check(std::isfinite(retreat_distance) && retreat_distance > 0 && retreat_distance <= 2, "retreat_distance",
@@ -240,6 +242,11 @@ void Navigator::setTarget(int route_position) {
   const bool floor_on_goal =
       options_.floor_motion_on_goal && options_.prefer_floor_plane && route_pos_ + 1 >= route_.size();
   impl_->estimator.setFloorMotion(floor_on_goal);
+  const bool final_target = route_pos_ + 1 >= route_.size();
+  const double route_l = options_.control.convergence_distance;
+  impl_->controller.setConvergenceDistance(final_target && options_.final_convergence_distance > 0
+                                               ? std::min(options_.final_convergence_distance, route_l)
+                                               : route_l);
   // The goal key image's features on the floor, searched where the floor's
   // homography for the predicted motion puts them (descriptors rarely match the
   // floor seen at a grazing angle).

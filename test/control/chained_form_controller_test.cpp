@@ -62,6 +62,25 @@ TEST(ChainedFormController, GainsFromConvergenceDistance) {
   EXPECT_DOUBLE_EQ(c.kd(), 1.0);
 }
 
+TEST(ChainedFormController, SetConvergenceDistanceKeepsTheSpeed) {
+  ChainedFormControllerOptions o;
+  ChainedFormController c(o);
+  for (int i = 0; i < 100; ++i) c.compute({-5.0, 0.1, 0.0}, false, 0.1);  // at cruise speed
+  ASSERT_DOUBLE_EQ(c.lastSpeed(), o.speed);
+  c.setConvergenceDistance(0.5);
+  EXPECT_DOUBLE_EQ(c.kp(), 4.0);
+  EXPECT_DOUBLE_EQ(c.kd(), 4.0);
+  EXPECT_DOUBLE_EQ(c.options().convergence_distance, 0.5);
+  // No stop and no new acceleration from rest: the next command is at cruise speed.
+  const ControlOutput out = c.compute({-5.0, 0.1, 0.0}, false, 0.1);
+  EXPECT_DOUBLE_EQ(out.command.v, o.speed);
+  EXPECT_NEAR(out.command.omega, -o.speed * 4.0 * 0.1, 1e-12);
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(c.setConvergenceDistance(bad), InputError) << bad;
+  }
+  EXPECT_DOUBLE_EQ(c.kp(), 4.0);  // unchanged by the rejected values
+}
+
 TEST(ChainedFormController, LawMatchesEquationFour) {
   ChainedFormControllerOptions o;
   o.max_accel = 1e3;  // reach the nominal speed in one step

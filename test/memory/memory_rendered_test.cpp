@@ -331,5 +331,47 @@ TEST(MemoryRendered, CatadioptricJunctionsAndLocalizationAnyHeading) {
   EXPECT_GE(st.heading_good, static_cast<int>(std::ceil(0.9 * st.found)));
 }
 
+// The end of one taught path and the start of the next, a few millimetres apart
+// (the default paths chain end to start): the homography is nearly the identity,
+// the decomposition's normals are noise and may fail the visibility test. With
+// the target's taught plane normal, the junction is still found, onto the first
+// key image of the next path (not its second: nothing else leads to the first).
+TEST(MemoryRendered, SamePlaceJunctionUsesTheTaughtNormal) {
+  for (const char* preset : {"perspective", "catadioptric"}) {
+    const CameraRig rig = loadCameraRig(preset);
+    const cv::Mat mask = orbDetectionMask(rig.camera.fieldOfViewMask(), keyOrb());
+    const auto samples = samplePath(scene().paths[0], 0.01);
+    const double end = samples.back().s;
+    auto key = [&](const Pose2D& p) {
+      KeyImage k;
+      k.image = renderView(scene().world, rig, cameraPose(p, rig));
+      k.features = detectOrbFeatures(k.image, mask, keyOrb());
+      k.dk = 2.0;
+      return k;
+    };
+    const Pose2D a0 = poseAt(samples, end - 0.5), a1 = poseAt(samples, end);
+    Pose2D b0 = a1;  // 3 mm ahead, 0.2 deg to the left
+    b0.x += 0.003 * std::cos(a1.yaw);
+    b0.y += 0.003 * std::sin(a1.yaw);
+    b0.yaw += 0.2 * kDeg;
+    VisualMemory m(rig);
+    std::vector<KeyImage> pa{key(a0), key(a1)}, pb{key(b0)};
+    pa[1].odo_from_previous = relative(a0, a1);
+    const vpRotationMatrix R = rig.rMc.getRotationMatrix();
+    pb[0].nk = Eigen::Vector3d(-R[2][0], -R[2][1], -R[2][2]);  // the floor, as taught
+    const int from = m.path(m.addPath("A", std::move(pa))).key_ids.back();
+    const int to = m.path(m.addPath("B", std::move(pb))).key_ids.front();
+    const JunctionCandidate c = evaluateJunction(m, from, to);
+    std::cout << "  " << preset << ": " << c.junction.inliers << "/" << c.junction.matches << " inliers, s "
+              << c.junction.s << " m, y " << c.junction.y << " m, theta " << c.junction.theta << " rad "
+              << c.reason << "\n";
+    EXPECT_TRUE(c.accepted) << preset << ": " << c.reason;
+    const Eigen::Vector3d truth = relative(b0, a1);  // from in to's frame
+    EXPECT_NEAR(c.junction.s, truth.x(), 0.01) << preset;
+    EXPECT_NEAR(c.junction.y, truth.y(), 0.01) << preset;
+    EXPECT_NEAR(c.junction.theta, truth.z(), 0.2 * kDeg) << preset;
+  }
+}
+
 }  // namespace
 }  // namespace vmnav

@@ -16,6 +16,7 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
   o.min_correspondences = 2;
   o.lost_timeout = std::nan("");
   o.nominal_dk = -1;
+  o.final_convergence_distance = -0.1;
   try {
     o.validate();
     FAIL();
@@ -25,6 +26,7 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
     EXPECT_NE(m.find("lost_timeout"), std::string::npos) << m;
     EXPECT_NE(m.find("nan"), std::string::npos) << m;
     EXPECT_NE(m.find("nominal_dk"), std::string::npos) << m;
+    EXPECT_NE(m.find("final_convergence_distance"), std::string::npos) << m;
   }
 }
 

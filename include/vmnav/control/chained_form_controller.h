@@ -73,6 +73,10 @@ class ChainedFormController {
   ControlOutput computeReverse(const PlanarState& state, double dt, double curvature = 0.0);
   /// Resets the speed memory (after a stop).
   void reset();
+  /// Changes L (m, finite and > 0; InputError otherwise) and with it Kp = 1/L^2
+  /// and Kd = 2/L, keeping the speed memory (no stop: e.g. a tighter law on the
+  /// last key image of a route).
+  void setConvergenceDistance(double convergence_distance);
   /// Speed (m/s) of the approach profile at `distance_to_go` (m) from the final
   /// key image: `speed` beyond `decel_distance`, then constant deceleration to
   /// `min_speed` at `stop_tolerance` from it, where the robot stops.

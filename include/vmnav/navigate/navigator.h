@@ -98,6 +98,14 @@ struct NavigatorOptions {
   /// approach the goal again along it, at most this many times; then stop with
   /// StopReason::kGoalMissed.
   int goal_retries = 2;
+  /// Largest L of law (4) on the last key image of the route (m; 0: no limit, the
+  /// same L as along the route): L = min(this, control.convergence_distance).
+  /// Tighter than along the route, so that the lateral offset left by the
+  /// previous key image is gone before the stop: critically damped, an offset
+  /// decays as (1 + d/L) exp(-d/L) over the distance d, 0.6 over 0.3 m with
+  /// L = 0.3 m, 0.2 with L = 0.15 m (a goal often ends a turn, where that offset
+  /// is largest).
+  double final_convergence_distance = 0.15;
   double retreat_distance = 0.5;  ///< (m)
   /// L of law (4) while backing up (m): tighter than control.convergence_distance,
   /// so that one retreat removes most of the lateral offset.
