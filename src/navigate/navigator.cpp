@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <sstream>
 
 #include "vmnav/core/error.h"
@@ -74,6 +75,7 @@ std::string toString(StopReason reason) {
     case StopReason::kNotLocalized: return "not_localized";
     case StopReason::kEndOfStream: return "end_of_stream";
     case StopReason::kGoalMissed: return "goal_missed";
+    case StopReason::kBlocked: return "blocked";
   }
   return "none";
 }
@@ -121,6 +123,11 @@ void NavigatorOptions::validate() const {
         "goal_longitudinal_tolerance", goal_longitudinal_tolerance,
         "must be >= control.stop_tolerance (" + formatValue(control.stop_tolerance) + " m)");
   check(goal_retries >= 0, "goal_retries", goal_retries, "must be >= 0");
+  check(std::isfinite(blocked_time) && blocked_time >= 0, "blocked_time", blocked_time, "must be >= 0 s");
+  check(std::isfinite(blocked_min_commanded) && blocked_min_commanded > 0, "blocked_min_commanded",
+        blocked_min_commanded, "must be > 0 m");
+  check(blocked_max_seen_fraction >= 0 && blocked_max_seen_fraction < 1, "blocked_max_seen_fraction",
+        blocked_max_seen_fraction, "must be in [0, 1)");
   check(std::isfinite(final_convergence_distance) && final_convergence_distance >= 0, "final_convergence_distance",
         final_convergence_distance, "must be >= 0 m (0: control.convergence_distance)");
   check(std::isfinite(goal_max_image_shift) && goal_max_image_shift >= 0, "goal_max_image_shift",
@@ -187,6 +194,16 @@ struct Navigator::Impl {
   /// bounded where step() drops it after lost_timeout, which also covers a robot
   /// without odometry, whose distance never grows.)
   bool canDeadReckon(const NavigatorOptions& o) const { return have_pred && pred_travel < o.max_dead_reckoning; }
+  // Blocked-robot check: distance commanded so far (m), and the visual estimates
+  // of the last blocked_time seconds with the commanded distance at each.
+  struct MotionSample {
+    double time, commanded;
+    int key;
+    PlanarState state;
+  };
+  std::deque<MotionSample> motion;
+  double commanded = 0.0;    // signed sum of V dt (m)
+  double commanded_v = 0.0;  // speed of the previous command (m/s)
   double median_bearing = 0.0;  // rad, current minus key azimuth about z_r
   bool bearing_ok = false;
   Impl(const ChainedFormControllerOptions& c, double retreat_l, const CameraRig& rig,
@@ -314,6 +331,30 @@ void Navigator::retryOrMiss(const PlanarState& state, NavigationStepReport& repo
   last_command_ = report.command;
   report.event = "goal missed (" + off + "): backing up " + formatValue(options_.retreat_distance) +
                  " m for approach " + std::to_string(im.goal_attempts + 1);
+}
+
+void Navigator::checkBlocked(NavigationStepReport& report, double dt) {
+  Impl& im = *impl_;
+  if (options_.blocked_time <= 0) return;
+  im.commanded += im.commanded_v * dt;  // signed: the previous command acted during dt
+  const double t = report.timestamp;
+  while (!im.motion.empty() && t - im.motion.front().time > 2 * options_.blocked_time) im.motion.pop_front();
+  if (!report.estimate_ok) return;
+  im.motion.push_back({t, im.commanded, report.target_key, report.state});
+  // The newest estimate at least blocked_time old, on the same target.
+  const Impl::MotionSample* ref = nullptr;
+  for (const auto& m : im.motion) {
+    if (t - m.time < options_.blocked_time) break;
+    if (m.key == report.target_key) ref = &m;
+  }
+  if (!ref) return;
+  const double commanded = std::abs(im.commanded - ref->commanded);  // net, a retreat and approach cancel
+  const double seen = std::hypot(report.state.s - ref->state.s, report.state.y - ref->state.y);
+  if (commanded >= options_.blocked_min_commanded && seen < options_.blocked_max_seen_fraction * commanded)
+    stopWith(StopReason::kBlocked, report,
+             "blocked: commanded " + formatValue(commanded) + " m in " + formatValue(t - ref->time) +
+                 " s, the view of key image " + std::to_string(report.target_key) + " moved " + formatValue(seen) +
+                 " m (an obstacle, wheels slipping?)");
 }
 
 void Navigator::onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report) {
@@ -522,6 +563,8 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     report.phase = phase_;
     if (impl_->guide_floor && impl_->have_pred && !finished()) guideOnFloor();
     if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) report.command = stopCommand();
+    if (!finished()) checkBlocked(report, dt);
+    impl_->commanded_v = report.command.v;
     report.frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return report;

@@ -25,6 +25,12 @@ vmnav_add_test(NAME goal_retry_test SOURCES goal_retry_test.cpp LABELS trials cl
 target_compile_definitions(goal_retry_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
 set_tests_properties(goal_retry_test PROPERTIES FIXTURES_REQUIRED teach_perspective)
 
+# Blocked: an unknown box on the path -> stop with "blocked", not a push until the timeout.
+vmnav_add_test(NAME blocked_test SOURCES blocked_test.cpp LABELS trials closed_loop LIBS vmnav::sim
+  TIMEOUT 600)
+target_compile_definitions(blocked_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
+set_tests_properties(blocked_test PROPERTIES FIXTURES_REQUIRED teach_perspective)
+
 # vmnav-trials end to end. name : gtest filter : fixture
 add_executable(trials_test trials_test.cpp)
 target_compile_options(trials_test PRIVATE ${VMNAV_WARNINGS})

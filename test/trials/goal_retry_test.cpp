@@ -1,5 +1,6 @@
-// Goal retry: the robot starts 0.45 m before the goal key image, 10 cm to its
-// side. Law (4) cannot remove that offset over 0.45 m (L = 0.3 m), so the first
+// Goal retry: the robot starts 0.3 m before the goal key image, 12 cm to its
+// side. Law (4) cannot remove that offset over 0.3 m (on the goal L = 0.15 m:
+// (1 + 2) exp(-2) = 40 % of it is left), so the first
 // stop on the goal is outside the goal tolerances: the navigator must back up
 // along the taught path (V < 0), approach again, and only then report the goal,
 // where the truth must agree. The memory comes from the ctest fixture
@@ -37,7 +38,7 @@ TEST(GoalRetry, BacksUpAndApproachesAgainWhenStoppedOffTheGoal) {
   const int goal = resolveGoal(memory, "P0:16");  // on the straight stretch of P0
   SimMissionConfig cfg = test::taughtMission(world, memory, truth);
   const Pose2D k = truth.key_images.at(goal).wPr;
-  const double back = 0.45, side = 0.10;  // (m)
+  const double back = 0.3, side = 0.12;  // (m)
   cfg.start = {k.x - back * std::cos(k.yaw) - side * std::sin(k.yaw),
                k.y - back * std::sin(k.yaw) + side * std::cos(k.yaw), k.yaw};
   cfg.goal_key = goal;

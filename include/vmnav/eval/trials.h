@@ -145,7 +145,8 @@ struct TrialResult {
   /// goal reached, the truth says it is off), "collision", or the navigator's
   /// stop reason ("lost", "timeout", "unreachable_goal", "not_localized",
   /// "end_of_stream", "goal_missed": stopped on the goal but, by its own
-  /// estimate, outside the goal tolerances); "error" when it did not run.
+  /// estimate, outside the goal tolerances; "blocked": commanded to move, the
+  /// view did not change); "error" when it did not run.
   std::string failure_reason;
   std::string stop_reason;      ///< toString(StopReason) of the navigator
   bool collided = false;        ///< the robot touched a wall or box

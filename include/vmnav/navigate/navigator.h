@@ -118,6 +118,15 @@ struct NavigatorOptions {
   double relocalize_timeout = 8.0;///< relocalization attempts this long before giving up (s)
   int max_relocalizations = 20;   ///< give up after this many stop/relocalize cycles
   double mission_timeout = 600.0; ///< stop with "timeout" after this mission time (s)
+  /// Blocked robot: when the commands asked for a net travel (the sum of V dt) of
+  /// at least `blocked_min_commanded` metres over the last `blocked_time` seconds, but the visual
+  /// estimates on one target moved by less than `blocked_max_seen_fraction` of
+  /// that, stop with StopReason::kBlocked (pushing against an obstacle, wheels
+  /// slipping in place). Vision, not the wheels, says whether the robot moves.
+  /// 0: no check (s).
+  double blocked_time = 5.0;
+  double blocked_min_commanded = 0.3;     ///< (m), see `blocked_time`
+  double blocked_max_seen_fraction = 0.2; ///< in [0, 1), see `blocked_time`
   double nominal_dk = 2.0;        ///< plane distance when a key image has no estimate (m)
   /// Fit the homography to the floor first: correspondences whose key ray points
   /// below the horizon by more than `floor_min_depression` are tried alone; when
@@ -162,10 +171,11 @@ enum class StopReason {
   kNotLocalized,     ///< the first image matches no key image
   kEndOfStream,      ///< the image source ended before the goal
   kGoalMissed,       ///< stopped on the goal key image, outside the goal tolerances after every retry
+  kBlocked,          ///< commanded to move, the view did not change (NavigatorOptions::blocked_time)
 };
 
 /// "goal_reached", "lost", "timeout", "unreachable_goal", "not_localized", "end_of_stream", "goal_missed",
-/// "none".
+/// "blocked", "none".
 std::string toString(StopReason reason);
 /// "localizing", "following", "relocalizing", "goal_reached", "failed".
 std::string toString(NavigationPhase phase);
@@ -239,6 +249,9 @@ class Navigator {
   bool withinGoalTolerance(const PlanarState& state, bool check_image) const;
   /// Starts a retreat (goal_retries left) or stops with kGoalMissed; `why` for the event.
   void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
+  /// Accounts this frame's command and estimate; stops with kBlocked when the
+  /// commands moved the robot and the view did not (NavigatorOptions::blocked_time).
+  void checkBlocked(NavigationStepReport& report, double dt);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
   /// Law (4) on `state` (relative to the taught arc into the target): forward,
   /// or backwards onto the retreat pose while retreating from the goal.

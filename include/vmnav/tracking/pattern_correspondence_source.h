@@ -26,7 +26,7 @@ struct PatternCorrespondenceOptions {
   int grid_cols = 5;                ///< candidate window centres across the image (count)
   int grid_rows = 4;                ///< candidate window centres down the image (count)
   /// Model points of each tracked pattern given as pairs, evenly chosen (count, >= 1).
-  int points_per_pattern = 12;
+  int points_per_pattern = 24;
   /// Acquisition when a new target is set: the patterns are searched around their
   /// key-image pose with these spreads (px, rad, scale) over this many
   /// iterations on the first image.
