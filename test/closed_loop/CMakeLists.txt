@@ -12,7 +12,7 @@ set(cl_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 # - pattern_tracker: the condensation source verifies one pattern's 12 points at a
 #   time (the patterns lie on different planes), fewer than the navigator's 20:
 #   lost at the start (0 m travelled, 223 ms per frame).
-set(cl_disabled catadioptric_mission calibration_error_catadioptric pattern_tracker)
+set(cl_disabled calibration_error_catadioptric pattern_tracker)
 foreach(cam perspective catadioptric)
   add_test(NAME closed_loop_teach_${cam}
     COMMAND ${CMAKE_COMMAND} -E env VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR}
@@ -20,8 +20,6 @@ foreach(cam perspective catadioptric)
   set_tests_properties(closed_loop_teach_${cam} PROPERTIES LABELS closed_loop TIMEOUT 1200
     FIXTURES_SETUP teach_${cam})
 endforeach()
-# Only the disabled scenarios need the catadioptric memory.
-set_tests_properties(closed_loop_teach_catadioptric PROPERTIES DISABLED ON)
 
 add_executable(closed_loop_test closed_loop_test.cpp)
 target_compile_options(closed_loop_test PRIVATE ${VMNAV_WARNINGS})

@@ -46,8 +46,6 @@ set(trials_cases
   "bad_inputs:Trials.BadInputsExitWith2AndLeaveTheOutput:teach_perspective:300"
   "acceptance_perspective:Trials.PerspectiveSuccessRate:teach_perspective:5400")
 # Not run by default:
-# - safety_catadioptric needs the catadioptric memory, whose teach fixture
-#   (closed_loop_teach_catadioptric) is disabled;
 # - acceptance_perspective (>= 98 % of 50 missions within 3 cm / 1.5 deg) does
 #   not pass today: measured 48/50 = 96 % (seed 1, commit 03f9d9f, freshly
 #   taught memory); both failures stop with goal_missed on the goal P1:9 (the
@@ -55,7 +53,7 @@ set(trials_cases
 #   no false success, none lost, no collision, every trial ended on a stop.
 #   Run it by hand after removing it from this list (about 16 min with 2 jobs
 #   on this 2-core machine).
-set(trials_disabled safety_catadioptric acceptance_perspective)
+set(trials_disabled acceptance_perspective)
 foreach(c ${trials_cases})
   string(REPLACE ":" ";" parts ${c})
   list(GET parts 0 name)

@@ -105,8 +105,9 @@ nlohmann::json readJson(const std::string& path) {
 void checkSafety(const std::string& out, int n) {
   const Csv csv = readCsv(out + "/trials.csv");
   ASSERT_EQ(static_cast<int>(csv.rows.size()), n) << "one row per trial";
-  const std::set<std::string> named = {"false_success", "collision", "lost", "timeout", "unreachable_goal",
-                                       "not_localized", "end_of_stream"};
+  const std::set<std::string> named = {"false_success", "collision",     "lost",        "timeout",
+                                       "unreachable_goal", "not_localized", "end_of_stream", "goal_missed",
+                                       "blocked"};
   int successes = 0;
   for (int i = 0; i < n; ++i) {
     const Row& r = csv.rows[i];
