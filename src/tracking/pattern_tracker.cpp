@@ -145,6 +145,15 @@ std::vector<double> PatternTracker::deviations(const cv::Mat& im, const PatternS
   return out;
 }
 
+void PatternTracker::predict(const PatternState& delta) {
+  for (auto& p : particles_) {
+    p.x += delta.x;
+    p.y += delta.y;
+    p.theta += delta.theta;
+    p.s = std::clamp(p.s * delta.s, options_.min_scale, options_.max_scale);
+  }
+}
+
 void PatternTracker::diffuse(double sx, double sy, double st, double ss) {
   std::normal_distribution<double> g(0.0, 1.0);
   for (auto& p : particles_) {

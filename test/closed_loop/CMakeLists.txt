@@ -9,10 +9,10 @@ set(cl_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 # bounds yet are registered DISABLED (ctest lists them as "Not Run (Disabled)");
 # run one by hand with: ctest -R closed_loop_<name> -C ... after removing it from
 # the list below. Measured figures are in the project notes.
-# - pattern_tracker: the condensation source verifies one pattern's 12 points at a
-#   time (the patterns lie on different planes), fewer than the navigator's 20:
-#   lost at the start (0 m travelled, 223 ms per frame).
-set(cl_disabled calibration_error_catadioptric pattern_tracker)
+# - calibration_error_catadioptric: with 5 % focal and 10 % xi error the
+#   navigator loses the route in room B (a relocalization onto the wrong key
+#   image) and stops "blocked" against a wall after 44 s, 3.3 m off.
+set(cl_disabled calibration_error_catadioptric)
 foreach(cam perspective catadioptric)
   add_test(NAME closed_loop_teach_${cam}
     COMMAND ${CMAKE_COMMAND} -E env VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR}

@@ -153,15 +153,17 @@ TEST(CubeSequence, PatternsTrackWholeSequenceAndChainAgrees) {
               "tracked 0->79 vs direct RMS %.2f max %.2f px\n",
               chain1.rms, chain1.max, chain10.rms, chain10.max, trk.rms, trk.max);
   // Tolerances: a pattern's pose is a similarity fitted by 256 particles (~0.3 px
-  // and a few mrad of noise per frame, see the rendered tests), so each link's
-  // homography is less precise than the features' and the 79-link chain drifts
-  // more: 12 px RMS (measured ~10). Over 10-frame segments there are 8 links:
-  // 4 px RMS (measured ~3). Tracked from frame 0 to 79 without regenerating the
-  // models, the similarity cannot follow the poster's projective deformation
-  // (foreshortening of the 72 px windows): only "not lost" is required, and the
-  // figure is reported.
-  EXPECT_LE(chain1.rms, 12.0);
-  EXPECT_LE(chain10.rms, 4.0);
+  // and a few mrad of noise per frame, see the rendered tests), refined into a
+  // homography of its window (ECC), so each link's homography is less precise
+  // than the features' and the 79-link chain drifts more: 9 px RMS (measured
+  // 6.3; 10 with the similarities alone). Over 10-frame segments there are 8
+  // links: 2 px RMS (measured 1.2; 3 with the similarities alone). Tracked from
+  // frame 0 to 79 without regenerating the models, the condensation's similarity
+  // drifts from the poster's projective deformation (foreshortening of the 72 px
+  // windows) beyond what the refinement accepts to correct (refine_max_shift):
+  // only "not lost" is required, and the figure is reported.
+  EXPECT_LE(chain1.rms, 9.0);
+  EXPECT_LE(chain10.rms, 2.0);
 }
 
 }  // namespace

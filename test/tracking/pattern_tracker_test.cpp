@@ -4,6 +4,7 @@
 
 #include "tracking_scenes.h"
 #include "vmnav/core/error.h"
+#include "vmnav/tracking/pattern_correspondence_source.h"
 #include "vmnav/tracking/pattern_model.h"
 #include "vmnav/tracking/pattern_tracker.h"
 
@@ -164,6 +165,66 @@ TEST(PatternTracker, DeclaresLostWithinFiveFramesAfterLeavingTheImage) {
               left_at, lost_at);
   EXPECT_LE(lost_at - left_at, 5);
   EXPECT_GE(lost_at, starts_at) << "declared lost while fully inside the image";
+}
+
+TEST(PatternScore, FavoursPointsSpreadInPositionAndGradientDirection) {
+  PatternModel line, spread;
+  for (int i = 0; i < 32; ++i) {
+    // Along one vertical edge: one gradient direction, positions on a line.
+    line.points.push_back({cv::Point2f(10.f, -40.f + 2.5f * i), 0.f, 0.1f});
+    // Around a ring, gradients pointing outwards.
+    const float a = static_cast<float>(2 * M_PI * i / 32);
+    spread.points.push_back({cv::Point2f(30.f * std::cos(a), 30.f * std::sin(a)), a, 0.1f});
+  }
+  EXPECT_NEAR(patternScore(line), 0.0, 1e-9);
+  EXPECT_GT(patternScore(spread), 100.0);  // 32 points x 1 x 1 x 30 px
+  EXPECT_EQ(patternScore(PatternModel{}), 0.0);
+}
+
+// A view far from the key image, without the frames in between: the patterns
+// moved by far more than the condensation's acquisition spread. The search by
+// correlation finds them, and the refined pairs agree with the true transfer.
+TEST(PatternCorrespondenceSource, AcquiresPatternsFarFromTheirKeyPosition) {
+  const auto& s = sequence();
+  const int k = 50;
+  double moved = 0.0;
+  auto run = [&](const PatternCorrespondenceOptions& o, double& rms, int& good) {
+    PatternCorrespondenceSource src(s.cam, o);
+    src.setTarget(TrackingTarget{0, s.images[0], {}});
+    const CorrespondenceResult r = src.update(s.images[k]);
+    double se = 0.0;
+    int n = 0;
+    good = 0;
+    for (std::size_t i = 0; i < r.pairs.size(); ++i) {
+      const Eigen::Vector2d t = s.truth(k, r.pairs.key_px[i]);
+      const double e = std::hypot(t.x() - r.pairs.cur_px[i].x, t.y() - r.pairs.cur_px[i].y);
+      moved = std::max(moved, std::hypot(t.x() - r.pairs.key_px[i].x, t.y() - r.pairs.key_px[i].y));
+      se += e * e;
+      ++n;
+      good += e < 2.0;
+    }
+    rms = n > 0 ? std::sqrt(se / n) : 1e9;
+    return r;
+  };
+  PatternCorrespondenceOptions searched;
+  double rms = 0.0;
+  int good = 0;
+  const CorrespondenceResult r = run(searched, rms, good);
+  std::printf("far view (frame %d, patterns moved up to %.0f px): %zu pairs, RMS %.2f px, %d within 2 px\n", k,
+              moved, r.pairs.size(), rms, good);
+  ASSERT_FALSE(r.lost) << r.reason;
+  EXPECT_GT(moved, 3 * searched.acquire_spread_xy);
+  EXPECT_GE(good, 2 * searched.points_per_pattern);
+  EXPECT_LE(rms, 1.5);
+  // Without the search, the condensation starts at the key positions and misses.
+  PatternCorrespondenceOptions blind = searched;
+  blind.acquire_search_radius = 0;
+  double blind_rms = 0.0;
+  int blind_good = 0;
+  const CorrespondenceResult b = run(blind, blind_rms, blind_good);
+  std::printf("  without the search: %s, %zu pairs, %d within 2 px\n", b.lost ? "lost" : "tracked", b.pairs.size(),
+              blind_good);
+  EXPECT_TRUE(b.lost || blind_good < good);
 }
 
 }  // namespace

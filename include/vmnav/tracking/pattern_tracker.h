@@ -84,6 +84,11 @@ class PatternTracker {
   PatternState keyState() const;
   /// One condensation step on `image` (CV_8UC1).
   PatternTrackResult update(const cv::Mat& image);
+  /// Deterministic part of the dynamics before the next update(): every particle
+  /// moves by `delta` (px, px, rad; `delta.s` multiplies the scale), e.g. the
+  /// pattern's motion over the previous frame (constant velocity) when the
+  /// camera turns faster than the random walk follows. Scales stay clamped.
+  void predict(const PatternState& delta);
   /// Acquisition on a first image when the pose is only roughly known: `iterations`
   /// steps on the same image, the random walk shrinking from `spread` to the
   /// options' sigma_v. Returns the last step's result.
