@@ -37,6 +37,7 @@ void PatternCorrespondenceOptions::validate() const {
   e.require(acquire_max_scale >= acquire_min_scale && std::isfinite(acquire_max_scale), "acquire_max_scale",
             acquire_max_scale, "must be >= acquire_min_scale");
   e.require(refine_iterations >= 1, "refine_iterations", refine_iterations, "must be >= 1");
+  e.require(research_interval >= 0, "research_interval", research_interval, "must be >= 0 frames");
   e.require(refine_max_shift > 0.0 && std::isfinite(refine_max_shift), "refine_max_shift", refine_max_shift,
             "must be > 0 px");
   e.require(min_patterns >= 1 && min_patterns <= num_patterns, "min_patterns", min_patterns,

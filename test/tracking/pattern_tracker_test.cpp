@@ -181,6 +181,27 @@ TEST(PatternScore, FavoursPointsSpreadInPositionAndGradientDirection) {
   EXPECT_EQ(patternScore(PatternModel{}), 0.0);
 }
 
+TEST(PatternCorrespondenceSource, OptionsValidationNamesEveryBadField) {
+  EXPECT_NO_THROW(PatternCorrespondenceOptions{}.validate());
+  PatternCorrespondenceOptions o;
+  o.acquire_search_radius = -1;
+  o.acquire_min_scale = 0.0;
+  o.acquire_max_scale = std::nan("");
+  o.acquire_min_score = 2.0;
+  o.refine_iterations = 0;
+  o.refine_max_shift = -1.0;
+  o.research_interval = -1;
+  try {
+    o.validate();
+    FAIL() << "accepted bad options";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const char* f : {"acquire_search_radius", "acquire_min_scale", "acquire_max_scale", "acquire_min_score",
+                          "refine_iterations", "refine_max_shift", "research_interval"})
+      EXPECT_NE(m.find(f), std::string::npos) << f << " not named in: " << m;
+  }
+}
+
 // A view far from the key image, without the frames in between: the patterns
 // moved by far more than the condensation's acquisition spread. The search by
 // correlation finds them, and the refined pairs agree with the true transfer.

@@ -56,15 +56,15 @@ struct PatternCorrespondenceOptions {
   /// fails or moves the model points by more than `refine_max_shift` keeps the
   /// similarity.
   bool refine_homography = true;
+  int refine_iterations = 30;          ///< ECC iterations per pattern (count, >= 1)
+  double refine_max_shift = 6.0;       ///< (px, > 0), see refine_homography
   /// Constant-velocity prediction: each pattern's particles first move by its
   /// motion over the previous frame (a turning camera shifts the patterns by
   /// several pixels per frame, more than the random walk's sigma).
   bool constant_velocity = true;
   /// A pattern lost while tracking is searched again (as at acquisition, around
-  /// its last position) at most every this many frames (count, >= 1; 0: never).
+  /// its last position) every this many frames (count, >= 0; 0: never).
   int research_interval = 5;
-  int refine_iterations = 30;          ///< ECC iterations per pattern (count, >= 1)
-  double refine_max_shift = 6.0;       ///< (px, > 0), see refine_homography
   /// Fewer patterns tracked (not lost) than this: the target is lost (count, >= 1).
   int min_patterns = 2;
   /// Throws InputError naming every bad field and value (nested options included).
