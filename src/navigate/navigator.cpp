@@ -342,17 +342,24 @@ void Navigator::checkBlocked(NavigationStepReport& report, double dt) {
   if (!report.estimate_ok) return;
   im.motion.push_back({t, im.commanded, report.target_key, report.state});
   // The newest estimate at least blocked_time old, on the same target.
-  const Impl::MotionSample* ref = nullptr;
-  for (const auto& m : im.motion) {
-    if (t - m.time < options_.blocked_time) break;
-    if (m.key == report.target_key) ref = &m;
+  std::size_t ref = im.motion.size();
+  for (std::size_t i = 0; i < im.motion.size() && t - im.motion[i].time >= options_.blocked_time; ++i)
+    if (im.motion[i].key == report.target_key) ref = i;
+  if (ref == im.motion.size()) return;
+  const double commanded = std::abs(im.commanded - im.motion[ref].commanded);  // net: a retreat and approach cancel
+  if (commanded < options_.blocked_min_commanded) return;
+  // The view stayed put over the whole window: every estimate since `ref` (on
+  // this target) within the bound of this one. One wrong estimate at one end of
+  // the window must not pass for a robot that did not move.
+  double seen = 0.0;
+  for (std::size_t i = ref; i < im.motion.size(); ++i) {
+    const Impl::MotionSample& m = im.motion[i];
+    if (m.key == report.target_key)
+      seen = std::max(seen, std::hypot(report.state.s - m.state.s, report.state.y - m.state.y));
   }
-  if (!ref) return;
-  const double commanded = std::abs(im.commanded - ref->commanded);  // net, a retreat and approach cancel
-  const double seen = std::hypot(report.state.s - ref->state.s, report.state.y - ref->state.y);
-  if (commanded >= options_.blocked_min_commanded && seen < options_.blocked_max_seen_fraction * commanded)
+  if (seen < options_.blocked_max_seen_fraction * commanded)
     stopWith(StopReason::kBlocked, report,
-             "blocked: commanded " + formatValue(commanded) + " m in " + formatValue(t - ref->time) +
+             "blocked: commanded " + formatValue(commanded) + " m in " + formatValue(t - im.motion[ref].time) +
                  " s, the view of key image " + std::to_string(report.target_key) + " moved " + formatValue(seen) +
                  " m (an obstacle, wheels slipping?)");
 }

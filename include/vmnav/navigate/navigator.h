@@ -119,11 +119,11 @@ struct NavigatorOptions {
   int max_relocalizations = 20;   ///< give up after this many stop/relocalize cycles
   double mission_timeout = 600.0; ///< stop with "timeout" after this mission time (s)
   /// Blocked robot: when the commands asked for a net travel (the sum of V dt) of
-  /// at least `blocked_min_commanded` metres over the last `blocked_time` seconds, but the visual
-  /// estimates on one target moved by less than `blocked_max_seen_fraction` of
-  /// that, stop with StopReason::kBlocked (pushing against an obstacle, wheels
-  /// slipping in place). Vision, not the wheels, says whether the robot moves.
-  /// 0: no check (s).
+  /// at least `blocked_min_commanded` metres over the last `blocked_time`
+  /// seconds, but every visual estimate on the target over that time lies within
+  /// `blocked_max_seen_fraction` of that distance of the current one, stop with
+  /// StopReason::kBlocked (pushing against an obstacle, wheels slipping in
+  /// place). Vision, not the wheels, says whether the robot moves. 0: no check (s).
   double blocked_time = 5.0;
   double blocked_min_commanded = 0.3;     ///< (m), see `blocked_time`
   double blocked_max_seen_fraction = 0.2; ///< in [0, 1), see `blocked_time`
