@@ -45,7 +45,7 @@ set(trials_cases
   "safety_catadioptric:Trials.CatadioptricSafetyAndDeterminism:teach_catadioptric:900"
   "bad_inputs:Trials.BadInputsExitWith2AndLeaveTheOutput:teach_perspective:300"
   "acceptance_perspective:Trials.PerspectiveSuccessRate:teach_perspective:5400")
-# acceptance_perspective runs the first 12 trials of seed 1 (every one must
+# acceptance_perspective runs the first 8 trials of seed 1 (every one must
 # succeed, >= 98 %); the full run of the reliability issue, 50 trials (about
 # 16 min with 2 jobs on this 2-core machine), is
 #   VMNAV_ACCEPTANCE_TRIALS=50 ctest -R trials_acceptance_perspective

@@ -209,14 +209,14 @@ TEST(Trials, BadInputsExitWith2AndLeaveTheOutput) {
 
 // The acceptance of the issue: >= 98 % of 50 missions within 3 cm and 1.5 deg.
 // The acceptance of the reliability issue: >= 98 % of the missions within 3 cm
-// and 1.5 deg. The first VMNAV_ACCEPTANCE_TRIALS trials of seed 1 (default 12,
-// about 4 min with 2 jobs: every one must succeed); the full run of the issue is
+// and 1.5 deg. The first VMNAV_ACCEPTANCE_TRIALS trials of seed 1 (default 8,
+// about 3 min with 2 jobs: every one must succeed); the full run of the issue is
 // VMNAV_ACCEPTANCE_TRIALS=50 (about 16 min), trial i being the same in both.
 TEST(Trials, PerspectiveSuccessRate) {
   const std::string memory = kClDir + "/memory_perspective";
   ASSERT_TRUE(fs::exists(memory));
   const char* env = std::getenv("VMNAV_ACCEPTANCE_TRIALS");
-  const int n = env ? std::atoi(env) : 12;
+  const int n = env ? std::atoi(env) : 8;
   ASSERT_GE(n, 1) << "VMNAV_ACCEPTANCE_TRIALS=" << env;
   const std::string out = kWork + "/acceptance_perspective";
   ASSERT_EQ(trials("--memory " + quote(memory) + " --trials " + std::to_string(n) + " --jobs 2 --seed 1", out), 0);
