@@ -256,10 +256,9 @@ void Navigator::setTarget(int route_position) {
   target.features = key.features;
   impl_->source->setTarget(target);
   impl_->estimator.reset();
-  const bool floor_on_goal =
-      options_.floor_motion_on_goal && options_.prefer_floor_plane && route_pos_ + 1 >= route_.size();
-  impl_->estimator.setFloorMotion(floor_on_goal);
   const bool final_target = route_pos_ + 1 >= route_.size();
+  const bool floor_on_goal = options_.floor_motion_on_goal && options_.prefer_floor_plane && final_target;
+  impl_->estimator.setFloorMotion(floor_on_goal);
   const double route_l = options_.control.convergence_distance;
   impl_->controller.setConvergenceDistance(final_target && options_.final_convergence_distance > 0
                                                ? std::min(options_.final_convergence_distance, route_l)

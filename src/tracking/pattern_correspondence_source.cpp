@@ -167,39 +167,28 @@ CorrespondenceResult PatternCorrespondenceSource::update(const cv::Mat& image) {
                             options_.acquire_spread_theta, options_.acquire_spread_s};
   for (std::size_t p = 0; p < trackers_.size(); ++p) {
     PatternTracker& t = trackers_[p];
+    PatternTrackResult r;
+    r.lost = true;  // patterns not acquired on this target, or not found again
     if (!acquired_) {
-      PatternState start = t.keyState();
+      PatternState start;
       acquired_pattern_[p] = searchPattern(image, t.model(), start);
-      if (!acquired_pattern_[p]) {
-        PatternTrackResult none;
-        none.lost = true;
-        results_.push_back(none);
-        continue;
-      }
-      results_.push_back(t.acquire(image, start, spread, options_.acquire_iterations));
+      if (acquired_pattern_[p]) r = t.acquire(image, start, spread, options_.acquire_iterations);
     } else if (acquired_pattern_[p] && !t.lost()) {
       if (options_.constant_velocity && has_velocity_[p]) t.predict(velocity_[p]);
-      results_.push_back(t.update(image));
-    } else if (acquired_pattern_[p] && options_.research_interval > 0 &&
-               ++lost_frames_[p] % options_.research_interval == 0) {
-      // Lost while tracking: search it again around where it was last seen.
-      PatternState start;
-      if (searchPatternAt(image, t.model(), last_state_[p], start)) {
-        results_.push_back(t.acquire(image, start, spread, options_.acquire_iterations));
-      } else {
-        PatternTrackResult none;
-        none.lost = true;
-        results_.push_back(none);
-      }
-      has_velocity_[p] = false;
+      r = t.update(image);
     } else if (acquired_pattern_[p]) {
-      results_.push_back(t.update(image));  // the tracker's own search (widened random walk)
-      has_velocity_[p] = false;
-    } else {
-      PatternTrackResult none;
-      none.lost = true;
-      results_.push_back(none);
+      // Lost while tracking: every research_interval frames, search it again
+      // around where it was last seen; in between, the tracker's own search
+      // (its widened random walk).
+      PatternState start;
+      if (options_.research_interval > 0 && ++lost_frames_[p] % options_.research_interval == 0) {
+        if (searchPatternAt(image, t.model(), last_state_[p], start))
+          r = t.acquire(image, start, spread, options_.acquire_iterations);
+      } else {
+        r = t.update(image);
+      }
     }
+    results_.push_back(r);
   }
   for (std::size_t p = 0; p < trackers_.size(); ++p) {
     const PatternTrackResult& r = results_[p];

@@ -14,12 +14,9 @@
 #include <string>
 
 #include "taught_mission.h"
-#include "vmnav/core/data_dir.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_mission.h"
-#include "vmnav/memory/memory_storage.h"
 #include "vmnav/navigate/goal.h"
-#include "vmnav/sim/world.h"
 
 namespace fs = std::filesystem;
 
@@ -30,9 +27,10 @@ const std::string kMemory = std::string(VMNAV_CL_DIR) + "/memory_perspective";
 
 TEST(Blocked, StopsWhenTheCommandsMoveTheRobotAndTheViewDoesNot) {
   ASSERT_TRUE(fs::exists(kMemory)) << "run the fixture closed_loop_teach_perspective first";
-  const VisualMemory memory = loadMemory(kMemory);
-  const TeachGroundTruth truth = loadTeachGroundTruth(groundTruthDirFor(kMemory));
-  World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
+  test::Taught taught = test::loadTaught(kMemory);
+  const VisualMemory& memory = taught.memory;
+  const TeachGroundTruth& truth = taught.truth;
+  World& world = taught.world;
 
   const int goal = resolveGoal(memory, "P0:16");  // on the straight stretch of P0
   const int start_key = resolveGoal(memory, "P0:13");

@@ -15,12 +15,9 @@
 #include <vector>
 
 #include "taught_mission.h"
-#include "vmnav/core/data_dir.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_mission.h"
-#include "vmnav/memory/memory_storage.h"
 #include "vmnav/navigate/goal.h"
-#include "vmnav/sim/world.h"
 
 namespace fs = std::filesystem;
 
@@ -31,9 +28,10 @@ const std::string kMemory = std::string(VMNAV_CL_DIR) + "/memory_perspective";
 
 TEST(GoalRetry, BacksUpAndApproachesAgainWhenStoppedOffTheGoal) {
   ASSERT_TRUE(fs::exists(kMemory)) << "run the fixture closed_loop_teach_perspective first";
-  const VisualMemory memory = loadMemory(kMemory);
-  const TeachGroundTruth truth = loadTeachGroundTruth(groundTruthDirFor(kMemory));
-  const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
+  const test::Taught taught = test::loadTaught(kMemory);
+  const VisualMemory& memory = taught.memory;
+  const TeachGroundTruth& truth = taught.truth;
+  const World& world = taught.world;
 
   const int goal = resolveGoal(memory, "P0:16");  // on the straight stretch of P0
   SimMissionConfig cfg = test::taughtMission(world, memory, truth);

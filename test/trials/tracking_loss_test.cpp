@@ -13,12 +13,9 @@
 #include <vector>
 
 #include "taught_mission.h"
-#include "vmnav/core/data_dir.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_mission.h"
-#include "vmnav/memory/memory_storage.h"
 #include "vmnav/navigate/goal.h"
-#include "vmnav/sim/world.h"
 
 namespace fs = std::filesystem;
 
@@ -51,9 +48,10 @@ struct StepRecord {
 
 TEST(TrackingLoss, StopsWhileBlindRelocalizesAndReachesTheGoal) {
   ASSERT_TRUE(fs::exists(kMemory)) << "run the fixture closed_loop_teach_perspective first";
-  const VisualMemory memory = loadMemory(kMemory);
-  const TeachGroundTruth truth = loadTeachGroundTruth(groundTruthDirFor(kMemory));
-  const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
+  const test::Taught taught = test::loadTaught(kMemory);
+  const VisualMemory& memory = taught.memory;
+  const TeachGroundTruth& truth = taught.truth;
+  const World& world = taught.world;
 
   // A straight stretch of P0 (key images 9 to 16, about 4.2 m along x).
   const int start_key = resolveGoal(memory, "P0:9"), goal = resolveGoal(memory, "P0:16");
