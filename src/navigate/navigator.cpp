@@ -9,6 +9,7 @@
 #include "vmnav/core/error.h"
 #include "vmnav/geometry/floor_motion.h"
 #include "vmnav/geometry/planar_state.h"
+#include "vmnav/navigate/goal_view_check.h"
 #include "vmnav/navigate/key_state_estimator.h"
 
 namespace vmnav {
@@ -140,6 +141,13 @@ void NavigatorOptions::validate() const {
         "must be >= 0 m");
   check(std::isfinite(min_progress_fraction) && min_progress_fraction >= 0 && min_progress_fraction <= 1,
         "min_progress_fraction", min_progress_fraction, "must be in [0, 1]");
+  check(std::isfinite(goal_max_floor_shift) && goal_max_floor_shift >= 0, "goal_max_floor_shift",
+        goal_max_floor_shift, "must be >= 0 m (0: off)");
+  check(goal_min_floor_patches >= 1, "goal_min_floor_patches", goal_min_floor_patches, "must be >= 1");
+  goal_patches.validate();
+  check(std::isfinite(goal_jump_base) && goal_jump_base > 0, "goal_jump_base", goal_jump_base, "must be > 0 m");
+  check(std::isfinite(goal_jump_slope) && goal_jump_slope >= 0, "goal_jump_slope", goal_jump_slope, "must be >= 0");
+  check(gate_override_frames >= 1, "gate_override_frames", gate_override_frames, "must be >= 1");
   check(std::isfinite(max_prediction_gap) && max_prediction_gap > 0, "max_prediction_gap", max_prediction_gap,
         "must be > 0 m");
   check(std::isfinite(max_prediction_heading_gap) && max_prediction_heading_gap > 0, "max_prediction_heading_gap",
@@ -180,8 +188,16 @@ struct Navigator::Impl {
   double off_floor_shift = 0.0;
   int off_floor_pairs = 0;
   bool guide_floor = false;
+  // The goal check on floor patches: the goal key image's floor features, the
+  // last measured view, and the check's last figures (for the messages).
+  std::vector<cv::Point2f> goal_floor_px;
+  cv::Mat view;
+  double floor_view_shift = -1.0;  // median (m), -1: not checked
+  int floor_view_found = 0;
   int goal_attempts = 0;      // retreats started so far
+  // Rejected estimates in a row that agree with each other, and the last of them.
   int rejected = 0;
+  PlanarState rejected_state;
   // Dead reckoning between visual estimates: the robot's pose in the target key
   // frame, propagated with wheel odometry.
   bool have_pred = false;
@@ -267,6 +283,10 @@ void Navigator::setTarget(int route_position) {
   // homography for the predicted motion puts them (descriptors rarely match the
   // floor seen at a grazing angle).
   impl_->guide_floor = false;
+  impl_->goal_floor_px.clear();
+  impl_->floor_view_shift = -1.0;
+  if (final_target && options_.goal_max_floor_shift > 0)
+    impl_->goal_floor_px = floorFeaturePoints(key, rig_, options_.floor_min_depression);
   impl_->floor_mask.assign(key.features.keypoints.size(), false);
   if (floor_on_goal && options_.tracker == TrackerKind::kFeatures) {
     Eigen::Vector2d p;
@@ -303,18 +323,36 @@ double Navigator::switchDistance() const {
                                         : options_.switch_distance;
 }
 
-bool Navigator::withinGoalTolerance(const PlanarState& state, bool check_image) const {
+bool Navigator::withinGoalTolerance(const PlanarState& state, bool check_image) {
   const Impl& im = *impl_;
   const bool image_agrees = !check_image || options_.goal_max_image_shift <= 0 || im.off_floor_pairs < 8 ||
                             im.off_floor_shift <= options_.goal_max_image_shift;
   return std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
-         std::abs(state.y) <= options_.goal_lateral_tolerance && image_agrees;
+         std::abs(state.y) <= options_.goal_lateral_tolerance && image_agrees && (!check_image || floorViewAgrees());
+}
+
+bool Navigator::floorViewAgrees() {
+  Impl& im = *impl_;
+  im.floor_view_shift = -1.0;
+  im.floor_view_found = 0;
+  const int n = static_cast<int>(im.goal_floor_px.size());
+  if (options_.goal_max_floor_shift <= 0 || n < options_.goal_min_floor_patches || im.view.empty()) return true;
+  const KeyImage& key = memory_.keyImage(route_.steps[route_pos_].key_id);
+  const FloorShift shift = floorShiftFromKey(key.image, im.goal_floor_px, im.view, rig_,
+                                             options_.floor_min_depression, options_.goal_patches);
+  im.floor_view_found = shift.found;
+  im.floor_view_shift = shift.median_m;
+  return 2 * shift.found >= n && shift.median_m <= options_.goal_max_floor_shift;
 }
 
 void Navigator::retryOrMiss(const PlanarState& state, NavigationStepReport& report) {
   Impl& im = *impl_;
-  const std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) +
-                          " m, image shift off the floor " + formatValue(im.off_floor_shift) + " px";
+  std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) +
+                    " m, image shift off the floor " + formatValue(im.off_floor_shift) + " px";
+  if (!im.goal_floor_px.empty() && options_.goal_max_floor_shift > 0)
+    off += ", floor patches found " + std::to_string(im.floor_view_found) + " of " +
+           std::to_string(im.goal_floor_px.size()) +
+           (im.floor_view_shift >= 0 ? ", moved " + formatValue(im.floor_view_shift) + " m" : std::string());
   if (im.goal_attempts >= options_.goal_retries) {
     stopWith(StopReason::kGoalMissed, report,
              "stopped on the goal key image outside the goal tolerances after " +
@@ -452,6 +490,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   report.route_position = route_pos_;
   report.correspondences = static_cast<int>(corr.pairs.size());
   impl_->bearing_ok = false;
+  impl_->view = image;
   if (route_pos_ + 1 >= route_.size()) {  // used by the goal checks only
     std::vector<double> shifts;
     Eigen::Vector2d p;
@@ -474,17 +513,32 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                                                          static_cast<std::uint64_t>(report.frame_index),
                                                          impl_->have_pred ? &prior : nullptr, key.nk);
   if (!est.ok) return false;
+  // A rejected estimate counts towards overriding the gates only when it agrees
+  // with the previous rejected one: a wrong plane or decomposition is rarely
+  // consistent from frame to frame, a genuine change of the state is.
+  const bool final_target = route_pos_ + 1 >= route_.size();
+  const double jump =
+      final_target && impl_->have_pred
+          ? std::min(options_.max_state_jump, options_.goal_jump_base + options_.goal_jump_slope * std::abs(impl_->pred.x()))
+          : options_.max_state_jump;
+  auto close = [&](const PlanarState& a, const PlanarState& b) {
+    return std::abs(a.s - b.s) <= jump && std::abs(a.y - b.y) <= jump &&
+           std::abs(std::remainder(a.theta - b.theta, 2 * M_PI)) <= options_.max_heading_jump;
+  };
+  auto reject = [&](const char* why) {
+    impl_->rejected = impl_->rejected > 0 && close(est.state, impl_->rejected_state) ? impl_->rejected + 1 : 1;
+    impl_->rejected_state = est.state;
+    if (impl_->rejected >= options_.gate_override_frames) return false;
+    report.event += std::string(report.event.empty() ? "" : "; ") + "estimate rejected (" + why + ")";
+    return true;
+  };
   // Gate: between two frames (1/30 s) the state changes by millimetres; a jump
-  // means a wrong plane or a bad decomposition. A few consistent frames in a row
-  // override the gate (a genuine change, e.g. after a stop).
+  // from the last estimate, carried by the odometry since, means a wrong plane or
+  // a bad decomposition.
   if (impl_->has_last_state) {
-    const bool jump = std::abs(est.state.s - impl_->last_state.s) > options_.max_state_jump ||
-                      std::abs(est.state.y - impl_->last_state.y) > options_.max_state_jump ||
-                      std::abs(est.state.theta - impl_->last_state.theta) > options_.max_heading_jump;
-    if (jump && ++impl_->rejected < 5) {
-      report.event += std::string(report.event.empty() ? "" : "; ") + "estimate rejected (jump)";
-      return false;
-    }
+    const PlanarState ref = impl_->have_pred ? PlanarState{impl_->pred.x(), impl_->pred.y(), impl_->pred.z()}
+                                             : impl_->last_state;
+    if (!close(est.state, ref) && reject("jump")) return false;
   }
   // Gate on a new target: the first estimates must agree with the state predicted
   // from the previous target and the taught odometry (a wrong plane or scale
@@ -494,11 +548,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                      std::abs(est.state.y - impl_->pred.y()) > options_.max_prediction_gap ||
                      std::abs(std::remainder(est.state.theta - impl_->pred.z(), 2 * M_PI)) >
                          options_.max_prediction_heading_gap;
-    if (off && ++impl_->rejected < 5) {
-      report.event += std::string(report.event.empty() ? "" : "; ") +
-                      "estimate rejected (disagrees with the odometric prediction)";
-      return false;
-    }
+    if (off && reject("disagrees with the odometric prediction")) return false;
   }
   impl_->rejected = 0;
   impl_->last_state = est.state;

@@ -2,3 +2,4 @@ vmnav_add_test(NAME tracking_feature_detector_test SOURCES feature_detector_test
 vmnav_add_test(NAME tracking_pattern_tracker_test SOURCES pattern_tracker_test.cpp LABELS unit)
 vmnav_add_test(NAME tracking_feature_correspondence_test SOURCES feature_correspondence_test.cpp LABELS unit)
 vmnav_add_test(NAME tracking_cube_sequence_test SOURCES cube_sequence_test.cpp LABELS unit)
+vmnav_add_test(NAME tracking_patch_search_test SOURCES patch_search_test.cpp LABELS unit)

@@ -19,6 +19,7 @@
 #include "vmnav/memory/localizer.h"
 #include "vmnav/memory/visual_memory.h"
 #include "vmnav/tracking/correspondences.h"
+#include "vmnav/tracking/patch_search.h"
 #include "vmnav/tracking/tracker_kind.h"
 
 namespace vmnav {
@@ -52,7 +53,19 @@ struct NavigatorOptions {
   int min_correspondences = 20;   ///< fewer homography inliers: no safe estimate this frame
   double max_state_jump = 0.15;   ///< larger frame-to-frame change of s or y: estimate rejected (m)
   double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
-  /// On a new target, the first estimates are rejected (up to 5 frames in a row)
+  /// On the goal key image the jump gate on s and y is tighter, as the estimates
+  /// grow precise near it: min(max_state_jump, goal_jump_base + goal_jump_slope
+  /// |s|), with s the predicted one (m, and m per m). A single estimate off by
+  /// 2 cm would otherwise stop the robot 2 cm short of the goal.
+  double goal_jump_base = 0.01;
+  double goal_jump_slope = 0.1;  ///< see goal_jump_base (m/m)
+  /// A rejected estimate (jump, or prediction gap below) is accepted after this
+  /// many rejected estimates in a row that agree with each other frame to frame
+  /// (within max_state_jump, max_heading_jump): a genuine change of the state,
+  /// e.g. a new plane after a stop. Rejected estimates that disagree with each
+  /// other never override the gates (count, >= 1; 1: no gate).
+  int gate_override_frames = 5;
+  /// On a new target, the first estimates are rejected (see gate_override_frames)
   /// when s or y differ from the odometric prediction by more than this (m) ...
   double max_prediction_gap = 0.3;
   /// A key image linked to the previous one by the taught odometry counts as
@@ -92,6 +105,18 @@ struct NavigatorOptions {
   /// the calibration (a check against a state confirmed by floor points guided
   /// from a wrong prediction); skipped with fewer than 8 such pairs; 0: off.
   double goal_max_image_shift = 10.0;
+  /// ... and, once aligned, the goal key image's floor patches (key features
+  /// whose rays point below `floor_min_depression`), searched in the view around
+  /// their own positions by normalized correlation (`goal_patches`: no
+  /// prediction, no guided matching), are found on the floor within this median
+  /// distance (m) of where the key image sees them. A state locked on a wrong
+  /// prediction (floor points guided one tile away, a wrong plane) cannot pass
+  /// it; where the view is the key image's own, the distance is 0 whatever the
+  /// calibration error. Skipped with fewer than `goal_min_floor_patches` such
+  /// features; fails when fewer than half of them are found; 0: off.
+  double goal_max_floor_shift = 0.025;
+  int goal_min_floor_patches = 12;  ///< (count, >= 1)
+  PatchSearchOptions goal_patches;  ///< the search of the goal check
   /// Outside the goal tolerances, back up `retreat_distance` along the straight
   /// line through the goal pose (its optical axis, so that the goal key image
   /// stays in view; law (4) backwards, which also reduces y and theta) and
@@ -245,8 +270,12 @@ class Navigator {
   /// stop with kGoalMissed when the retries are spent.
   void onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report);
   /// |s| and |y| of `state` are within the goal tolerances and, with
-  /// `check_image`, the view agrees with the goal key image (goal_max_image_shift).
-  bool withinGoalTolerance(const PlanarState& state, bool check_image) const;
+  /// `check_image`, the view agrees with the goal key image (goal_max_image_shift,
+  /// goal_max_floor_shift).
+  bool withinGoalTolerance(const PlanarState& state, bool check_image);
+  /// The goal check on the floor patches (goal_max_floor_shift) of the last
+  /// measured view; fills the Impl's floor_view_shift for the messages.
+  bool floorViewAgrees();
   /// Starts a retreat (goal_retries left) or stops with kGoalMissed; `why` for the event.
   void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
   /// Accounts this frame's command and estimate; stops with kBlocked when the

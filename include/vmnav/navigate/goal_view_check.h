@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// How far the floor seen in a view has moved from where a key image sees it,
+/// from patches searched around their own positions (patch_search.h): a check of
+/// a pose claimed to be the key image's own that uses no prediction, no guided
+/// matching and no plane fit. At the key pose the displacement is 0 whatever the
+/// calibration error; elsewhere it is about the translation between the two.
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/memory/key_image.h"
+#include "vmnav/tracking/patch_search.h"
+
+namespace vmnav {
+
+/// Result of floorShiftFromKey().
+struct FloorShift {
+  int candidates = 0;      ///< key floor points searched
+  int found = 0;           ///< found in the view, with both rays on the floor
+  double median_m = -1.0;  ///< median distance on the floor between the two points (m); -1: none found
+};
+
+/// The key image's feature positions (px) whose rays point below the horizon of
+/// `rig`'s robot by more than `min_depression` (rad): features on the floor.
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression);
+
+/// Searches the patches of `key_image` at `key_floor_px` in `view` (both 8-bit
+/// gray, same size) and measures, for each found one, the distance on the floor
+/// (the plane at the camera height of `rig.rMc`) between its key and view rays.
+FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
+                             const cv::Mat& view, const CameraRig& rig, double min_depression,
+                             const PatchSearchOptions& search = {});
+
+}  // namespace vmnav

@@ -1,0 +1,43 @@
+#include "vmnav/navigate/goal_view_check.h"
+
+#include <algorithm>
+
+#include "vmnav/geometry/floor_motion.h"
+
+namespace vmnav {
+
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression) {
+  std::vector<cv::Point2f> px;
+  Eigen::Vector2d p;
+  for (const cv::KeyPoint& kp : key.features.keypoints) {
+    const auto ray = rig.camera.lift(Eigen::Vector2d(kp.pt.x, kp.pt.y));
+    if (ray && floorPoint(*ray, rig.rMc, min_depression, p)) px.push_back(kp.pt);
+  }
+  return px;
+}
+
+FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
+                             const cv::Mat& view, const CameraRig& rig, double min_depression,
+                             const PatchSearchOptions& search) {
+  FloorShift r;
+  r.candidates = static_cast<int>(key_floor_px.size());
+  if (key_floor_px.empty()) return r;
+  const std::vector<std::optional<cv::Point2f>> found = searchPatches(key_image, view, key_floor_px, search);
+  std::vector<double> shifts;
+  Eigen::Vector2d p_key, p_view;
+  for (std::size_t i = 0; i < key_floor_px.size(); ++i) {
+    if (!found[i]) continue;
+    const auto key_ray = rig.camera.lift(Eigen::Vector2d(key_floor_px[i].x, key_floor_px[i].y));
+    const auto view_ray = rig.camera.lift(Eigen::Vector2d(found[i]->x, found[i]->y));
+    if (key_ray && view_ray && floorPoint(*key_ray, rig.rMc, min_depression, p_key) &&
+        floorPoint(*view_ray, rig.rMc, min_depression, p_view))
+      shifts.push_back((p_view - p_key).norm());
+  }
+  r.found = static_cast<int>(shifts.size());
+  if (shifts.empty()) return r;
+  std::nth_element(shifts.begin(), shifts.begin() + shifts.size() / 2, shifts.end());
+  r.median_m = shifts[shifts.size() / 2];
+  return r;
+}
+
+}  // namespace vmnav
