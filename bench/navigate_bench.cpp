@@ -5,7 +5,8 @@
 // anchoring) is measured apart. Single-threaded (cv::setNumThreads(1)).
 //   build/bench/vmnav_bench_navigate
 // Counters: median_ms / p90_ms over all cycles (targets: perspective <= 4 ms,
-// catadioptric <= 8 ms median), inliers per cycle, estimate_ok fraction.
+// catadioptric <= 8 ms median), inliers per cycle, estimate_ok fraction. The goal
+// check on floor patches (run once per stop on the goal) is measured apart.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/control/chained_form_controller.h"
+#include "vmnav/navigate/goal_view_check.h"
 #include "vmnav/navigate/key_state_estimator.h"
 #include "vmnav/navigate/navigator.h"
 #include "vmnav/sim/pose2d.h"
@@ -176,6 +178,31 @@ BENCHMARK(BM_NavigateSwitchPerspective)->Unit(benchmark::kMillisecond);
 
 void BM_NavigateSwitchCatadioptric(benchmark::State& state) { switchBench(state, "catadioptric"); }
 BENCHMARK(BM_NavigateSwitchCatadioptric)->Unit(benchmark::kMillisecond);
+
+/// The goal check on floor patches (goal_view_check.h): the key image's floor
+/// features searched in the last frame of the approach (0.1 m before the key).
+void goalCheckBench(benchmark::State& state, const std::string& camera) {
+  const RecordedApproach& a = approach(camera);
+  KeyImage key;
+  key.image = a.key;
+  key.features = a.key_features;
+  const NavigatorOptions o;
+  const std::vector<cv::Point2f> floor_px = floorFeaturePoints(key, a.rig, o.floor_min_depression);
+  FloorShift shift;
+  for (auto _ : state) {
+    shift = floorShiftFromKey(a.key, floor_px, a.frames.back(), a.rig, o.floor_min_depression, o.goal_patches);
+    benchmark::DoNotOptimize(shift);
+  }
+  state.counters["patches"] = static_cast<double>(shift.candidates);
+  state.counters["found"] = static_cast<double>(shift.found);
+  state.counters["shift_m"] = shift.median_m;
+}
+
+void BM_GoalFloorCheckPerspective(benchmark::State& state) { goalCheckBench(state, "perspective"); }
+BENCHMARK(BM_GoalFloorCheckPerspective)->Unit(benchmark::kMillisecond);
+
+void BM_GoalFloorCheckCatadioptric(benchmark::State& state) { goalCheckBench(state, "catadioptric"); }
+BENCHMARK(BM_GoalFloorCheckCatadioptric)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace vmnav

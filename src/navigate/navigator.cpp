@@ -144,7 +144,6 @@ void NavigatorOptions::validate() const {
   check(std::isfinite(goal_max_floor_shift) && goal_max_floor_shift >= 0, "goal_max_floor_shift",
         goal_max_floor_shift, "must be >= 0 m (0: off)");
   check(goal_min_floor_patches >= 1, "goal_min_floor_patches", goal_min_floor_patches, "must be >= 1");
-  goal_patches.validate();
   check(std::isfinite(goal_jump_base) && goal_jump_base > 0, "goal_jump_base", goal_jump_base, "must be > 0 m");
   check(std::isfinite(goal_jump_slope) && goal_jump_slope >= 0, "goal_jump_slope", goal_jump_slope, "must be >= 0");
   check(gate_override_frames >= 1, "gate_override_frames", gate_override_frames, "must be >= 1");
@@ -169,6 +168,7 @@ void NavigatorOptions::validate() const {
   control.validate();
   homography.validate();
   localizer.validate();
+  goal_patches.validate();
 }
 
 struct Navigator::Impl {
@@ -194,10 +194,17 @@ struct Navigator::Impl {
   cv::Mat view;
   double floor_view_shift = -1.0;  // median (m), -1: not checked
   int floor_view_found = 0;
+  bool floor_view_registered = false;  // the failed check registered the floor: floor_view_state
+  PlanarState floor_view_state;
   int goal_attempts = 0;      // retreats started so far
-  // Rejected estimates in a row that agree with each other, and the last of them.
-  int rejected = 0;
-  PlanarState rejected_state;
+  // The estimates rejected since the last accepted one, grouped by their offset
+  // from the reference state (the prediction carried by odometry, else the last
+  // estimate): one family of consistent estimates keeps one offset.
+  struct RejectedFamily {
+    PlanarState offset;  // of its latest member
+    int count = 0;
+  };
+  std::vector<RejectedFamily> rejected;
   // Dead reckoning between visual estimates: the robot's pose in the target key
   // frame, propagated with wheel odometry.
   bool have_pred = false;
@@ -300,7 +307,7 @@ void Navigator::setTarget(int route_position) {
     }
   }
   impl_->has_last_state = false;
-  impl_->rejected = 0;
+  impl_->rejected.clear();
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();
   impl_->curvature = 0.0;
   if (options_.follow_taught_curvature && linkedToPrevious(route_pos_)) {
@@ -324,29 +331,51 @@ double Navigator::switchDistance() const {
 }
 
 bool Navigator::withinGoalTolerance(const PlanarState& state, bool check_image) {
-  const Impl& im = *impl_;
-  const bool image_agrees = !check_image || options_.goal_max_image_shift <= 0 || im.off_floor_pairs < 8 ||
+  Impl& im = *impl_;
+  im.floor_view_registered = false;
+  const bool within = std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
+                      std::abs(state.y) <= options_.goal_lateral_tolerance;
+  if (!check_image) return within;
+  const bool image_agrees = options_.goal_max_image_shift <= 0 || im.off_floor_pairs < 8 ||
                             im.off_floor_shift <= options_.goal_max_image_shift;
-  return std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
-         std::abs(state.y) <= options_.goal_lateral_tolerance && image_agrees && (!check_image || floorViewAgrees());
+  // Always checked: its registration corrects an estimate locked on a wrong prediction.
+  const bool floor_agrees = floorViewAgrees();
+  return within && image_agrees && floor_agrees;
 }
 
 bool Navigator::floorViewAgrees() {
   Impl& im = *impl_;
   im.floor_view_shift = -1.0;
   im.floor_view_found = 0;
+  im.floor_view_registered = false;
   const int n = static_cast<int>(im.goal_floor_px.size());
   if (options_.goal_max_floor_shift <= 0 || n < options_.goal_min_floor_patches || im.view.empty()) return true;
   const KeyImage& key = memory_.keyImage(route_.steps[route_pos_].key_id);
   const FloorShift shift = floorShiftFromKey(key.image, im.goal_floor_px, im.view, rig_,
-                                             options_.floor_min_depression, options_.goal_patches);
+                                             options_.floor_min_depression, options_.goal_patches,
+                                             options_.estimatorOptions().floor);
   im.floor_view_found = shift.found;
   im.floor_view_shift = shift.median_m;
-  return 2 * shift.found >= n && shift.median_m <= options_.goal_max_floor_shift;
+  const bool agrees = 2 * shift.found >= n && shift.median_m <= options_.goal_max_floor_shift;
+  if (!agrees && shift.motion.ok) {
+    // The estimates were locked on a wrong prediction (the guided floor points
+    // follow it): restart the prediction from the state measured without one.
+    im.pred = {shift.motion.state.s, shift.motion.state.y, shift.motion.state.theta};
+    im.have_pred = true;
+    im.pred_travel = 0.0;
+    im.last_state = shift.motion.state;
+    im.has_last_state = true;
+    im.rejected.clear();
+    im.floor_view_state = shift.motion.state;
+    im.floor_view_registered = true;
+  }
+  return agrees;
 }
 
-void Navigator::retryOrMiss(const PlanarState& state, NavigationStepReport& report) {
+void Navigator::retryOrMiss(const PlanarState& estimate, NavigationStepReport& report) {
   Impl& im = *impl_;
+  // The state registered by the failed floor check replaces the estimate.
+  const PlanarState state = im.floor_view_registered ? im.floor_view_state : estimate;
   std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) +
                     " m, image shift off the floor " + formatValue(im.off_floor_shift) + " px";
   if (!im.goal_floor_px.empty() && options_.goal_max_floor_shift > 0)
@@ -513,22 +542,32 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                                                          static_cast<std::uint64_t>(report.frame_index),
                                                          impl_->have_pred ? &prior : nullptr, key.nk);
   if (!est.ok) return false;
-  // A rejected estimate counts towards overriding the gates only when it agrees
-  // with the previous rejected one: a wrong plane or decomposition is rarely
-  // consistent from frame to frame, a genuine change of the state is.
+  // A rejected estimate counts towards overriding the gates only with the others
+  // of its family: those whose offset from the reference state agrees with its
+  // own. A wrong plane or decomposition is rarely consistent from frame to frame,
+  // a genuine change of the state (or a drifted prediction) is, even when wrong
+  // estimates come in between.
   const bool final_target = route_pos_ + 1 >= route_.size();
-  const double jump =
-      final_target && impl_->have_pred
-          ? std::min(options_.max_state_jump, options_.goal_jump_base + options_.goal_jump_slope * std::abs(impl_->pred.x()))
-          : options_.max_state_jump;
+  const double jump = final_target && impl_->have_pred
+                          ? std::min(options_.max_state_jump,
+                                     options_.goal_jump_base + options_.goal_jump_slope * std::abs(impl_->pred.x()))
+                          : options_.max_state_jump;
   auto close = [&](const PlanarState& a, const PlanarState& b) {
     return std::abs(a.s - b.s) <= jump && std::abs(a.y - b.y) <= jump &&
            std::abs(std::remainder(a.theta - b.theta, 2 * M_PI)) <= options_.max_heading_jump;
   };
-  auto reject = [&](const char* why) {
-    impl_->rejected = impl_->rejected > 0 && close(est.state, impl_->rejected_state) ? impl_->rejected + 1 : 1;
-    impl_->rejected_state = est.state;
-    if (impl_->rejected >= options_.gate_override_frames) return false;
+  auto reject = [&](const PlanarState& ref, const char* why) {
+    const PlanarState offset{est.state.s - ref.s, est.state.y - ref.y,
+                             std::remainder(est.state.theta - ref.theta, 2 * M_PI)};
+    auto& families = impl_->rejected;
+    auto it = std::find_if(families.begin(), families.end(),
+                           [&](const Impl::RejectedFamily& f) { return close(f.offset, offset); });
+    if (it == families.end()) {
+      if (families.size() >= 4) families.erase(families.begin());  // the oldest family
+      it = families.insert(families.end(), Impl::RejectedFamily{});
+    }
+    it->offset = offset;
+    if (++it->count >= options_.gate_override_frames) return false;
     report.event += std::string(report.event.empty() ? "" : "; ") + "estimate rejected (" + why + ")";
     return true;
   };
@@ -538,7 +577,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   if (impl_->has_last_state) {
     const PlanarState ref = impl_->have_pred ? PlanarState{impl_->pred.x(), impl_->pred.y(), impl_->pred.z()}
                                              : impl_->last_state;
-    if (!close(est.state, ref) && reject("jump")) return false;
+    if (!close(est.state, ref) && reject(ref, "jump")) return false;
   }
   // Gate on a new target: the first estimates must agree with the state predicted
   // from the previous target and the taught odometry (a wrong plane or scale
@@ -548,9 +587,11 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                      std::abs(est.state.y - impl_->pred.y()) > options_.max_prediction_gap ||
                      std::abs(std::remainder(est.state.theta - impl_->pred.z(), 2 * M_PI)) >
                          options_.max_prediction_heading_gap;
-    if (off && reject("disagrees with the odometric prediction")) return false;
+    if (off && reject(PlanarState{impl_->pred.x(), impl_->pred.y(), impl_->pred.z()},
+                      "disagrees with the odometric prediction"))
+      return false;
   }
-  impl_->rejected = 0;
+  impl_->rejected.clear();
   impl_->last_state = est.state;
   impl_->has_last_state = true;
   report.inliers = est.inliers;

@@ -35,6 +35,7 @@ void FeatureCorrespondenceOptions::validate() const {
             min_tracked_fraction, "must be in [0, 1]");
   e.require(min_verified >= 4, "min_verified", min_verified, "must be >= 4");
   e.require(guide_max_points >= 0, "guide_max_points", guide_max_points, "must be >= 0");
+  e.require(guide_min_ncc >= -1.0 && guide_min_ncc <= 1.0, "guide_min_ncc", guide_min_ncc, "must be in [-1, 1]");
   e.require(guide_max_shift > 0.0 && std::isfinite(guide_max_shift), "guide_max_shift", guide_max_shift,
             "must be finite and > 0 px");
   e.require(border_margin >= 0.0 && std::isfinite(border_margin), "border_margin", border_margin,
@@ -272,7 +273,8 @@ void FeatureCorrespondenceSource::addGuided(const cv::Mat& image) {
   int added = 0;
   for (const Candidate& c : cand) {
     auto p = internal::alignPatch(target_.image, kps[static_cast<std::size_t>(c.key_idx)].pt, c.A.inverse(), image,
-                                  c.cur, half, 20, static_cast<float>(options_.guide_max_shift));
+                                  c.cur, half, 20, static_cast<float>(options_.guide_max_shift),
+                                  static_cast<float>(options_.guide_min_ncc));
     if (!p || !insideMask(*p)) continue;
     tracks_.push_back({c.key_idx, *p, false});
     ++added;

@@ -11,7 +11,7 @@ namespace vmnav::internal {
 std::optional<cv::Point2f> alignPatch(const cv::Mat& key, const cv::Point2f& key_px,
                                       const Eigen::Matrix2f& J, const cv::Mat& cur,
                                       const cv::Point2f& guess, int half, int iterations,
-                                      float max_shift) {
+                                      float max_shift, float min_ncc) {
   const int side = 2 * half + 1, ext = side + 2;  // template with a 1 px border for gradients
   const int n = side * side;
   // Key-image footprint of the extended template must be inside the key image.
@@ -91,6 +91,23 @@ std::optional<cv::Point2f> alignPatch(const cv::Mat& key, const cv::Point2f& key
     c.y -= d.y();
     if (std::hypot(c.x - guess.x, c.y - guess.y) > max_shift) return std::nullopt;
     if (d.squaredNorm() < 1e-4f) break;
+  }
+  if (min_ncc > -1.f) {
+    // The correlation of the template with the current patch where it ended.
+    if (c.x - half < 0.f || c.y - half < 0.f || c.x + half >= cur.cols - 1.f || c.y + half >= cur.rows - 1.f)
+      return std::nullopt;
+    double s = 0.0, s2 = 0.0, st = 0.0;
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x) {
+        const float v = bilinear(cur, c.x + static_cast<float>(x - half), c.y + static_cast<float>(y - half));
+        I[static_cast<std::size_t>(y * side + x)] = v;
+        s += v;
+        s2 += static_cast<double>(v) * v;
+      }
+    const double mean_i = s / n, var_i = std::max(0.0, s2 / n - mean_i * mean_i);
+    if (var_i < 1.0) return std::nullopt;
+    for (int k = 0; k < n; ++k) st += (I[static_cast<std::size_t>(k)] - mean_i) * G[3 * static_cast<std::size_t>(k)];
+    if (st / (n * std::sqrt(var_i)) < min_ncc) return std::nullopt;
   }
   return c;
 }

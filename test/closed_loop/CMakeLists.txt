@@ -5,14 +5,10 @@ if(NOT VMNAV_BUILD_SIM OR NOT VMNAV_BUILD_APPS)
   return()
 endif()
 set(cl_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
-# The acceptance scenarios of the teach/navigate issue that do not meet their
-# bounds yet are registered DISABLED (ctest lists them as "Not Run (Disabled)");
-# run one by hand with: ctest -R closed_loop_<name> -C ... after removing it from
-# the list below. Measured figures are in the project notes.
-# - calibration_error_catadioptric: with 5 % focal and 10 % xi error the
-#   navigator loses the route in room B (a relocalization onto the wrong key
-#   image) and stops "blocked" against a wall after 44 s, 3.3 m off.
-set(cl_disabled calibration_error_catadioptric)
+# An acceptance scenario that does not meet its bounds can be registered
+# DISABLED (ctest lists it as "Not Run (Disabled)") by adding its name to the
+# list below; none is at present.
+set(cl_disabled)
 foreach(cam perspective catadioptric)
   add_test(NAME closed_loop_teach_${cam}
     COMMAND ${CMAKE_COMMAND} -E env VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR}

@@ -31,7 +31,8 @@ void checkCamera(const std::string& preset) {
   Renderer renderer(world, rig.camera);
   const Pose2D keys[] = {{3.4, 2.4, M_PI / 2}, {6.0, 3.8, 0.0}, {9.5, 5.2, M_PI / 2}};
   // (s, y) offsets in the key robot frame (m), heading offset (deg).
-  const double offsets[][3] = {{0, 0, 0}, {-0.03, 0, 0}, {0, 0.03, 0}, {-0.02, -0.02, 0.3}, {-0.09, 0.0, 0}, {-0.05, 0.05, 1.0}};
+  const double offsets[][3] = {{0, 0, 0},          {-0.03, 0, 0},  {0, 0.03, 0},
+                               {-0.02, -0.02, 0.3}, {-0.09, 0.0, 0}, {-0.05, 0.05, 1.0}};
   for (const Pose2D& k : keys) {
     KeyImage key;
     key.image = renderer.renderGray(toHomogeneous(k) * rig.rMc);

@@ -17,6 +17,9 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
   o.lost_timeout = std::nan("");
   o.nominal_dk = -1;
   o.final_convergence_distance = -0.1;
+  o.gate_override_frames = 0;
+  o.goal_max_floor_shift = -0.01;
+  o.goal_jump_base = 0.0;
   try {
     o.validate();
     FAIL();
@@ -27,6 +30,9 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
     EXPECT_NE(m.find("nan"), std::string::npos) << m;
     EXPECT_NE(m.find("nominal_dk"), std::string::npos) << m;
     EXPECT_NE(m.find("final_convergence_distance"), std::string::npos) << m;
+    EXPECT_NE(m.find("gate_override_frames"), std::string::npos) << m;
+    EXPECT_NE(m.find("goal_max_floor_shift"), std::string::npos) << m;
+    EXPECT_NE(m.find("goal_jump_base"), std::string::npos) << m;
   }
 }
 

@@ -88,12 +88,15 @@ TEST(PatchSearch, NoAnswerOnFlatOrRepeatedTextureOrNearTheBorder) {
   // Vertical stripes of period 10 px: every 10 px along x matches as well.
   cv::Mat stripes(200, 200, CV_8U);
   for (int y = 0; y < 200; ++y)
-    for (int x = 0; x < 200; ++x) stripes.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(128 + 80 * std::sin(2 * M_PI * x / 10.0));
+    for (int x = 0; x < 200; ++x)
+      stripes.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(128 + 80 * std::sin(2 * M_PI * x / 10.0));
   EXPECT_FALSE(searchPatches(stripes, stripes, {{100.f, 100.f}})[0].has_value());
-  // The search area would leave the image.
+  // The patch leaves the image; near the border the search area is clipped.
   const cv::Mat tex = texture(200, 200, 7);
-  EXPECT_FALSE(searchPatches(tex, tex, {{20.f, 100.f}})[0].has_value());
-  EXPECT_TRUE(searchPatches(tex, tex, {{100.f, 100.f}})[0].has_value());
+  EXPECT_FALSE(searchPatches(tex, tex, {{5.f, 100.f}})[0].has_value());
+  const auto near_border = searchPatches(tex, shifted(tex, 3.0, 0.0), {{12.f, 100.f}})[0];
+  ASSERT_TRUE(near_border.has_value());
+  EXPECT_NEAR(near_border->x, 15.0, 0.3);
 }
 
 TEST(PatchSearch, BadInputsThrowNamingTheField) {

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "vmnav/camera/camera_rig.h"
+#include "vmnav/geometry/floor_motion.h"
 #include "vmnav/memory/key_image.h"
 #include "vmnav/tracking/patch_search.h"
 
@@ -21,6 +22,9 @@ struct FloorShift {
   int candidates = 0;      ///< key floor points searched
   int found = 0;           ///< found in the view, with both rays on the floor
   double median_m = -1.0;  ///< median distance on the floor between the two points (m); -1: none found
+  /// The robot's pose in the key robot frame registered from the found pairs
+  /// (estimateFloorMotion): the state measured without any prediction.
+  FloorMotionResult motion;
 };
 
 /// The key image's feature positions (px) whose rays point below the horizon of
@@ -29,9 +33,11 @@ std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig
 
 /// Searches the patches of `key_image` at `key_floor_px` in `view` (both 8-bit
 /// gray, same size) and measures, for each found one, the distance on the floor
-/// (the plane at the camera height of `rig.rMc`) between its key and view rays.
+/// (the plane at the camera height of `rig.rMc`) between its key and view rays,
+/// and registers the found pairs (`registration`, its min_depression set to
+/// `min_depression`).
 FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
                              const cv::Mat& view, const CameraRig& rig, double min_depression,
-                             const PatchSearchOptions& search = {});
+                             const PatchSearchOptions& search = {}, FloorMotionOptions registration = {});
 
 }  // namespace vmnav

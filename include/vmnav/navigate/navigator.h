@@ -59,11 +59,12 @@ struct NavigatorOptions {
   /// 2 cm would otherwise stop the robot 2 cm short of the goal.
   double goal_jump_base = 0.01;
   double goal_jump_slope = 0.1;  ///< see goal_jump_base (m/m)
-  /// A rejected estimate (jump, or prediction gap below) is accepted after this
-  /// many rejected estimates in a row that agree with each other frame to frame
-  /// (within max_state_jump, max_heading_jump): a genuine change of the state,
-  /// e.g. a new plane after a stop. Rejected estimates that disagree with each
-  /// other never override the gates (count, >= 1; 1: no gate).
+  /// A rejected estimate (jump, or prediction gap below) is accepted once this
+  /// many estimates rejected since the last accepted one share its offset from
+  /// the state predicted by odometry (within the jump gate): a consistent
+  /// family of estimates is a genuine change of the state (e.g. after a stop) or
+  /// a drifted prediction, even with wrong estimates in between; estimates that
+  /// disagree with each other never override the gates (count, >= 1; 1: no gate).
   int gate_override_frames = 5;
   /// On a new target, the first estimates are rejected (see gate_override_frames)
   /// when s or y differ from the odometric prediction by more than this (m) ...

@@ -57,8 +57,12 @@ struct FeatureCorrespondenceOptions {
   /// Guided matching (guide()): at most this many untracked key features are
   /// searched per update, well spread (count, >= 0) ...
   int guide_max_points = 60;
-  /// ... each at most this far from its predicted position (px).
+  /// ... each at most this far from its predicted position (px) ...
   double guide_max_shift = 6.0;
+  /// ... and kept only when the aligned patches correlate at least this much
+  /// (normalized correlation, in [-1, 1]): a wrong prediction must not pull the
+  /// features onto a look-alike spot (a repeated floor tile) that confirms it.
+  double guide_min_ncc = 0.8;
   /// Throws InputError naming every bad field and value (nested options included).
   void validate() const;
 };
