@@ -151,6 +151,24 @@ TEST(FeatureCorrespondenceSource, GuidedMatchingAddsAccurateFloorPairs) {
   EXPECT_GT(guided.pairs.size(), plain.pairs.size());
   EXPECT_LE(e.wrong, e.pairs / 10);
   EXPECT_LE(e.rms(), 1.0);
+
+  // A wrong prediction (the robot 5 cm further along, 2 cm aside): guided
+  // matching must not pull the floor features where that prediction puts them
+  // (they would confirm it); those it adds (where the prediction is within a few
+  // pixels of the truth) are at their true positions.
+  const vpHomogeneousMatrix wMwrong = test::robotPose(1.80, 0.08, 0.04);
+  FeatureCorrespondenceSource src2(cam, o);
+  src2.setTarget(target);
+  src2.update(cur);
+  src2.guide(homographyFromMotion(wMrk.inverse() * wMwrong, rig.rMc, n_k, rig.rMc[2][3]), floor);
+  const CorrespondenceResult misled = src2.update(cur);
+  Errors e2;
+  score(scene, cam, wMk, wMc, misled.pairs, &e2);
+  std::printf("[figures] guided floor matching from a prediction 5.4 cm off: %d guided (%d from the true one), "
+              "%d wrong of %d pairs\n",
+              src2.stats().guided, added, e2.wrong, e2.pairs);
+  EXPECT_LT(src2.stats().guided, added);
+  EXPECT_LE(e2.wrong, e.wrong + 2);
 }
 
 // Catadioptric camera (axis down, floor is the dominant plane) driving through
