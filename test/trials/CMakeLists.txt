@@ -49,7 +49,7 @@ set(trials_cases
 # succeed, >= 98 %); the full run of the reliability issue, 50 trials (about
 # 16 min with 2 jobs on this 2-core machine), is
 #   VMNAV_ACCEPTANCE_TRIALS=50 ctest -R trials_acceptance_perspective
-# Measured at commit 97f2c52: 49/50 (98 %), see the README.
+# Measured at commit 205821b: 49/50 (98 %), see the README.
 set(trials_disabled)
 foreach(c ${trials_cases})
   string(REPLACE ":" ";" parts ${c})
