@@ -217,6 +217,8 @@ struct Navigator::Impl {
   /// bounded where step() drops it after lost_timeout, which also covers a robot
   /// without odometry, whose distance never grows.)
   bool canDeadReckon(const NavigatorOptions& o) const { return have_pred && pred_travel < o.max_dead_reckoning; }
+  /// The prediction as a state.
+  PlanarState predicted() const { return {pred.x(), pred.y(), pred.z()}; }
   // Blocked-robot check: distance commanded so far (m), and the visual estimates
   // of the last blocked_time seconds with the commanded distance at each.
   struct MotionSample {
@@ -536,8 +538,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   }
   if (corr.lost || static_cast<int>(corr.pairs.size()) < options_.min_correspondences) return false;
 
-  PlanarState prior;
-  if (impl_->have_pred) prior = {impl_->pred.x(), impl_->pred.y(), impl_->pred.z()};
+  const PlanarState prior = impl_->predicted();
   const KeyStateEstimate est = impl_->estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
                                                          static_cast<std::uint64_t>(report.frame_index),
                                                          impl_->have_pred ? &prior : nullptr, key.nk);
@@ -575,8 +576,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
   // from the last estimate, carried by the odometry since, means a wrong plane or
   // a bad decomposition.
   if (impl_->has_last_state) {
-    const PlanarState ref = impl_->have_pred ? PlanarState{impl_->pred.x(), impl_->pred.y(), impl_->pred.z()}
-                                             : impl_->last_state;
+    const PlanarState ref = impl_->have_pred ? impl_->predicted() : impl_->last_state;
     if (!close(est.state, ref) && reject(ref, "jump")) return false;
   }
   // Gate on a new target: the first estimates must agree with the state predicted
@@ -587,9 +587,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                      std::abs(est.state.y - impl_->pred.y()) > options_.max_prediction_gap ||
                      std::abs(std::remainder(est.state.theta - impl_->pred.z(), 2 * M_PI)) >
                          options_.max_prediction_heading_gap;
-    if (off && reject(PlanarState{impl_->pred.x(), impl_->pred.y(), impl_->pred.z()},
-                      "disagrees with the odometric prediction"))
-      return false;
+    if (off && reject(impl_->predicted(), "disagrees with the odometric prediction")) return false;
   }
   impl_->rejected.clear();
   impl_->last_state = est.state;
@@ -801,12 +799,8 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
   if (dead_reckoning && !ok) {
     // Keep steering on the state predicted from the last visual estimate and the
     // wheel odometry while the correspondence source re-acquires the target.
-    PlanarState predicted;
-    predicted.s = im.pred.x();
-    predicted.y = im.pred.y();
-    predicted.theta = im.pred.z();
     const bool final_target = route_pos_ + 1 >= route_.size();
-    const ControlOutput out = approachCommand(predicted, final_target, dt);
+    const ControlOutput out = approachCommand(im.predicted(), final_target, dt);
     report.command = out.goal_reached ? VelocityCommand{0.0, 0.0} : out.command;
     report.target_key = route_.steps[route_pos_].key_id;
     report.route_position = route_pos_;
