@@ -6,14 +6,26 @@
 
 namespace vmnav {
 
-std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression) {
-  std::vector<cv::Point2f> px;
+std::vector<bool> floorFeatureMask(const KeyImage& key, const CameraRig& rig, double min_depression) {
+  std::vector<bool> mask(key.features.keypoints.size(), false);
   Eigen::Vector2d p;
-  for (const cv::KeyPoint& kp : key.features.keypoints) {
-    const auto ray = rig.camera.lift(Eigen::Vector2d(kp.pt.x, kp.pt.y));
-    if (ray && floorPoint(*ray, rig.rMc, min_depression, p)) px.push_back(kp.pt);
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const cv::Point2f& kp = key.features.keypoints[i].pt;
+    const auto ray = rig.camera.lift(Eigen::Vector2d(kp.x, kp.y));
+    mask[i] = ray && floorPoint(*ray, rig.rMc, min_depression, p);
   }
+  return mask;
+}
+
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const std::vector<bool>& mask) {
+  std::vector<cv::Point2f> px;
+  for (std::size_t i = 0; i < mask.size() && i < key.features.keypoints.size(); ++i)
+    if (mask[i]) px.push_back(key.features.keypoints[i].pt);
   return px;
+}
+
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression) {
+  return floorFeaturePoints(key, floorFeatureMask(key, rig, min_depression));
 }
 
 FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,

@@ -290,24 +290,16 @@ void Navigator::setTarget(int route_position) {
                                                : route_l);
   // The goal key image's features on the floor, searched where the floor's
   // homography for the predicted motion puts them (descriptors rarely match the
-  // floor seen at a grazing angle).
-  impl_->guide_floor = false;
-  impl_->goal_floor_px.clear();
+  // floor seen at a grazing angle); the same features are the patches of the
+  // goal check on the floor.
+  const bool guide = floor_on_goal && options_.tracker == TrackerKind::kFeatures;
+  const bool check = final_target && options_.goal_max_floor_shift > 0;
+  const std::vector<bool> on_floor = guide || check ? floorFeatureMask(key, rig_, options_.floor_min_depression)
+                                                    : std::vector<bool>(key.features.keypoints.size(), false);
+  impl_->floor_mask = guide ? on_floor : std::vector<bool>(on_floor.size(), false);
+  impl_->guide_floor = std::find(impl_->floor_mask.begin(), impl_->floor_mask.end(), true) != impl_->floor_mask.end();
+  impl_->goal_floor_px = check ? floorFeaturePoints(key, on_floor) : std::vector<cv::Point2f>{};
   impl_->floor_view_shift = -1.0;
-  if (final_target && options_.goal_max_floor_shift > 0)
-    impl_->goal_floor_px = floorFeaturePoints(key, rig_, options_.floor_min_depression);
-  impl_->floor_mask.assign(key.features.keypoints.size(), false);
-  if (floor_on_goal && options_.tracker == TrackerKind::kFeatures) {
-    Eigen::Vector2d p;
-    for (std::size_t i = 0; i < key.features.keypoints.size(); ++i) {
-      const cv::Point2f& kp = key.features.keypoints[i].pt;
-      const auto ray = rig_.camera.lift(Eigen::Vector2d(kp.x, kp.y));
-      if (ray && floorPoint(*ray, rig_.rMc, options_.floor_min_depression, p)) {
-        impl_->floor_mask[i] = true;
-        impl_->guide_floor = true;
-      }
-    }
-  }
   impl_->has_last_state = false;
   impl_->rejected.clear();
   target_odometric_distance_ = route_pos_ == 0 ? 0.0 : key.odo_from_previous.head<2>().norm();

@@ -64,11 +64,11 @@ std::optional<cv::Point2f> alignPatch(const cv::Mat& key, const cv::Point2f& key
 
   thread_local std::vector<float> I;
   I.resize(static_cast<std::size_t>(n));
-  cv::Point2f c = guess;
-  for (int it = 0; it < iterations; ++it) {
-    if (c.x - half < 0.f || c.y - half < 0.f || c.x + half >= cur.cols - 1.f ||
-        c.y + half >= cur.rows - 1.f)
-      return std::nullopt;
+  // Samples the current patch centred at c into I; false when it leaves the image.
+  double mean_c = 0.0, std_c = 0.0;
+  auto sample = [&](const cv::Point2f& c) {
+    if (c.x - half < 0.f || c.y - half < 0.f || c.x + half >= cur.cols - 1.f || c.y + half >= cur.rows - 1.f)
+      return false;
     double s = 0.0, s2 = 0.0;
     for (int y = 0; y < side; ++y)
       for (int x = 0; x < side; ++x) {
@@ -77,8 +77,15 @@ std::optional<cv::Point2f> alignPatch(const cv::Mat& key, const cv::Point2f& key
         s += v;
         s2 += static_cast<double>(v) * v;
       }
-    const float mean_i = static_cast<float>(s / n);
-    const float std_i = static_cast<float>(std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n))));
+    mean_c = s / n;
+    std_c = std::sqrt(std::max(0.0, s2 / n - mean_c * mean_c));
+    return true;
+  };
+  cv::Point2f c = guess;
+  for (int it = 0; it < iterations; ++it) {
+    if (!sample(c)) return std::nullopt;
+    const float mean_i = static_cast<float>(mean_c);
+    const float std_i = static_cast<float>(std_c);
     if (std_i < 1.0f) return std::nullopt;
     Eigen::Vector2f b = Eigen::Vector2f::Zero();
     for (int k = 0; k < n; ++k) {
@@ -94,20 +101,10 @@ std::optional<cv::Point2f> alignPatch(const cv::Mat& key, const cv::Point2f& key
   }
   if (min_ncc > -1.f) {
     // The correlation of the template with the current patch where it ended.
-    if (c.x - half < 0.f || c.y - half < 0.f || c.x + half >= cur.cols - 1.f || c.y + half >= cur.rows - 1.f)
-      return std::nullopt;
-    double s = 0.0, s2 = 0.0, st = 0.0;
-    for (int y = 0; y < side; ++y)
-      for (int x = 0; x < side; ++x) {
-        const float v = bilinear(cur, c.x + static_cast<float>(x - half), c.y + static_cast<float>(y - half));
-        I[static_cast<std::size_t>(y * side + x)] = v;
-        s += v;
-        s2 += static_cast<double>(v) * v;
-      }
-    const double mean_i = s / n, var_i = std::max(0.0, s2 / n - mean_i * mean_i);
-    if (var_i < 1.0) return std::nullopt;
-    for (int k = 0; k < n; ++k) st += (I[static_cast<std::size_t>(k)] - mean_i) * G[3 * static_cast<std::size_t>(k)];
-    if (st / (n * std::sqrt(var_i)) < min_ncc) return std::nullopt;
+    if (!sample(c) || std_c < 1.0) return std::nullopt;
+    double st = 0.0;
+    for (int k = 0; k < n; ++k) st += (I[static_cast<std::size_t>(k)] - mean_c) * G[3 * static_cast<std::size_t>(k)];
+    if (st / (n * std_c) < min_ncc) return std::nullopt;
   }
   return c;
 }

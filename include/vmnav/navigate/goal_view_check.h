@@ -27,8 +27,14 @@ struct FloorShift {
   FloorMotionResult motion;
 };
 
-/// The key image's feature positions (px) whose rays point below the horizon of
-/// `rig`'s robot by more than `min_depression` (rad): features on the floor.
+/// For each of the key image's features, whether its ray points below the
+/// horizon of `rig`'s robot by more than `min_depression` (rad): on the floor.
+std::vector<bool> floorFeatureMask(const KeyImage& key, const CameraRig& rig, double min_depression);
+
+/// The positions (px) of the features that `mask` (floorFeatureMask()) flags.
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const std::vector<bool>& mask);
+
+/// floorFeaturePoints() of floorFeatureMask().
 std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression);
 
 /// Searches the patches of `key_image` at `key_floor_px` in `view` (both 8-bit
