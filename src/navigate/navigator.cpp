@@ -741,7 +741,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
         // that distance (a wrong plane or scale would pass several at once).
         const double travelled =
             std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
-        if (travelled < options_.min_progress_fraction * target_odometric_distance_ - sd) {
+        if (travelled < options_.min_progress_fraction * target_odometric_distance_) {
           reached = false;
           report.event += std::string(report.event.empty() ? "" : "; ") + "switch refused (odometry: " +
                           formatValue(travelled) + " m of " + formatValue(target_odometric_distance_) + " m)";

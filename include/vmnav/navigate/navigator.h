@@ -71,7 +71,9 @@ struct NavigatorOptions {
   double max_prediction_gap = 0.3;
   /// A key image linked to the previous one by the taught odometry counts as
   /// reached only after the wheels covered this fraction of the taught distance
-  /// between them (minus the switch distance) since the previous switch; 0: no check.
+  /// between them since the previous switch (the switch to it happened about as
+  /// far before the previous key image as this one's switch happens before it,
+  /// so the whole distance is expected); 0: no check.
   double min_progress_fraction = 0.5;
   double max_prediction_heading_gap = 0.3;  ///< ... or theta by more than this (rad)
   /// An intermediate key image is reached when s > -this (m); at most half the
