@@ -41,6 +41,7 @@ struct Args {
   std::uint64_t seed = 1;
   bool video = false;
   bool no_groundtruth = false;
+  bool pipelined = false;
   double timeout = 600.0;
   double speed = 0.2;
   double convergence = 0.3;
@@ -61,7 +62,9 @@ void printSummary(const MissionSummary& s, const std::string& out) {
               << " deg; lateral error along the route: max " << s.max_lateral_error_m * 100 << " cm, rms "
               << s.rms_lateral_error_m * 100 << " cm\n";
   std::cout << std::setprecision(2) << "  frame time: mean " << s.mean_frame_ms << " ms, max " << s.max_frame_ms
-            << " ms; real-time factor " << (s.wall_time_s > 0 ? s.mission_time_s / s.wall_time_s : 0.0) << "x\n";
+            << " ms; real-time factor " << (s.wall_time_s > 0 ? s.mission_time_s / s.wall_time_s : 0.0) << "x";
+  if (s.command_latency_s > 0) std::cout << "; command latency " << s.command_latency_s * 1000 << " ms";
+  std::cout << "\n";
   if (!out.empty()) std::cout << "  outputs: " << out << "/{summary.json,log.csv,errors.png,trajectory.png}\n";
 }
 
@@ -122,6 +125,9 @@ int run(int argc, char** argv) {
   cli.add_option("--images", a.images, "replay this recorded image directory instead of simulating");
   cli.add_option("--groundtruth", a.groundtruth, "teach ground truth directory (evaluation only)");
   cli.add_flag("--no-groundtruth", a.no_groundtruth, "ignore the teach ground truth");
+  cli.add_flag("--pipelined", a.pipelined,
+               "simulate the next frame while the navigator works: each command acts one camera period "
+               "(1/rate) later, as a robot's processing latency; default: every command acts at once");
   cli.add_option("--seed", a.seed, "seed of every random effect")->capture_default_str();
   cli.add_flag("--video", a.video, "write video.avi: camera view, tracked features, target key image");
   cli.add_option("--timeout", a.timeout, "mission timeout (s)")->capture_default_str();
@@ -184,6 +190,7 @@ int run(int argc, char** argv) {
   cfg.start = start;
   cfg.goal_key = goal;
   cfg.navigator = nopt;
+  cfg.pipelined = a.pipelined;
   cfg.simulator.seed = a.seed;
   cfg.simulator.camera_rate = a.rate;
   cfg.simulator.effects.noise_sigma = a.noise;

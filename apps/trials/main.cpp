@@ -35,6 +35,7 @@ struct Args {
   std::string only;
   int trials = 50;
   int jobs = 1;
+  bool pipelined = false;
   int max_route_keys = 0;
   std::uint64_t seed = 1;
   bool logs = false;
@@ -112,6 +113,9 @@ int run(int argc, char** argv) {
   cli.add_option("--max-route-keys", a.max_route_keys,
                  "draw only goals whose route has at most this many key images (0: any)")
       ->capture_default_str();
+  cli.add_flag("--pipelined", a.pipelined,
+               "simulate the next frame while the navigator works: each command acts one camera period "
+               "later (a robot's processing latency); default: every command acts at once");
   cli.add_flag("--logs", a.logs, "also write each trial's log.csv and summary.json to <out>/trials/trial_NNNN");
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
@@ -119,6 +123,7 @@ int run(int argc, char** argv) {
   TrialsOptions opt;
   opt.trials = a.trials;
   opt.jobs = a.jobs;
+  opt.pipelined = a.pipelined;
   opt.seed = a.seed;
   opt.ranges.max_route_keys = a.max_route_keys;
   if (!a.only.empty()) opt.only = parseIndices(a.only);

@@ -182,6 +182,7 @@ std::string MissionSummary::toJson() const {
   j["tracker"] = tracker;
   j["controller"] = controller;
   j["camera"] = camera;
+  j["command_latency_s"] = command_latency_s;
   return j.dump(2);
 }
 

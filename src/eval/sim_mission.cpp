@@ -3,12 +3,14 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include "vmnav/core/error.h"
 #include "vmnav/eval/mission_log.h"
 #include "vmnav/eval/mission_video.h"
 #include "vmnav/eval/plots.h"
+#include "vmnav/sim/pipelined_sim.h"
 #include "vmnav/sim/sim_image_source.h"
 
 namespace fs = std::filesystem;
@@ -22,8 +24,19 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
 
   Simulator sim(*cfg.world, cfg.sim_rig, cfg.simulator);
   sim.reset(cfg.start);
-  SimImageSource source(sim);
-  SimDrive drive(sim);
+  std::optional<SimImageSource> seq_source;
+  std::optional<SimDrive> seq_drive;
+  std::optional<PipelinedSimStream> stream;
+  if (cfg.pipelined) {
+    stream.emplace(sim);
+  } else {
+    seq_source.emplace(sim);
+    seq_drive.emplace(sim);
+  }
+  ImageSource& source = stream ? static_cast<ImageSource&>(*stream) : *seq_source;
+  Drive& drive = stream ? static_cast<Drive&>(*stream) : *seq_drive;
+  // The simulator's state at the frame being evaluated.
+  auto currentState = [&]() { return stream ? stream->state() : frameState(sim); };
   Navigator navigator(*cfg.memory, cfg.nav_rig, cfg.navigator);
   navigator.setGoal(cfg.goal_key);
 
@@ -45,10 +58,11 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
     // The navigator (re)plans exactly when it localizes: the taught segments of
     // every route it follows count for the lateral error.
     if (report.route_planned) evaluator.setRoute(navigator.route());
-    const Pose2D wPr = sim.groundTruthPose();
-    collided = collided || sim.collided();
-    evaluator.add(report, wPr, drive.odometry());
-    repeated.push_back({frame.timestamp, sim.wMr()});
+    const SimFrameState st = currentState();
+    const Pose2D wPr = st.wPr;
+    collided = collided || st.collided;
+    evaluator.add(report, wPr, st.odometry);
+    repeated.push_back({frame.timestamp, st.wMr});
     if (report.switched) switch_times.push_back(report.timestamp);
     if (log) {
       LogTruth truth;
@@ -67,19 +81,26 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
     if (cfg.on_frame) cfg.on_frame(report);
   };
   const StopReason reason = runMission(source, drive, navigator, on_frame);
+  if (stream) {
+    // The period simulated after the last frame ran with the command before the
+    // stop; the stop is in force from here on.
+    stream->finish();
+    sim.setCommand({0.0, 0.0});
+  }
   // Let the robot come to rest on the last command (a stop) before measuring.
   for (int i = 0; i < 20; ++i) sim.advance(0.01);
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   SimMissionResult result;
   result.stop_reason = reason;
-  result.collided = collided;
+  result.collided = collided || sim.collided();  // also while coming to rest
   // The final errors are measured on the robot at rest.
   NavigationStepReport rest;
   rest.timestamp = sim.time();
-  evaluator.add(rest, sim.groundTruthPose(), drive.odometry());
+  evaluator.add(rest, sim.groundTruthPose(), sim.odometry());
   result.summary = evaluator.summarize(navigator, cfg.goal_key, wall);
   result.summary.camera = cfg.nav_rig.name;
+  result.summary.command_latency_s = cfg.pipelined ? 1.0 / cfg.simulator.camera_rate : 0.0;
 
   if (!cfg.out_dir.empty()) {
     log->close();

@@ -79,6 +79,7 @@ TrialsSummary summarizeTrials(const std::vector<TrialResult>& results, const Tri
   s.heading_tolerance_deg = options.heading_tolerance * kRadToDeg;
   s.seed = options.seed;
   s.jobs = options.jobs;
+  s.pipelined = options.pipelined;
   s.wall_time_s = wall_time_s;
   std::vector<double> pos, head, rpos, rhead, frame;
   for (const TrialResult& r : results) {
@@ -129,6 +130,7 @@ std::string TrialsSummary::toJson() const {
   for (const auto& [reason, n] : failure_reasons) j["failure_reasons"][reason] = n;
   j["seed"] = seed;
   j["jobs"] = jobs;
+  j["pipelined"] = pipelined;
   j["camera"] = camera;
   j["wall_time_s"] = wall_time_s;
   return j.dump(2);

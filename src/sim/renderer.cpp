@@ -772,6 +772,10 @@ cv::Mat Renderer::renderGray(const vpHomogeneousMatrix& wMc, const std::vector<R
   return impl_->render(wMc, extra, true);
 }
 
+void Renderer::releaseContext() {
+  if (impl_->ctx && OSMesaGetCurrentContext() == impl_->ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+}
+
 const CentralCamera& Renderer::camera() const { return impl_->camera; }
 const RendererOptions& Renderer::options() const { return impl_->opt; }
 int Renderer::cubeFaceSize() const { return impl_->use_cube ? impl_->face : 0; }

@@ -33,6 +33,7 @@ set(cl_cases
   "calibration_error_perspective:ClosedLoop.PerspectiveCalibrationError:teach_perspective"
   "calibration_error_catadioptric:ClosedLoop.CatadioptricCalibrationError:teach_catadioptric"
   "pattern_tracker:ClosedLoop.PatternTracker:teach_perspective"
+  "command_latency:ClosedLoop.CommandLatency:teach_perspective"
   "groundtruth_independence:ClosedLoop.GroundTruthIndependence:teach_perspective"
   "bearing_baseline:ClosedLoop.BearingBaseline:teach_perspective"
   "bad_inputs:ClosedLoop.BadInputs:teach_perspective")

@@ -121,6 +121,18 @@ TEST(ClosedLoop, CatadioptricCalibrationError) {
   checkMission(r.summary, 0.03, 1.5, 0.0);
 }
 
+// One camera period of command latency (the next frame simulated while the
+// navigator works, as a robot that sends its command after processing the
+// image): the same bounds as without.
+TEST(ClosedLoop, CommandLatency) {
+  RunResult r = navigate("--memory " + quote(memory("perspective")) + " --pipelined",
+                         kWork + "/run_perspective_latency");
+  printFigures("perspective, one frame of command latency", r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NEAR(r.summary.value("command_latency_s", -1.0), 1.0 / 30, 1e-9);
+  checkMission(r.summary, 0.02, 1.0, 0.10);
+}
+
 TEST(ClosedLoop, PatternTracker) {
   RunResult r = navigate("--memory " + quote(memory("perspective")) + " --tracker pattern",
                          kWork + "/run_pattern");

@@ -4,3 +4,4 @@ vmnav_add_test(NAME sim_render_test SOURCES render_test.cpp LABELS unit LIBS vmn
 vmnav_add_test(NAME sim_physics_test SOURCES physics_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_determinism_test SOURCES determinism_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_driver_test SOURCES driver_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+vmnav_add_test(NAME sim_pipelined_test SOURCES pipelined_sim_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)

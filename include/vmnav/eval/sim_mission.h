@@ -31,6 +31,12 @@ struct SimMissionConfig {
   std::string out_dir;  ///< where outputs go; empty: none written
   bool write_plots = true;  ///< also write errors.png and trajectory.png
   std::string video_path;  ///< empty: no video
+  /// Simulate the next frame while the navigator processes the current one
+  /// (PipelinedSimStream): each command acts one camera period after the frame
+  /// it was computed from, as on a robot whose commands leave after its image
+  /// processing. false (default): the simulation waits for each command, which
+  /// acts at once (no latency).
+  bool pipelined = false;
   /// Called every frame (progress display); may be empty.
   std::function<void(const NavigationStepReport&)> on_frame;
 };

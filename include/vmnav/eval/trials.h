@@ -116,6 +116,8 @@ struct TrialInputs {
 struct TrialsOptions {
   int trials = 50;           ///< number of trials (indices 0 .. trials-1)
   int jobs = 1;              ///< trials run in parallel, one thread and one simulator each
+  /// Each mission simulates its next frame while navigating (SimMissionConfig::pipelined).
+  bool pipelined = false;
   std::uint64_t seed = 1;    ///< base seed
   /// Run only these trial indices (each in [0, trials)); empty: all. A trial gives
   /// the same result whether it runs alone or among the others.

@@ -44,6 +44,7 @@ struct TrialsSummary {
   std::map<std::string, int> failure_reasons;  ///< failure reason -> number of trials
   std::uint64_t seed = 0;   ///< base seed
   int jobs = 0;             ///< threads used
+  bool pipelined = false;   ///< missions simulated with one frame of command latency
   std::string camera;       ///< the camera's name
   double wall_time_s = 0.0; ///< whole run (s)
   /// As JSON text.

@@ -81,6 +81,10 @@ class Renderer {
   int cubeFaceSize() const;
   /// Number of cube faces rendered per frame (0 for a direct perspective render).
   int cubeFacesUsed() const;
+  /// Releases the renderer's GL context from the calling thread when it is
+  /// current there, so that another thread can render (a GL context is current
+  /// in one thread at a time; rendering makes it current in the calling thread).
+  void releaseContext();
 
  private:
   struct Impl;
