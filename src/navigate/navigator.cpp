@@ -193,7 +193,7 @@ struct Navigator::Impl {
   std::vector<cv::Point2f> goal_floor_px;
   cv::Mat view;
   double floor_view_shift = -1.0;  // median (m), -1: not checked
-  int floor_view_found = 0;
+  int floor_view_found = -1;  // floor patches found by the last goal check; -1: not checked
   bool floor_view_registered = false;  // the failed check registered the floor: floor_view_state
   PlanarState floor_view_state;
   int goal_attempts = 0;      // retreats started so far
@@ -327,6 +327,8 @@ double Navigator::switchDistance() const {
 bool Navigator::withinGoalTolerance(const PlanarState& state, bool check_image) {
   Impl& im = *impl_;
   im.floor_view_registered = false;
+  im.floor_view_found = -1;
+  im.floor_view_shift = -1.0;
   const bool within = std::abs(state.s) <= options_.goal_longitudinal_tolerance &&
                       std::abs(state.y) <= options_.goal_lateral_tolerance;
   if (!check_image) return within;
@@ -372,7 +374,7 @@ void Navigator::retryOrMiss(const PlanarState& estimate, NavigationStepReport& r
   const PlanarState state = im.floor_view_registered ? im.floor_view_state : estimate;
   std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) +
                     " m, image shift off the floor " + formatValue(im.off_floor_shift) + " px";
-  if (!im.goal_floor_px.empty() && options_.goal_max_floor_shift > 0)
+  if (!im.goal_floor_px.empty() && options_.goal_max_floor_shift > 0 && im.floor_view_found >= 0)
     off += ", floor patches found " + std::to_string(im.floor_view_found) + " of " +
            std::to_string(im.goal_floor_px.size()) +
            (im.floor_view_shift >= 0 ? ", moved " + formatValue(im.floor_view_shift) + " m" : std::string());
@@ -426,9 +428,12 @@ void Navigator::checkBlocked(NavigationStepReport& report, double dt) {
 
 void Navigator::onGoalStop(const PlanarState& state, double timestamp, NavigationStepReport& report) {
   Impl& im = *impl_;
-  // Before the in-place turn the heading error still shifts the image: the image
-  // check waits for the final decision, unless there is no turn.
-  if (!withinGoalTolerance(state, options_.final_heading_tolerance <= 0)) {
+  // Without an in-place turn the decision is taken now. Otherwise it waits for
+  // the turn, even when this estimate is outside the tolerances: before the turn
+  // the heading error rotates and shifts the view, so the goal check on the
+  // floor, which measures the translation without the estimate (and corrects an
+  // estimate locked off the truth), can only run after it.
+  if (options_.final_heading_tolerance <= 0 && !withinGoalTolerance(state, true)) {
     retryOrMiss(state, report);
     return;
   }
