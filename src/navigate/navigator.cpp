@@ -196,6 +196,7 @@ struct Navigator::Impl {
   int floor_view_found = -1;  // floor patches found by the last goal check; -1: not checked
   bool floor_view_registered = false;  // the failed check registered the floor: floor_view_state
   PlanarState floor_view_state;
+  Odometry odometry;          // of the frame being processed
   int goal_attempts = 0;      // retreats started so far
   // The estimates rejected since the last accepted one, grouped by their offset
   // from the reference state (the prediction carried by odometry, else the last
@@ -310,6 +311,12 @@ void Navigator::setTarget(int route_position) {
     if (std::abs(turn) >= options_.min_turn && chord > 0.05)
       impl_->curvature = 2.0 * std::sin(turn / 2.0) / chord;
   }
+}
+
+double Navigator::tooEarlyTravel(const Odometry& odometry) const {
+  if (options_.min_progress_fraction <= 0 || !linkedToPrevious(route_pos_)) return -1.0;
+  const double travelled = std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
+  return travelled < options_.min_progress_fraction * target_odometric_distance_ ? travelled : -1.0;
 }
 
 bool Navigator::linkedToPrevious(int route_position) const {
@@ -565,7 +572,11 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
       it = families.insert(families.end(), Impl::RejectedFamily{});
     }
     it->offset = offset;
-    if (++it->count >= options_.gate_override_frames) return false;
+    // A family that puts the robot on the target before the wheels could have
+    // got there is a consistent wrong plane, not a genuine change: it never
+    // overrides the gates.
+    const bool too_early = est.state.s > -switchDistance() && tooEarlyTravel(impl_->odometry) >= 0;
+    if (++it->count >= options_.gate_override_frames && !too_early) return false;
     report.event += std::string(report.event.empty() ? "" : "; ") + "estimate rejected (" + why + ")";
     return true;
   };
@@ -702,6 +713,7 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
     return finish();
   }
 
+  impl_->odometry = odometry;
   bool ok = measure(frame.image, report);
   Impl& im = *impl_;
   auto updatePrediction = [&]() {
@@ -740,17 +752,14 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
       const double sd = switchDistance();
       const bool dead_reckoning = !ok && im.canDeadReckon(options_);
       reached = (ok && report.state.s > -sd) || (dead_reckoning && im.pred.x() > -sd);
-      if (reached && options_.min_progress_fraction > 0 && linkedToPrevious(route_pos_)) {
-        // Plausibility: a key image linked to the previous one by the taught
-        // odometry is not reached before the wheels have covered a good part of
-        // that distance (a wrong plane or scale would pass several at once).
-        const double travelled =
-            std::hypot(odometry.x - target_odometry_start_.x, odometry.y - target_odometry_start_.y);
-        if (travelled < options_.min_progress_fraction * target_odometric_distance_) {
-          reached = false;
-          report.event += std::string(report.event.empty() ? "" : "; ") + "switch refused (odometry: " +
-                          formatValue(travelled) + " m of " + formatValue(target_odometric_distance_) + " m)";
-        }
+      // Plausibility: a key image linked to the previous one by the taught
+      // odometry is not reached before the wheels have covered a good part of
+      // that distance (a wrong plane or scale would pass several at once).
+      const double travelled = reached ? tooEarlyTravel(odometry) : -1.0;
+      if (travelled >= 0) {
+        reached = false;
+        report.event += std::string(report.event.empty() ? "" : "; ") + "switch refused (odometry: " +
+                        formatValue(travelled) + " m of " + formatValue(target_odometric_distance_) + " m)";
       }
     } else {
       const double travelled =

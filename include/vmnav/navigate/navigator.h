@@ -292,6 +292,11 @@ class Navigator {
   /// with the floor's homography for the predicted state.
   void guideOnFloor();
   void setTarget(int route_position);
+  /// The distance the wheels covered since the current target was set (m), when
+  /// the target is linked to the previous one by the taught odometry and that is
+  /// less than NavigatorOptions::min_progress_fraction of the taught distance
+  /// between them: the target cannot be reached yet. Else a negative value.
+  double tooEarlyTravel(const Odometry& odometry) const;
   bool measure(const cv::Mat& image, NavigationStepReport& report);
   VelocityCommand bearingCommand(const NavigationStepReport& report, const Odometry& odometry, bool final_target,
                                  bool& reached);
