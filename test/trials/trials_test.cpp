@@ -102,7 +102,8 @@ nlohmann::json readJson(const std::string& path) {
 }
 
 /// The safety properties and the outputs of a run of `n` trials.
-void checkSafety(const std::string& out, int n) {
+/// `indices`: the trial indices expected, in order (empty: 0 .. n-1).
+void checkSafety(const std::string& out, int n, const std::vector<int>& indices = {}) {
   const Csv csv = readCsv(out + "/trials.csv");
   ASSERT_EQ(static_cast<int>(csv.rows.size()), n) << "one row per trial";
   const std::set<std::string> named = {"false_success", "collision",     "lost",        "timeout",
@@ -112,7 +113,7 @@ void checkSafety(const std::string& out, int n) {
   for (int i = 0; i < n; ++i) {
     const Row& r = csv.rows[i];
     SCOPED_TRACE("trial " + r.at("index"));
-    EXPECT_EQ(static_cast<int>(num(r, "index")), i);
+    EXPECT_EQ(static_cast<int>(num(r, "index")), indices.empty() ? i : indices[i]);
     EXPECT_EQ(num(r, "non_finite_commands"), 0.0);
     EXPECT_EQ(num(r, "commands_over_limits"), 0.0);
     // NavigatorOptions defaults: speed 0.2 m/s, |omega| <= 0.6 rad/s.
@@ -223,6 +224,24 @@ TEST(Trials, PerspectiveSuccessRate) {
   checkSafety(out, n);
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_GE(s.value("success_rate", 0.0), 0.98) << n << " trials";
+}
+
+// Catadioptric trials of seed 1 that failed before, each on a wrong estimate
+// that the gates let through, must now succeed:
+//  8 (P0:1 -> P1:7) passed three key images of a turn in one frame and stopped
+//    blocked 79 cm off (the progress check could not refuse close key images);
+// 16 (P0:3 -> P1:7) stopped goal_missed 12 cm off on an estimate locked 10 cm
+//    off, deciding before the in-place turn, when the floor check cannot run;
+// 22 (P0:2 -> P2:4) took a consistent wrong plane 0.9 m from the prediction,
+//    dead-reckoned across a junction and stopped goal_missed 1.6 m off.
+TEST(Trials, CatadioptricRegressions) {
+  const std::string memory = kClDir + "/memory_catadioptric";
+  ASSERT_TRUE(fs::exists(memory));
+  const std::string out = kWork + "/regressions_catadioptric";
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22 --jobs 2 --seed 1", out), 0);
+  checkSafety(out, 3, {8, 16, 22});
+  const nlohmann::json s = readJson(out + "/summary.json");
+  EXPECT_EQ(s.value("successes", -1), 3);
 }
 
 }  // namespace
