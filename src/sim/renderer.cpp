@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <list>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -106,6 +107,19 @@ void RendererOptions::validate() const {
   if (!bad.empty()) throw InputError("RendererOptions", "", "bad values: " + bad);
 }
 
+namespace {
+
+/// Serializes the creation and destruction of GL contexts and the upload of the
+/// scenes across threads. Contexts render in parallel (one per thread), but two
+/// simulators set up or torn down at once in the same process are a path Mesa
+/// exercises little; it costs nothing, as it happens once per simulator.
+std::mutex& contextLifecycleMutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
 struct Renderer::Impl {
   World world;
   CentralCamera camera;
@@ -183,11 +197,16 @@ struct Renderer::Impl {
 
   ~Impl() {
     if (!ctx) return;
+    std::lock_guard<std::mutex> lock(contextLifecycleMutex());
     makeCurrent();
     for (const Item& it : items)
       if (it.list) gl.DeleteLists(it.list, 1);
     if (!textures.empty()) gl.DeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
     if (pattern) gl.DeleteTextures(1, &pattern);
+    // Destroyed once no thread has it current: a destroyed context left current
+    // would be what OSMesaGetCurrentContext() reports, and a new context at the
+    // same address would then skip its makeCurrent().
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx);
   }
 
@@ -752,6 +771,7 @@ Renderer::Renderer(const World& world, const CentralCamera& camera, const Render
     m.buf_h = camera.height();
   }
   m.buffer.assign(static_cast<std::size_t>(m.buf_w) * m.buf_h * 4, 0);
+  std::lock_guard<std::mutex> lock(contextLifecycleMutex());
   const int attribs[] = {OSMESA_FORMAT, OSMESA_BGRA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
                          OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   m.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
