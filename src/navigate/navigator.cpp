@@ -348,9 +348,7 @@ bool Navigator::withinGoalTolerance(const PlanarState& state, bool check_image) 
 
 bool Navigator::floorViewAgrees() {
   Impl& im = *impl_;
-  im.floor_view_shift = -1.0;
-  im.floor_view_found = 0;
-  im.floor_view_registered = false;
+  im.floor_view_found = 0;  // checked (withinGoalTolerance reset the rest)
   const int n = static_cast<int>(im.goal_floor_px.size());
   if (options_.goal_max_floor_shift <= 0 || n < options_.goal_min_floor_patches || im.view.empty()) return true;
   const KeyImage& key = memory_.keyImage(route_.steps[route_pos_].key_id);

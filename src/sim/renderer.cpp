@@ -206,8 +206,13 @@ struct Renderer::Impl {
     // Destroyed once no thread has it current: a destroyed context left current
     // would be what OSMesaGetCurrentContext() reports, and a new context at the
     // same address would then skip its makeCurrent().
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    release();
     OSMesaDestroyContext(ctx);
+  }
+
+  /// Unbinds the context from the calling thread when it is current there.
+  void release() {
+    if (ctx && OSMesaGetCurrentContext() == ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   }
 
   void makeCurrent() {
@@ -792,9 +797,7 @@ cv::Mat Renderer::renderGray(const vpHomogeneousMatrix& wMc, const std::vector<R
   return impl_->render(wMc, extra, true);
 }
 
-void Renderer::releaseContext() {
-  if (impl_->ctx && OSMesaGetCurrentContext() == impl_->ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-}
+void Renderer::releaseContext() { impl_->release(); }
 
 const CentralCamera& Renderer::camera() const { return impl_->camera; }
 const RendererOptions& Renderer::options() const { return impl_->opt; }

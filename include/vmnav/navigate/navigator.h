@@ -277,7 +277,8 @@ class Navigator {
   /// goal_max_floor_shift).
   bool withinGoalTolerance(const PlanarState& state, bool check_image);
   /// The goal check on the floor patches (goal_max_floor_shift) of the last
-  /// measured view; fills the Impl's floor_view_shift for the messages.
+  /// measured view; fills the Impl's floor_view_shift for the messages. Called by
+  /// withinGoalTolerance() only, which resets those figures first.
   bool floorViewAgrees();
   /// Starts a retreat (goal_retries left) or stops with kGoalMissed; `why` for the event.
   void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
