@@ -12,6 +12,8 @@ function(vmnav_add_app target)
     target_link_libraries(${target} PRIVATE vmnav::sim)
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  # Function names in the call stack that a fatal signal prints (app_util.h).
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
   install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 file(GLOB app_dirs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -2,9 +2,14 @@
 // Helpers shared by vmnav's apps: error handling around main, parsing of option
 // values, progress on stderr. Header-only, private to apps/.
 
+#include <execinfo.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -19,9 +24,49 @@
 
 namespace vmnav::app {
 
+namespace detail {
+
+inline char crash_name[64] = "vmnav";
+
+/// On a fatal signal: one line naming the app and the signal, the call stack
+/// (addresses as library+offset, enough to find the function), then the default
+/// action, so the exit status still tells the signal.
+inline void onFatalSignal(int sig) {
+  char line[160];
+  const int n = std::snprintf(line, sizeof line, "%s: fatal signal %d (%s); call stack:\n", crash_name, sig,
+                              strsignal(sig));
+  if (n > 0) (void)!write(STDERR_FILENO, line, static_cast<std::size_t>(std::min<int>(n, sizeof line - 1)));
+  void* frames[64];
+  backtrace_symbols_fd(frames, backtrace(frames, 64), STDERR_FILENO);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+/// Installs onFatalSignal for SIGSEGV, SIGBUS, SIGFPE, SIGILL and SIGABRT, on an
+/// alternate stack (a stack overflow is reported too).
+inline void installCrashReport(const char* name) {
+  std::snprintf(crash_name, sizeof crash_name, "%s", name);
+  void* warm[1];
+  (void)backtrace(warm, 1);  // loads the unwinder now, not inside the handler
+  static std::vector<char> alt_stack(1 << 16);
+  stack_t ss{};
+  ss.ss_sp = alt_stack.data();
+  ss.ss_size = alt_stack.size();
+  sigaltstack(&ss, nullptr);
+  struct sigaction sa {};
+  sa.sa_handler = onFatalSignal;
+  sa.sa_flags = SA_ONSTACK | SA_RESETHAND;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(sig, &sa, nullptr);
+}
+
+}  // namespace detail
+
 /// Runs `body` and maps failures to exit codes: InputError and option errors → 2
 /// with one line on stderr; other exceptions → 1 (an internal error, reported).
+/// A fatal signal prints the call stack on stderr and keeps its exit status.
 inline int guardedMain(const char* name, const std::function<int()>& body) {
+  detail::installCrashReport(name);
   try {
     return body();
   } catch (const InputError& e) {

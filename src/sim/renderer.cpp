@@ -109,11 +109,21 @@ void RendererOptions::validate() const {
 
 namespace {
 
-/// Serializes the creation and destruction of GL contexts and the upload of the
-/// scenes across threads. Contexts render in parallel (one per thread), but two
-/// simulators set up or torn down at once in the same process are a path Mesa
-/// exercises little; it costs nothing, as it happens once per simulator.
-std::mutex& contextLifecycleMutex() {
+/// Serializes every call into Mesa from this process: context creation, scene
+/// upload, drawing, read-back and destruction.
+///
+/// Contexts of one process share llvmpipe's screen, and Mesa 22.3 (Debian 12)
+/// reads the scenes of *every* context of the screen, without their owners'
+/// synchronization, whenever any context maps a resource
+/// (`llvmpipe_flush_resource`: each texture upload and each read-back into the
+/// client buffer). A context binning or recycling a scene in another thread at
+/// that moment leaves a dangling block in the scene's resource list, and the
+/// reader faults in `lp_scene_is_resource_referenced` (a general protection fault
+/// in libOSMesa seen in parallel trials). Rasterization is already serialized
+/// across contexts by llvmpipe's shared rasterizer, so the lock costs little:
+/// the per-frame work outside Mesa (occlusion culling, the cube-map resampling,
+/// colour conversion) stays parallel.
+std::mutex& glMutex() {
   static std::mutex m;
   return m;
 }
@@ -197,7 +207,7 @@ struct Renderer::Impl {
 
   ~Impl() {
     if (!ctx) return;
-    std::lock_guard<std::mutex> lock(contextLifecycleMutex());
+    std::lock_guard<std::mutex> lock(glMutex());
     makeCurrent();
     for (const Item& it : items)
       if (it.list) gl.DeleteLists(it.list, 1);
@@ -210,7 +220,8 @@ struct Renderer::Impl {
     OSMesaDestroyContext(ctx);
   }
 
-  /// Unbinds the context from the calling thread when it is current there.
+  /// Unbinds the context from the calling thread when it is current there
+  /// (the caller holds glMutex()).
   void release() {
     if (ctx && OSMesaGetCurrentContext() == ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   }
@@ -738,21 +749,27 @@ struct Renderer::Impl {
 
   /// Renders; `gray` selects 8-bit gray (else BGR) output.
   cv::Mat render(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra, bool gray) {
-    if (OSMesaGetCurrentContext() != ctx) makeCurrent();
     updateOcclusion(Vec3(wMc[0][3], wMc[1][3], wMc[2][3]));
-    cv::Mat out;
-    if (use_cube) {
-      renderCube(wMc, extra);
-      return resample(gray);
+    {
+      // Drawn and read back into `buffer` (by glFinish) under the lock; the
+      // buffer is this renderer's own, so what follows needs no lock.
+      std::lock_guard<std::mutex> lock(glMutex());
+      if (OSMesaGetCurrentContext() != ctx) makeCurrent();
+      if (use_cube) {
+        renderCube(wMc, extra);
+      } else {
+        const auto& p = camera.parameters();
+        gl.Viewport(0, 0, buf_w, buf_h);
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        const double xmax = 1.05 * (std::max(p.u0 + 0.5, buf_w - 0.5 - p.u0) + std::abs(p.s)) / p.gx;
+        const double ymax = 1.05 * std::max(p.v0 + 0.5, buf_h - 0.5 - p.v0) / p.gy;
+        drawView(projectionFromK(p.gx, p.gy, p.s, p.u0, p.v0, buf_w, buf_h, opt.near_clip, opt.far_clip),
+                 wMc.inverse(), xmax, ymax, extra);
+        gl.Finish();
+      }
     }
-    const auto& p = camera.parameters();
-    gl.Viewport(0, 0, buf_w, buf_h);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    const double xmax = 1.05 * (std::max(p.u0 + 0.5, buf_w - 0.5 - p.u0) + std::abs(p.s)) / p.gx;
-    const double ymax = 1.05 * std::max(p.v0 + 0.5, buf_h - 0.5 - p.v0) / p.gy;
-    drawView(projectionFromK(p.gx, p.gy, p.s, p.u0, p.v0, buf_w, buf_h, opt.near_clip, opt.far_clip),
-             wMc.inverse(), xmax, ymax, extra);
-    gl.Finish();
+    if (use_cube) return resample(gray);
+    cv::Mat out;
     const cv::Mat bgra(buf_h, buf_w, CV_8UC4, buffer.data());
     cv::cvtColor(bgra, out, gray ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGRA2BGR);
     return out;
@@ -776,7 +793,7 @@ Renderer::Renderer(const World& world, const CentralCamera& camera, const Render
     m.buf_h = camera.height();
   }
   m.buffer.assign(static_cast<std::size_t>(m.buf_w) * m.buf_h * 4, 0);
-  std::lock_guard<std::mutex> lock(contextLifecycleMutex());
+  std::lock_guard<std::mutex> lock(glMutex());
   const int attribs[] = {OSMESA_FORMAT, OSMESA_BGRA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
                          OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   m.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
@@ -797,7 +814,10 @@ cv::Mat Renderer::renderGray(const vpHomogeneousMatrix& wMc, const std::vector<R
   return impl_->render(wMc, extra, true);
 }
 
-void Renderer::releaseContext() { impl_->release(); }
+void Renderer::releaseContext() {
+  std::lock_guard<std::mutex> lock(glMutex());
+  impl_->release();
+}
 
 const CentralCamera& Renderer::camera() const { return impl_->camera; }
 const RendererOptions& Renderer::options() const { return impl_->opt; }

@@ -44,6 +44,7 @@ set(trials_cases
   "safety_perspective:Trials.PerspectiveSafetyAndDeterminism:teach_perspective:600"
   "safety_catadioptric:Trials.CatadioptricSafetyAndDeterminism:teach_catadioptric:900"
   "bad_inputs:Trials.BadInputsExitWith2AndLeaveTheOutput:teach_perspective:300"
+  "fatal_signal:Trials.FatalSignalPrintsTheCallStack:teach_perspective:120"
   "acceptance_perspective:Trials.PerspectiveSuccessRate:teach_perspective:5400"
   "regressions_catadioptric:Trials.CatadioptricRegressions:teach_catadioptric:1200")
 # acceptance_perspective runs the first 8 trials of seed 1 (every one must

@@ -208,6 +208,29 @@ TEST(Trials, BadInputsExitWith2AndLeaveTheOutput) {
   }
 }
 
+// A crash is reported, not hidden: a fatal signal prints the app's name, the
+// signal and a call stack with function names on stderr, and the exit status
+// still tells the signal (128 + 11 from the shell).
+TEST(Trials, FatalSignalPrintsTheCallStack) {
+  const std::string out = kWork + "/fatal_signal";
+  fs::remove_all(out);
+  const std::string memory = kClDir + "/memory_perspective";
+  const std::string cmd = "sh -c " + quote(std::string(VMNAV_TRIALS_BIN) + " --memory \"" + memory +
+                                           "\" --trials 1 --out \"" + out + "\" 2> \"" + out +
+                                           ".stderr\" > /dev/null & p=$!; sleep 3; kill -SEGV $p; wait $p");
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 128 + 11);
+  std::ifstream in(out + ".stderr");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string err = ss.str();
+  std::cout << err.substr(0, 2000);
+  EXPECT_NE(err.find("vmnav-trials: fatal signal 11 (Segmentation fault); call stack:"), std::string::npos);
+  EXPECT_NE(err.find("onFatalSignal"), std::string::npos) << "no function names in the call stack";
+  fs::remove_all(out + ".partial");  // what the killed run left (its output is never half-written)
+}
+
 // The acceptance of the issue: >= 98 % of 50 missions within 3 cm and 1.5 deg.
 // The acceptance of the reliability issue: >= 98 % of the missions within 3 cm
 // and 1.5 deg. The first VMNAV_ACCEPTANCE_TRIALS trials of seed 1 (default 8,

@@ -56,7 +56,11 @@ struct RenderBox {
 /// black (0).
 ///
 /// Each Renderer owns an OSMesa context (creation takes tens of ms); reuse it.
-/// A Renderer may be used from one thread at a time.
+/// A Renderer may be used from one thread at a time. Renderers in different
+/// threads are safe together: their calls into Mesa (creation, drawing and
+/// read-back, destruction) take one process-wide lock, as Mesa's llvmpipe reads
+/// the other contexts' state unsynchronized; the work outside Mesa (culling,
+/// the cube-map resampling, colour conversion) runs in parallel.
 class Renderer {
  public:
   /// Builds the GL scene (textures, baked lighting). Throws InputError on bad
