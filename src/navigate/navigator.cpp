@@ -168,6 +168,7 @@ void NavigatorOptions::validate() const {
   control.validate();
   homography.validate();
   localizer.validate();
+  route_start.validate();
   goal_patches.validate();
 }
 
@@ -495,20 +496,23 @@ bool Navigator::localizeAndPlan(const cv::Mat& image, NavigationStepReport& repo
     report.event = "localization: no key image found";
     return false;
   }
-  Route route = memory_.planRoute(loc.key_id, goal_);
-  if (!route.found) {
+  RouteStart start = chooseRouteStart(memory_, loc, goal_, options_.route_start);
+  if (!start.route.found) {
     stopWith(StopReason::kUnreachableGoal, report,
              "no route from key image " + std::to_string(loc.key_id) + " to goal " + std::to_string(goal_) +
-                 ": " + route.reason);
+                 ": " + start.route.reason);
     return false;
   }
-  route_ = std::move(route);
+  route_ = std::move(start.route);
   impl_->have_pred = false;
   impl_->aligning = false;
   impl_->retreating = false;
   std::ostringstream os;
-  os << "localized at key image " << loc.key_id << " (score " << loc.score << "), route of " << route_.size()
-     << " key images";
+  os << "localized at key image " << loc.key_id << " (score " << loc.score << ")";
+  if (start.changed)
+    os << ", route from key image " << start.key_id << " (" << start.alternatives + 1
+       << " near-equal candidates, the cheapest route)";
+  os << ", route of " << route_.size() << " key images";
   report.event = os.str();
   report.route_planned = true;
   setTarget(0);

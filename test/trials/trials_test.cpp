@@ -256,15 +256,18 @@ TEST(Trials, PerspectiveSuccessRate) {
 // 16 (P0:3 -> P1:7) stopped goal_missed 12 cm off on an estimate locked 10 cm
 //    off, deciding before the in-place turn, when the floor check cannot run;
 // 22 (P0:2 -> P2:4) took a consistent wrong plane 0.9 m from the prediction,
-//    dead-reckoned across a junction and stopped goal_missed 1.6 m off.
+//    dead-reckoned across a junction and stopped goal_missed 1.6 m off;
+// 48 (P0:20 -> P1:11) was localized at P1:12, the same place taught in the
+//    opposite direction (30 inliers against P0:20's 73, the global score of a
+//    brighter view preferring it), and timed out on the route round the memory.
 TEST(Trials, CatadioptricRegressions) {
   const std::string memory = kClDir + "/memory_catadioptric";
   ASSERT_TRUE(fs::exists(memory));
   const std::string out = kWork + "/regressions_catadioptric";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22 --jobs 2 --seed 1", out), 0);
-  checkSafety(out, 3, {8, 16, 22});
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22,48 --jobs 2 --seed 1", out), 0);
+  checkSafety(out, 4, {8, 16, 22, 48});
   const nlohmann::json s = readJson(out + "/summary.json");
-  EXPECT_EQ(s.value("successes", -1), 3);
+  EXPECT_EQ(s.value("successes", -1), 4);
 }
 
 }  // namespace

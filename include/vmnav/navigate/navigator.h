@@ -17,6 +17,7 @@
 #include "vmnav/geometry/ray_homography.h"
 #include "vmnav/navigate/key_state_estimator.h"
 #include "vmnav/memory/localizer.h"
+#include "vmnav/navigate/route_start.h"
 #include "vmnav/memory/visual_memory.h"
 #include "vmnav/tracking/correspondences.h"
 #include "vmnav/tracking/patch_search.h"
@@ -50,6 +51,9 @@ struct NavigatorOptions {
   BearingControllerOptions bearing;            ///< baseline gains
   RayHomographyOptions homography;             ///< robust estimation
   LocalizerOptions localizer;                  ///< closest key image search
+  /// Where the route starts: the localizer's answer or a near-equally supported
+  /// candidate with a cheaper route (route_start.h).
+  RouteStartOptions route_start;
   int min_correspondences = 20;   ///< fewer homography inliers: no safe estimate this frame
   double max_state_jump = 0.15;   ///< larger frame-to-frame change of s or y: estimate rejected (m)
   double max_heading_jump = 0.15; ///< larger frame-to-frame change of theta: estimate rejected (rad)
