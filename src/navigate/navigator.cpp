@@ -570,7 +570,11 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
     auto it = std::find_if(families.begin(), families.end(),
                            [&](const Impl::RejectedFamily& f) { return close(f.offset, offset); });
     if (it == families.end()) {
-      if (families.size() >= 4) families.erase(families.begin());  // the oldest family
+      // Up to 8 families: on a goal key image whose estimates scatter from frame
+      // to frame, the right family must outlive the wrong ones long enough to
+      // collect gate_override_frames (perspective trial 27 of seed 1 lost it
+      // among 4 and stopped 27 cm short).
+      if (families.size() >= 8) families.erase(families.begin());  // the oldest family
       it = families.insert(families.end(), Impl::RejectedFamily{});
     }
     it->offset = offset;

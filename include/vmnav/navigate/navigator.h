@@ -69,6 +69,7 @@ struct NavigatorOptions {
   /// family of estimates is a genuine change of the state (e.g. after a stop) or
   /// a drifted prediction, even with wrong estimates in between; estimates that
   /// disagree with each other never override the gates (count, >= 1; 1: no gate).
+  /// The 8 most recent families are kept.
   int gate_override_frames = 5;
   /// On a new target, the first estimates are rejected (see gate_override_frames)
   /// when s or y differ from the odometric prediction by more than this (m) ...
