@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstring>
 #include <cstdio>
 #include <exception>
@@ -29,7 +28,7 @@ namespace detail {
 inline char crash_name[64] = "vmnav";
 
 /// On a fatal signal: one line naming the app and the signal, the call stack
-/// (addresses as library+offset, enough to find the function), then the default
+/// (function names where exported, else library+offset), then the default
 /// action, so the exit status still tells the signal.
 inline void onFatalSignal(int sig) {
   char line[160];
@@ -42,8 +41,9 @@ inline void onFatalSignal(int sig) {
   raise(sig);
 }
 
-/// Installs onFatalSignal for SIGSEGV, SIGBUS, SIGFPE, SIGILL and SIGABRT, on an
-/// alternate stack (a stack overflow is reported too).
+/// Installs onFatalSignal for SIGSEGV, SIGBUS, SIGFPE, SIGILL and SIGABRT. The
+/// main thread gets an alternate signal stack, so that its stack overflow is
+/// reported too; other threads run the handler on their own stack.
 inline void installCrashReport(const char* name) {
   std::snprintf(crash_name, sizeof crash_name, "%s", name);
   void* warm[1];

@@ -1,5 +1,6 @@
 #include "vmnav/navigate/route_start.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -27,11 +28,12 @@ RouteStart chooseRouteStart(const VisualMemory& memory, const LocalizationResult
   best.key_id = localization.key_id;
   best.route = memory.planRoute(localization.key_id, goal_id);
   if (!options.enabled) return best;
-  const LocalizationCandidate* answer = nullptr;
-  for (const LocalizationCandidate& c : localization.candidates)
-    if (c.key_id == localization.key_id) answer = &c;
-  if (!answer) return best;
-  for (const LocalizationCandidate& c : localization.candidates) {
+  const auto& cands = localization.candidates;
+  const auto it = std::find_if(cands.begin(), cands.end(),
+                               [&](const LocalizationCandidate& c) { return c.key_id == localization.key_id; });
+  if (it == cands.end()) return best;
+  const LocalizationCandidate* answer = &*it;
+  for (const LocalizationCandidate& c : cands) {
     if (&c == answer || !c.verified) continue;
     if (c.inliers < options.min_inliers || c.inliers < options.inlier_ratio * answer->inliers) continue;
     if (c.global_score < answer->global_score - options.score_margin) continue;

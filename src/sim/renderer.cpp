@@ -119,10 +119,10 @@ namespace {
 /// client buffer). A context binning or recycling a scene in another thread at
 /// that moment leaves a dangling block in the scene's resource list, and the
 /// reader faults in `lp_scene_is_resource_referenced` (a general protection fault
-/// in libOSMesa seen in parallel trials). Rasterization is already serialized
-/// across contexts by llvmpipe's shared rasterizer, so the lock costs little:
-/// the per-frame work outside Mesa (occlusion culling, the cube-map resampling,
-/// colour conversion) stays parallel.
+/// in libOSMesa seen in parallel trials). The per-frame work outside Mesa
+/// (occlusion culling, the cube-map resampling, colour conversion) stays
+/// parallel; two threads rendering perspective and catadioptric views gave as
+/// many frames with the lock as without it.
 std::mutex& glMutex() {
   static std::mutex m;
   return m;
