@@ -72,6 +72,37 @@ void expectInputError(const std::function<void()>& load, const fs::path& file, c
   }
 }
 
+/// Runs `load` as the unprivileged user `nobody` and checks it throws one
+/// InputError naming `file`: root reads any file, so an unreadable file is only
+/// unreadable to another user. As a non-root user, runs it in this process.
+void expectInputErrorUnprivileged(const std::function<void()>& load, const fs::path& file) {
+  if (geteuid() != 0) {
+    expectInputError(load, file);
+    return;
+  }
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0) << "fork failed";
+  if (pid == 0) {
+    // Child: codes 0 (the expected error), 3 (loaded), 4 (message does not name
+    // the file or is not one line), 5 (another exception), 6 (could not drop root).
+    if (setgid(65534) != 0 || setuid(65534) != 0) _exit(6);
+    try {
+      load();
+      _exit(3);
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      _exit(msg.find(file.filename().string()) != std::string::npos && msg.find('\n') == std::string::npos ? 0 : 4);
+    } catch (...) {
+      _exit(5);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "the unprivileged load died with signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "as nobody: 3 loaded, 4 message does not name " << file
+                                    << " or is not one line, 5 not an InputError, 6 could not drop root";
+}
+
 /// The loaders under test, each taking a file path.
 void loadCamera(const fs::path& p) { loadCameraRig(p.string()); }
 void loadWorldFile(const fs::path& p) { loadWorld(p.string()); }
@@ -127,12 +158,12 @@ void commonCases(const std::string& name, const fs::path& valid, const std::stri
     fs::create_directories(f);
     expectInputError([&] { load(f); }, f);
   }
-  if (geteuid() != 0) {  // root reads anything
+  {
     SCOPED_TRACE("unreadable");
     const fs::path f = dir / ("unreadable" + ext);
     writeText(f, text);
     fs::permissions(f, fs::perms::none);
-    expectInputError([&] { load(f); }, f);
+    expectInputErrorUnprivileged([&] { load(f); }, f);
     fs::permissions(f, fs::perms::owner_all);
   }
 }
@@ -311,9 +342,12 @@ TEST(BadFiles, Memory) {
         fs::remove_all(m);
         writeText(m, "memory.yaml");
       }, "");
-  if (geteuid() != 0) {
-    bad("unreadable image", [](const fs::path& m) { fs::permissions(m / "keys" / "000001.png", fs::perms::none); },
-        "keys/000001.png");
+  {
+    SCOPED_TRACE("unreadable image");
+    const fs::path m = base / ("case" + std::to_string(n++));
+    fs::copy(valid, m, fs::copy_options::recursive);
+    fs::permissions(m / "keys" / "000001.png", fs::perms::none);
+    expectInputErrorUnprivileged([&] { loadMemory(m.string()); }, m / "keys" / "000001.png");
   }
 }
 
