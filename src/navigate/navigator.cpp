@@ -11,6 +11,7 @@
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/navigate/goal_view_check.h"
 #include "vmnav/navigate/key_state_estimator.h"
+#include "vmnav/navigate/rejected_estimates.h"
 
 namespace vmnav {
 
@@ -147,6 +148,8 @@ void NavigatorOptions::validate() const {
   check(std::isfinite(goal_jump_base) && goal_jump_base > 0, "goal_jump_base", goal_jump_base, "must be > 0 m");
   check(std::isfinite(goal_jump_slope) && goal_jump_slope >= 0, "goal_jump_slope", goal_jump_slope, "must be >= 0");
   check(gate_override_frames >= 1, "gate_override_frames", gate_override_frames, "must be >= 1");
+  check(std::isfinite(max_override_offset) && max_override_offset > 0, "max_override_offset", max_override_offset,
+        "must be > 0 m");
   check(std::isfinite(max_prediction_gap) && max_prediction_gap > 0, "max_prediction_gap", max_prediction_gap,
         "must be > 0 m");
   check(std::isfinite(max_prediction_heading_gap) && max_prediction_heading_gap > 0, "max_prediction_heading_gap",
@@ -201,12 +204,8 @@ struct Navigator::Impl {
   int goal_attempts = 0;      // retreats started so far
   // The estimates rejected since the last accepted one, grouped by their offset
   // from the reference state (the prediction carried by odometry, else the last
-  // estimate): one family of consistent estimates keeps one offset.
-  struct RejectedFamily {
-    PlanarState offset;  // of its latest member
-    int count = 0;
-  };
-  std::vector<RejectedFamily> rejected;
+  // estimate).
+  RejectedEstimates rejected;
   // Dead reckoning between visual estimates: the robot's pose in the target key
   // frame, propagated with wheel odometry.
   bool have_pred = false;
@@ -251,6 +250,10 @@ Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const Nav
   impl_->source = makeCorrespondenceSource(options_.tracker, rig_.camera, options_.homography.seed,
                                             /*all_tracked=*/options_.prefer_floor_plane);
   impl_->localizer = std::make_unique<Localizer>(memory_, options_.localizer);
+  RejectedEstimatesOptions gates;
+  gates.override_frames = options_.gate_override_frames;
+  gates.max_override_offset = options_.max_override_offset;
+  impl_->rejected = RejectedEstimates(gates);
 }
 
 Navigator::~Navigator() = default;
@@ -564,25 +567,11 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
            std::abs(std::remainder(a.theta - b.theta, 2 * M_PI)) <= options_.max_heading_jump;
   };
   auto reject = [&](const PlanarState& ref, const char* why) {
-    const PlanarState offset{est.state.s - ref.s, est.state.y - ref.y,
-                             std::remainder(est.state.theta - ref.theta, 2 * M_PI)};
-    auto& families = impl_->rejected;
-    auto it = std::find_if(families.begin(), families.end(),
-                           [&](const Impl::RejectedFamily& f) { return close(f.offset, offset); });
-    if (it == families.end()) {
-      // Up to 8 families: on a goal key image whose estimates scatter from frame
-      // to frame, the right family must outlive the wrong ones long enough to
-      // collect gate_override_frames (perspective trial 27 of seed 1 lost it
-      // among 4 and stopped 27 cm short).
-      if (families.size() >= 8) families.erase(families.begin());  // the oldest family
-      it = families.insert(families.end(), Impl::RejectedFamily{});
-    }
-    it->offset = offset;
     // A family that puts the robot on the target before the wheels could have
     // got there is a consistent wrong plane, not a genuine change: it never
     // overrides the gates.
     const bool too_early = est.state.s > -switchDistance() && tooEarlyTravel(impl_->odometry) >= 0;
-    if (++it->count >= options_.gate_override_frames && !too_early) return false;
+    if (impl_->rejected.add(est.state, ref, jump, options_.max_heading_jump, !too_early)) return false;
     report.event += std::string(report.event.empty() ? "" : "; ") + "estimate rejected (" + why + ")";
     return true;
   };

@@ -20,6 +20,7 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
   o.gate_override_frames = 0;
   o.goal_max_floor_shift = -0.01;
   o.goal_jump_base = 0.0;
+  o.max_override_offset = 0.0;
   try {
     o.validate();
     FAIL();
@@ -33,6 +34,7 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
     EXPECT_NE(m.find("gate_override_frames"), std::string::npos) << m;
     EXPECT_NE(m.find("goal_max_floor_shift"), std::string::npos) << m;
     EXPECT_NE(m.find("goal_jump_base"), std::string::npos) << m;
+    EXPECT_NE(m.find("max_override_offset"), std::string::npos) << m;
   }
 }
 

@@ -71,6 +71,13 @@ struct NavigatorOptions {
   /// disagree with each other never override the gates (count, >= 1; 1: no gate).
   /// The 8 most recent families are kept.
   int gate_override_frames = 5;
+  /// ... but only a family whose offset from the reference state is at most this
+  /// in s and in y (m, > 0). A larger one is more than a drifted prediction or a
+  /// wrong first estimate explains (see max_prediction_gap, max_dead_reckoning):
+  /// estimates that agree with each other that far off come from a rigid wrong
+  /// match, such as features of an occluder matched to a key image (perspective
+  /// trial 24 of seed 1: families 2.5 m and 2.0 m off overrode the gates).
+  double max_override_offset = 1.0;
   /// On a new target, the first estimates are rejected (see gate_override_frames)
   /// when s or y differ from the odometric prediction by more than this (m) ...
   double max_prediction_gap = 0.3;
