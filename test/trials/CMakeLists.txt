@@ -46,7 +46,8 @@ set(trials_cases
   "bad_inputs:Trials.BadInputsExitWith2AndLeaveTheOutput:teach_perspective:300"
   "fatal_signal:Trials.FatalSignalPrintsTheCallStack:teach_perspective:120"
   "acceptance_perspective:Trials.PerspectiveSuccessRate:teach_perspective:5400"
-  "regressions_catadioptric:Trials.CatadioptricRegressions:teach_catadioptric:1200")
+  "regressions_catadioptric:Trials.CatadioptricRegressions:teach_catadioptric:1200"
+  "regressions_perspective:Trials.PerspectiveRegressions:teach_perspective:600")
 # acceptance_perspective runs the first 8 trials of seed 1 (every one must
 # succeed, >= 98 %); the full run of the reliability issue, 50 trials (about
 # 16 min with 2 jobs on this 2-core machine), is

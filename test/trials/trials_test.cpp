@@ -270,4 +270,22 @@ TEST(Trials, CatadioptricRegressions) {
   EXPECT_EQ(s.value("successes", -1), 4);
 }
 
+// Perspective trials of seed 1 that failed before must now succeed:
+// 24 (P0:22 -> P1:13): while an occluder crossed the view, its features matched
+//    the key image and gave estimates agreeing with each other 2.5 m behind and
+//    2.0 m beside the reference; they overrode the gates, the robot turned away
+//    and was lost (now: farther than max_override_offset, they never override);
+// 27 (P0:24 -> P1:9): the estimates on the goal key image scatter from frame to
+//    frame and the right family was evicted among the 4 kept before it reached
+//    the 5 members that override the gates; it stopped 27 cm short.
+TEST(Trials, PerspectiveRegressions) {
+  const std::string memory = kClDir + "/memory_perspective";
+  ASSERT_TRUE(fs::exists(memory));
+  const std::string out = kWork + "/regressions_perspective";
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 24,27 --jobs 2 --seed 1", out), 0);
+  checkSafety(out, 2, {24, 27});
+  const nlohmann::json s = readJson(out + "/summary.json");
+  EXPECT_EQ(s.value("successes", -1), 2);
+}
+
 }  // namespace
