@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -251,6 +252,12 @@ CentralCamera loadOmnidirCamera(const std::string& path) {
       throw InputError(path, "", "cannot open cv::omnidir calibration file");
   } catch (const cv::Exception& e) {
     throw InputError(path, "", std::string("invalid OpenCV YAML: ") + e.err);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets standard exceptions through: a fuzzed file made it
+    // throw std::length_error (test/fuzz/regressions/camera_yaml/crash-f3a7bbe...).
+    throw InputError(path, "", std::string("invalid OpenCV YAML (") + e.what() + ")");
   }
   try {
     CentralCameraParameters p;
@@ -291,6 +298,10 @@ CentralCamera loadOmnidirCamera(const std::string& path) {
     return CentralCamera(p, path);
   } catch (const cv::Exception& e) {
     throw InputError(path, "", std::string("invalid cv::omnidir calibration: ") + e.err);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path, "", std::string("invalid cv::omnidir calibration (") + e.what() + ")");
   }
 }
 

@@ -50,9 +50,9 @@ set(trials_cases
   "regressions_perspective:Trials.PerspectiveRegressions:teach_perspective:600")
 # acceptance_perspective runs the first 8 trials of seed 1 (every one must
 # succeed, >= 98 %); the full run of the reliability issue, 50 trials (about
-# 16 min with 2 jobs on this 2-core machine), is
+# 25 min with 2 jobs on this 2-core machine), is
 #   VMNAV_ACCEPTANCE_TRIALS=50 ctest -R trials_acceptance_perspective
-# Measured at commit 205821b: 49/50 (98 %), see the README.
+# Measured at commit cba4a20: 50/50 (100 %), see the README.
 set(trials_disabled)
 foreach(c ${trials_cases})
   string(REPLACE ":" ";" parts ${c})

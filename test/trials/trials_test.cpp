@@ -231,11 +231,10 @@ TEST(Trials, FatalSignalPrintsTheCallStack) {
   fs::remove_all(out + ".partial");  // what the killed run left (its output is never half-written)
 }
 
-// The acceptance of the issue: >= 98 % of 50 missions within 3 cm and 1.5 deg.
 // The acceptance of the reliability issue: >= 98 % of the missions within 3 cm
 // and 1.5 deg. The first VMNAV_ACCEPTANCE_TRIALS trials of seed 1 (default 8,
 // about 3 min with 2 jobs: every one must succeed); the full run of the issue is
-// VMNAV_ACCEPTANCE_TRIALS=50 (about 16 min), trial i being the same in both.
+// VMNAV_ACCEPTANCE_TRIALS=50 (about 25 min), trial i being the same in both.
 TEST(Trials, PerspectiveSuccessRate) {
   const std::string memory = kClDir + "/memory_perspective";
   ASSERT_TRUE(fs::exists(memory));
