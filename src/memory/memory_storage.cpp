@@ -375,7 +375,10 @@ void saveMemory(const VisualMemory& m, const std::string& dir_in, const SaveMemo
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw InputError(parent.string(), "", "cannot create directory: " + ec.message());
-  const bool exists = fs::exists(dir);
+  const fs::file_status dir_status = fs::status(dir, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(dir.string(), "", "cannot access: " + ec.message());
+  const bool exists = fs::exists(dir_status);
   if (exists) {
     if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "exists and is not a directory");
     if (!options.overwrite) throw InputError(dir.string(), "", "exists (overwrite disabled)");
@@ -444,10 +447,15 @@ void saveMemory(const VisualMemory& m, const std::string& dir_in, const SaveMemo
 
 VisualMemory loadMemory(const std::string& dir_in) {
   const fs::path dir(dir_in);
-  if (!fs::is_directory(dir)) throw InputError(dir_in, "", "not a directory (a visual memory is a directory)");
+  std::error_code ec;
+  // An inaccessible directory (no search permission on it or a parent) is bad
+  // input too, not an internal error.
+  const fs::file_status dir_status = fs::status(dir, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw InputError(dir_in, "", "cannot access: " + ec.message());
+  if (!fs::is_directory(dir_status)) throw InputError(dir_in, "", "not a directory (a visual memory is a directory)");
   const fs::path index_path = dir / kIndexFile;
   const Yaml y{index_path.string()};
-  std::error_code ec;
   if (!fs::exists(fs::symlink_status(index_path, ec))) throw InputError(y.file, "", "missing: not a visual memory");
   const std::string index_text = yamlio::readTextFile(y.file);
   YAML::Node doc;
@@ -469,7 +477,7 @@ VisualMemory loadMemory(const std::string& dir_in) {
   // Camera.
   const std::string cam_rel = y.text(root, "camera", "");
   const fs::path cam_path = memberFile(dir, cam_rel, y, root["camera"], "camera");
-  if (!fs::is_regular_file(cam_path)) y.fail(root["camera"], "camera", "file '" + cam_path.string() + "' missing");
+  if (!fs::is_regular_file(cam_path, ec)) y.fail(root["camera"], "camera", "file '" + cam_path.string() + "' missing");
   VisualMemory mem(loadCameraRig(cam_path.string()));
   const int W = mem.rig.camera.width(), H = mem.rig.camera.height();
 
@@ -623,7 +631,8 @@ VisualMemory loadMemory(const std::string& dir_in) {
     Entry& e = entries[i];
     try {
       const std::string img_file = e.image.string();
-      if (!fs::is_regular_file(e.image)) throw InputError(img_file, "", "key image " + std::to_string(e.key.id) + ": file missing");
+      std::error_code image_ec;
+      if (!fs::is_regular_file(e.image, image_ec)) throw InputError(img_file, "", "key image " + std::to_string(e.key.id) + ": file missing");
       cv::Mat img = cv::imread(img_file, cv::IMREAD_UNCHANGED);
       if (img.empty()) throw InputError(img_file, "", "unreadable or not an image");
       if (img.type() != CV_8UC1)

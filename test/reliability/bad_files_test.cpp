@@ -72,6 +72,32 @@ void expectInputError(const std::function<void()>& load, const fs::path& file, c
   }
 }
 
+/// A fresh directory under the system's temporary directory, which every user
+/// can reach: the build tree may sit below a directory closed to `nobody`
+/// (then every file in it is unreachable, not just the unreadable one).
+fs::path sharedScratchBase() { return fs::temp_directory_path() / ("vmnav_bad_files_" + std::to_string(getpid())); }
+
+/// Removes the shared scratch directory when the test program exits.
+struct SharedScratchCleanup {
+  ~SharedScratchCleanup() {
+    std::error_code ec;
+    fs::remove_all(sharedScratchBase(), ec);
+  }
+} g_shared_scratch_cleanup;
+
+fs::path sharedScratch(const std::string& name) {
+  const fs::path base = sharedScratchBase();
+  const fs::path p = base / name;
+  std::error_code ec;
+  fs::remove_all(p, ec);
+  fs::create_directories(p);
+  const fs::perms open = fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                         fs::perms::others_read | fs::perms::others_exec;
+  fs::permissions(base, open);
+  fs::permissions(p, open);
+  return p;
+}
+
 /// Runs `load` as the unprivileged user `nobody` and checks it throws one
 /// InputError naming `file`: root reads any file, so an unreadable file is only
 /// unreadable to another user. As a non-root user, runs it in this process.
@@ -160,7 +186,7 @@ void commonCases(const std::string& name, const fs::path& valid, const std::stri
   }
   {
     SCOPED_TRACE("unreadable");
-    const fs::path f = dir / ("unreadable" + ext);
+    const fs::path f = sharedScratch(name + "_unreadable") / ("unreadable" + ext);
     writeText(f, text);
     fs::permissions(f, fs::perms::none);
     expectInputErrorUnprivileged([&] { load(f); }, f);
@@ -344,10 +370,19 @@ TEST(BadFiles, Memory) {
       }, "");
   {
     SCOPED_TRACE("unreadable image");
-    const fs::path m = base / ("case" + std::to_string(n++));
+    const fs::path m = sharedScratch("memory_unreadable") / "memory";
     fs::copy(valid, m, fs::copy_options::recursive);
     fs::permissions(m / "keys" / "000001.png", fs::perms::none);
     expectInputErrorUnprivileged([&] { loadMemory(m.string()); }, m / "keys" / "000001.png");
+  }
+  {
+    SCOPED_TRACE("memory inside a directory the user cannot search");
+    const fs::path closed = sharedScratch("memory_closed") / "closed";
+    fs::create_directories(closed);
+    fs::copy(valid, closed / "memory", fs::copy_options::recursive);
+    fs::permissions(closed, fs::perms::none);
+    expectInputErrorUnprivileged([&] { loadMemory((closed / "memory").string()); }, closed / "memory");
+    fs::permissions(closed, fs::perms::owner_all);
   }
 }
 
