@@ -380,7 +380,7 @@ void saveMemory(const VisualMemory& m, const std::string& dir_in, const SaveMemo
     throw InputError(dir.string(), "", "cannot access: " + ec.message());
   const bool exists = fs::exists(dir_status);
   if (exists) {
-    if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "exists and is not a directory");
+    if (!fs::is_directory(dir_status)) throw InputError(dir.string(), "", "exists and is not a directory");
     if (!options.overwrite) throw InputError(dir.string(), "", "exists (overwrite disabled)");
     if (!fs::exists(dir / kIndexFile) && !fs::is_empty(dir))
       throw InputError(dir.string(), "", "exists and is not a visual memory (no memory.yaml): refusing to replace it");

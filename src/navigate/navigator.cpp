@@ -563,8 +563,7 @@ bool Navigator::measure(const cv::Mat& image, NavigationStepReport& report) {
                                      options_.goal_jump_base + options_.goal_jump_slope * std::abs(impl_->pred.x()))
                           : options_.max_state_jump;
   auto close = [&](const PlanarState& a, const PlanarState& b) {
-    return std::abs(a.s - b.s) <= jump && std::abs(a.y - b.y) <= jump &&
-           std::abs(std::remainder(a.theta - b.theta, 2 * M_PI)) <= options_.max_heading_jump;
+    return statesAgree(a, b, jump, options_.max_heading_jump);
   };
   auto reject = [&](const PlanarState& ref, const char* why) {
     // A family that puts the robot on the target before the wheels could have

@@ -9,6 +9,11 @@
 
 namespace vmnav {
 
+bool statesAgree(const PlanarState& a, const PlanarState& b, double position_tolerance, double heading_tolerance) {
+  return std::abs(a.s - b.s) <= position_tolerance && std::abs(a.y - b.y) <= position_tolerance &&
+         std::abs(std::remainder(a.theta - b.theta, 2 * M_PI)) <= heading_tolerance;
+}
+
 void RejectedEstimatesOptions::validate() const {
   std::ostringstream bad;
   auto add = [&](const char* field, const std::string& value, const char* rule) {
@@ -30,11 +35,7 @@ bool RejectedEstimates::add(const PlanarState& estimate, const PlanarState& refe
                             double heading_tolerance, bool may_override) {
   const PlanarState offset{estimate.s - reference.s, estimate.y - reference.y,
                            std::remainder(estimate.theta - reference.theta, 2 * M_PI)};
-  auto agrees = [&](const Family& f) {
-    return std::abs(f.offset.s - offset.s) <= position_tolerance &&
-           std::abs(f.offset.y - offset.y) <= position_tolerance &&
-           std::abs(std::remainder(f.offset.theta - offset.theta, 2 * M_PI)) <= heading_tolerance;
-  };
+  auto agrees = [&](const Family& f) { return statesAgree(f.offset, offset, position_tolerance, heading_tolerance); };
   auto it = std::find_if(families_.begin(), families_.end(), agrees);
   if (it == families_.end()) {
     if (static_cast<int>(families_.size()) >= options_.max_families) families_.erase(families_.begin());

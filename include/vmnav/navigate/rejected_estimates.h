@@ -21,6 +21,10 @@
 
 namespace vmnav {
 
+/// True when `a` and `b` differ by at most `position_tolerance` in s and in y
+/// (m) and `heading_tolerance` in theta (rad, the difference wrapped to (-pi, pi]).
+bool statesAgree(const PlanarState& a, const PlanarState& b, double position_tolerance, double heading_tolerance);
+
 /// Options of RejectedEstimates.
 struct RejectedEstimatesOptions {
   /// Members a family needs to override the gates (count, >= 1; 1: no gate).
