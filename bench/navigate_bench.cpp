@@ -20,7 +20,7 @@
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/control/chained_form_controller.h"
-#include "vmnav/navigate/goal_view_check.h"
+#include "vmnav/navigate/goal_acceptance.h"
 #include "vmnav/navigate/key_state_estimator.h"
 #include "vmnav/navigate/navigator.h"
 #include "vmnav/sim/pose2d.h"
@@ -88,8 +88,8 @@ const RecordedApproach& approach(const std::string& camera) {
 struct Cycle {
   explicit Cycle(const CameraRig& rig) : options(), controller(options.control) {
     estimator = std::make_unique<KeyStateEstimator>(rig, options.estimatorOptions());
-    source = makeCorrespondenceSource(options.tracker, rig.camera, options.homography.seed,
-                                      /*all_tracked=*/options.prefer_floor_plane);
+    source = makeCorrespondenceSource(options.tracker, rig.camera, options.seed,
+                                      /*all_tracked=*/options.estimator.prefer_floor_plane);
   }
   /// One frame: correspondences, homography and state, control; true with an estimate.
   bool step(const cv::Mat& frame, std::uint64_t index, int* inliers, const RecordedApproach& a) {
@@ -179,7 +179,7 @@ BENCHMARK(BM_NavigateSwitchPerspective)->Unit(benchmark::kMillisecond);
 void BM_NavigateSwitchCatadioptric(benchmark::State& state) { switchBench(state, "catadioptric"); }
 BENCHMARK(BM_NavigateSwitchCatadioptric)->Unit(benchmark::kMillisecond);
 
-/// The goal check on floor patches (goal_view_check.h): the key image's floor
+/// The goal check on floor patches (goal_acceptance.h): the key image's floor
 /// features searched in the last frame of the approach (0.1 m before the key).
 void goalCheckBench(benchmark::State& state, const std::string& camera) {
   const RecordedApproach& a = approach(camera);
@@ -187,10 +187,10 @@ void goalCheckBench(benchmark::State& state, const std::string& camera) {
   key.image = a.key;
   key.features = a.key_features;
   const NavigatorOptions o;
-  const std::vector<cv::Point2f> floor_px = floorFeaturePoints(key, a.rig, o.floor_min_depression);
+  const std::vector<cv::Point2f> floor_px = floorFeaturePoints(key, a.rig, o.estimator.floor_min_depression);
   FloorShift shift;
   for (auto _ : state) {
-    shift = floorShiftFromKey(a.key, floor_px, a.frames.back(), a.rig, o.floor_min_depression, o.goal_patches);
+    shift = floorShiftFromKey(a.key, floor_px, a.frames.back(), a.rig, o.estimator.floor_min_depression, o.goal.patches);
     benchmark::DoNotOptimize(shift);
   }
   state.counters["patches"] = static_cast<double>(shift.candidates);

@@ -1,5 +1,5 @@
 // vmnav-navigate: follow a visual route to a goal key image, in the simulator or
-// on a recorded image sequence (DESIGN §6). Exit codes: 0 goal reached,
+// on a recorded image sequence (docs/design.md §6). Exit codes: 0 goal reached,
 // 1 mission failed, 2 bad input.
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "common/app_util.h"
+#include "common/method_options.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/image_sequence.h"
@@ -19,7 +20,7 @@
 #include "vmnav/eval/sim_mission.h"
 #include "vmnav/memory/memory_storage.h"
 #include "vmnav/navigate/goal.h"
-#include "vmnav/navigate/navigator.h"
+#include "vmnav/navigate/mission_loop.h"
 #include "vmnav/sim/world.h"
 
 namespace fs = std::filesystem;
@@ -36,6 +37,7 @@ struct Args {
   std::string camera;  // empty: the memory's camera
   std::string tracker = "features";
   std::string controller = "chained";
+  app::MethodArgs method;
   std::string images;
   std::string groundtruth;  // empty: <memory>_groundtruth when it exists
   std::uint64_t seed = 1;
@@ -122,6 +124,7 @@ int run(int argc, char** argv) {
   cli.add_option("--tracker", a.tracker, "correspondence source: features or pattern")->capture_default_str();
   cli.add_option("--controller", a.controller, "steering law: chained (the method) or bearing (baseline)")
       ->capture_default_str();
+  a.method.add(cli);
   cli.add_option("--images", a.images, "replay this recorded image directory instead of simulating");
   cli.add_option("--groundtruth", a.groundtruth, "teach ground truth directory (evaluation only)");
   cli.add_flag("--no-groundtruth", a.no_groundtruth, "ignore the teach ground truth");
@@ -146,14 +149,14 @@ int run(int argc, char** argv) {
   CameraRig nav_rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
   if (nav_rig.camera.width() != memory.rig.camera.width() || nav_rig.camera.height() != memory.rig.camera.height())
     throw InputError(a.camera, "", "camera image size differs from the memory's key images");
-  NavigatorOptions nopt;
+  NavigatorOptions nopt = a.method.options();
   nopt.tracker = parseTrackerKind(a.tracker);
   nopt.controller = parseControllerKind(a.controller);
   nopt.control.speed = a.speed;
   nopt.control.convergence_distance = a.convergence;
   nopt.mission_timeout = a.timeout;
-  nopt.switch_distance = a.switch_distance;
-  nopt.homography.seed = a.seed;
+  nopt.route.switch_distance = a.switch_distance;
+  nopt.seed = a.seed;
   nopt.validate();
   // The world is only read in simulation; check it before the goal so that a bad
   // world file is reported as such.

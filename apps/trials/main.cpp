@@ -1,6 +1,6 @@
 // vmnav-trials: randomized simulated missions (start offset, goal, calibration
 // error, lighting, noise, occluder, dropped frames, odometry errors), run in
-// parallel; writes trials.csv, summary.json and final_errors.png (DESIGN §8).
+// parallel; writes trials.csv, summary.json and final_errors.png (docs/design.md §8).
 // Exit codes: 0 every trial ran (whatever its outcome), 1 a trial could not run
 // (internal error), 2 bad input.
 
@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/app_util.h"
+#include "common/method_options.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/output_dir.h"
@@ -39,6 +40,7 @@ struct Args {
   int max_route_keys = 0;
   std::uint64_t seed = 1;
   bool logs = false;
+  app::MethodArgs method;
 };
 
 std::vector<int> parseIndices(const std::string& text) {
@@ -116,6 +118,7 @@ int run(int argc, char** argv) {
   cli.add_flag("--pipelined", a.pipelined,
                "simulate the next frame while the navigator works: each command acts one camera period "
                "later (a robot's processing latency); default: every command acts at once");
+  a.method.add(cli);
   cli.add_flag("--logs", a.logs, "also write each trial's log.csv and summary.json to <out>/trials/trial_NNNN");
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
@@ -126,6 +129,7 @@ int run(int argc, char** argv) {
   opt.pipelined = a.pipelined;
   opt.seed = a.seed;
   opt.ranges.max_route_keys = a.max_route_keys;
+  opt.navigator = a.method.options();
   if (!a.only.empty()) opt.only = parseIndices(a.only);
   opt.validate();
   VisualMemory memory = loadMemory(a.memory);
@@ -156,6 +160,7 @@ int run(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   TrialsSummary summary = summarizeTrials(results, opt, wall);
   summary.camera = rig.name;
+  summary.method = opt.navigator.method;
   writeTrialsCsv(out.file("trials.csv"), results);
   {
     std::ofstream js(out.file("summary.json"));

@@ -112,6 +112,7 @@ MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_
   s.mission_time_s = t0_ >= 0 ? t1_ - t0_ : 0.0;
   s.wall_time_s = wall_time_s;
   s.tracker = toString(navigator.options().tracker);
+  s.method = navigator.options().method;
   s.controller = toString(navigator.options().controller);
   s.max_abs_v = max_v_;
   s.max_abs_omega = max_omega_;
@@ -182,6 +183,7 @@ std::string MissionSummary::toJson() const {
   j["tracker"] = tracker;
   j["controller"] = controller;
   j["camera"] = camera;
+  j["method"] = method;
   j["command_latency_s"] = command_latency_s;
   return j.dump(2);
 }

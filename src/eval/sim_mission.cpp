@@ -10,6 +10,7 @@
 #include "vmnav/eval/mission_log.h"
 #include "vmnav/eval/mission_video.h"
 #include "vmnav/eval/plots.h"
+#include "vmnav/navigate/mission_loop.h"
 #include "vmnav/sim/pipelined_sim.h"
 #include "vmnav/sim/sim_image_source.h"
 

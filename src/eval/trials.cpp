@@ -245,7 +245,7 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   cfg.goal_key = draw.goal_key;
   cfg.navigator = options.navigator;
   cfg.pipelined = options.pipelined;
-  cfg.navigator.homography.seed = draw.seed;
+  cfg.navigator.seed = draw.seed;
   r.mission_timeout_s =
       options.timeout_margin + options.timeout_factor * draw.route_length_m / options.navigator.control.speed;
   cfg.navigator.mission_timeout = r.mission_timeout_s;

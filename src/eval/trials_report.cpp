@@ -132,6 +132,7 @@ std::string TrialsSummary::toJson() const {
   j["jobs"] = jobs;
   j["pipelined"] = pipelined;
   j["camera"] = camera;
+  j["method"] = method;
   j["wall_time_s"] = wall_time_s;
   return j.dump(2);
 }

@@ -185,6 +185,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     }
     PlanarStateOptions sopt;
     sopt.rMc = rig_.rMc;
+    sopt.refine_planar = options_.refine_planar;
     sopt.dk = dk_estimated && dk > 0 ? dk : options_.nominal_dk;
     // On the floor subset, prefer the decomposition whose normal is the floor's.
     const Eigen::Vector3d floor_normal_c = rRc_.transpose() * Eigen::Vector3d(0, 0, -1);

@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-#include <string>
-
-#include "vmnav/core/error.h"
+#include "core/option_errors_internal.h"
 
 namespace vmnav {
 
@@ -15,16 +12,11 @@ bool statesAgree(const PlanarState& a, const PlanarState& b, double position_tol
 }
 
 void RejectedEstimatesOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&](const char* field, const std::string& value, const char* rule) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << field << " = " << value << " " << rule;
-  };
-  if (override_frames < 1) add("override_frames", std::to_string(override_frames), "must be >= 1");
-  if (!(max_override_offset > 0 && std::isfinite(max_override_offset)))
-    add("max_override_offset", formatValue(max_override_offset), "must be finite and > 0 m");
-  if (max_families < 1) add("max_families", std::to_string(max_families), "must be >= 1");
-  if (bad.tellp() > 0) throw InputError("", "RejectedEstimatesOptions", bad.str());
+  internal::OptionErrors e("rejected estimates options");
+  e.require(override_frames >= 1, "override_frames", override_frames, ">= 1");
+  e.require(max_override_offset > 0, "max_override_offset", max_override_offset, "> 0 m, inf: no bound");
+  e.require(max_families >= 1, "max_families", max_families, ">= 1");
+  e.throwIfAny();
 }
 
 RejectedEstimates::RejectedEstimates(const RejectedEstimatesOptions& options) : options_(options) {

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "tracking/option_errors_internal.h"
+#include "core/option_errors_internal.h"
 #include "tracking/patch_align_internal.h"
 #include "vmnav/core/error.h"
 

@@ -7,7 +7,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "tracking/option_errors_internal.h"
+#include "core/option_errors_internal.h"
 
 namespace vmnav {
 

@@ -6,7 +6,7 @@
 
 #include <opencv2/core/hal/hal.hpp>
 
-#include "tracking/option_errors_internal.h"
+#include "core/option_errors_internal.h"
 
 namespace vmnav {
 

@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "tracking/option_errors_internal.h"
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {

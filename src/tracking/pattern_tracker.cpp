@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tracking/option_errors_internal.h"
+#include "core/option_errors_internal.h"
 #include "tracking/sampling_internal.h"
 #include "vmnav/core/error.h"
 

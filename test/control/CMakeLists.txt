@@ -1,1 +1,2 @@
 vmnav_add_test(NAME control_chained_form_controller_test SOURCES chained_form_controller_test.cpp LABELS unit)
+vmnav_add_test(NAME control_steering_law_test SOURCES steering_law_test.cpp LABELS unit)

@@ -1,1 +1,2 @@
 vmnav_add_test(NAME core_test SOURCES core_test.cpp LABELS unit)
+vmnav_add_test(NAME planar_pose_test SOURCES planar_pose_test.cpp LABELS unit)

@@ -15,12 +15,12 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
   EXPECT_NO_THROW(o.validate());
   o.min_correspondences = 2;
   o.lost_timeout = std::nan("");
-  o.nominal_dk = -1;
+  o.estimator.nominal_dk = -1;
   o.final_convergence_distance = -0.1;
-  o.gate_override_frames = 0;
-  o.goal_max_floor_shift = -0.01;
-  o.goal_jump_base = 0.0;
-  o.max_override_offset = 0.0;
+  o.gates.families.override_frames = 0;
+  o.goal.max_floor_shift = -0.01;
+  o.gates.goal_jump_base = 0.0;
+  o.gates.families.max_override_offset = 0.0;
   try {
     o.validate();
     FAIL();
@@ -31,8 +31,8 @@ TEST(NavigatorOptions, ValidationNamesEveryBadField) {
     EXPECT_NE(m.find("nan"), std::string::npos) << m;
     EXPECT_NE(m.find("nominal_dk"), std::string::npos) << m;
     EXPECT_NE(m.find("final_convergence_distance"), std::string::npos) << m;
-    EXPECT_NE(m.find("gate_override_frames"), std::string::npos) << m;
-    EXPECT_NE(m.find("goal_max_floor_shift"), std::string::npos) << m;
+    EXPECT_NE(m.find("override_frames"), std::string::npos) << m;
+    EXPECT_NE(m.find("max_floor_shift"), std::string::npos) << m;
     EXPECT_NE(m.find("goal_jump_base"), std::string::npos) << m;
     EXPECT_NE(m.find("max_override_offset"), std::string::npos) << m;
   }

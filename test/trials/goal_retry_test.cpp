@@ -59,7 +59,7 @@ TEST(GoalRetry, BacksUpAndApproachesAgainWhenStoppedOffTheGoal) {
             << " deg" << std::endl;
 
   EXPECT_GE(retreats, 1) << "stopped off the goal without backing up";
-  EXPECT_LE(retreats, cfg.navigator.goal_retries);
+  EXPECT_LE(retreats, cfg.navigator.goal.retries);
   EXPECT_GT(reverse_frames, 0);
   EXPECT_EQ(res.stop_reason, StopReason::kGoalReached) << toString(res.stop_reason);
   EXPECT_FALSE(res.collided);

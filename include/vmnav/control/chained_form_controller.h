@@ -1,18 +1,13 @@
 #pragma once
 /// @file
-/// The chained-form path-following law of the paper (eq. 4), DESIGN §2.4.
+/// The chained-form path-following law of the paper (eq. 4), docs/design.md §2.4.
 
 #include <string>
 
+#include "vmnav/core/velocity_command.h"
 #include "vmnav/geometry/planar_state.h"
 
 namespace vmnav {
-
-/// A velocity command for a differential-drive robot.
-struct VelocityCommand {
-  double v = 0.0;      ///< longitudinal speed (m/s)
-  double omega = 0.0;  ///< rotation speed about z_r (rad/s)
-};
 
 /// Options of ChainedFormController.
 struct ChainedFormControllerOptions {

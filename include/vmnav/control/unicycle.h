@@ -3,7 +3,7 @@
 /// Kinematic unicycle model (exact integration over a step), for tests and
 /// simple simulations of the control law.
 
-#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/core/velocity_command.h"
 
 namespace vmnav {
 

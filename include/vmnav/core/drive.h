@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/core/velocity_command.h"
 
 namespace vmnav {
 

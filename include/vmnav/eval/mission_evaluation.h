@@ -46,6 +46,7 @@ struct MissionSummary {
   std::string tracker;                  ///< tracker used (toString(TrackerKind))
   std::string controller;               ///< controller used (toString(ControllerKind))
   std::string camera;                   ///< camera name
+  std::string method;                   ///< navigation method (e.g. "vmnav", "paper")
   /// Delay from a frame to the command computed from it acting on the robot (s):
   /// 0 in the sequential simulation, one camera period when pipelined.
   double command_latency_s = 0.0;

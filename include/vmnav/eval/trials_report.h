@@ -46,6 +46,7 @@ struct TrialsSummary {
   int jobs = 0;             ///< threads used
   bool pipelined = false;   ///< missions simulated with one frame of command latency
   std::string camera;       ///< the camera's name
+  std::string method;       ///< the navigation method (e.g. "vmnav", "paper", "vmnav-gates")
   double wall_time_s = 0.0; ///< whole run (s)
   /// As JSON text.
   std::string toJson() const;

@@ -72,6 +72,10 @@ struct KeyStateEstimatorOptions {
   /// dominant plane). A catadioptric view sees many planes; the dominant one is
   /// often not the one whose distance dk is known.
   int max_planes = 3;
+  /// Refine the decomposition's planar motion on the ray pairs
+  /// (PlanarStateOptions::refine_planar) of the general plane; the refinements
+  /// on the key image's taught plane always refine.
+  bool refine_planar = true;
   /// Throws InputError naming every bad field.
   void validate() const;
 };

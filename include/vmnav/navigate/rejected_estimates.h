@@ -30,7 +30,7 @@ struct RejectedEstimatesOptions {
   /// Members a family needs to override the gates (count, >= 1; 1: no gate).
   int override_frames = 5;
   /// Largest offset from the reference, in s and in y, of a family that may
-  /// override (m, > 0).
+  /// override (m, > 0; infinity: no bound).
   double max_override_offset = 1.0;
   /// Families kept; a new family beyond them replaces the oldest (count, >= 1).
   /// On a goal key image whose estimates scatter from frame to frame, the right

@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/core/velocity_command.h"
 
 namespace vmnav {
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/core/velocity_command.h"
 #include "vmnav/sim/paths.h"
 #include "vmnav/sim/pose2d.h"
 

@@ -10,7 +10,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vmnav/camera/camera_rig.h"
-#include "vmnav/control/chained_form_controller.h"
+#include "vmnav/core/velocity_command.h"
 #include "vmnav/core/drive.h"
 #include "vmnav/sim/image_effects.h"
 #include "vmnav/sim/pose2d.h"

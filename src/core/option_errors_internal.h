@@ -17,6 +17,17 @@ class OptionErrors {
     if (!msg_.empty()) msg_ += "; ";
     msg_ += std::string(field) + " = " + formatValue(value) + " (" + requirement + ")";
   }
+  /// Runs the validate() of nested options `field` and records its message (so
+  /// that every bad field of the whole tree is named at once).
+  template <class Options>
+  void nested(const char* field, const Options& options) {
+    try {
+      options.validate();
+    } catch (const InputError& e) {
+      if (!msg_.empty()) msg_ += "; ";
+      msg_ += std::string(field) + ": " + e.what();
+    }
+  }
   /// Throws InputError listing every recorded field (no-op when none).
   void throwIfAny() const {
     if (!msg_.empty()) throw InputError(name_ + ": " + msg_);

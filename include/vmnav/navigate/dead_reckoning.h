@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// Dead reckoning between visual estimates (docs/design.md §2.5): the robot's
+/// pose in the target key frame, predicted from the last visual estimate and the
+/// wheel odometry since.
+
+#include "vmnav/core/drive.h"
+#include "vmnav/core/planar_pose.h"
+#include "vmnav/geometry/planar_state.h"
+
+namespace vmnav {
+
+/// Options of DeadReckoning.
+struct DeadReckoningOptions {
+  /// Without a visual estimate, the navigator may steer on the prediction for at
+  /// most this distance driven since the last estimate (m); 0: never (the
+  /// prediction still serves as a prior of the estimator and the gates).
+  double max_distance = 0.8;
+  /// Throws InputError naming every bad field and value.
+  void validate() const;
+};
+
+/// The state (s, y, theta) of the robot in the target key frame, predicted with
+/// odometry. One visual estimate restarts it; each frame without one moves it
+/// by the odometric motion since the previous frame.
+class DeadReckoning {
+ public:
+  /// Validates `options` (InputError).
+  explicit DeadReckoning(const DeadReckoningOptions& options = {});
+
+  /// A visual estimate `state` at `time` (s), with the odometry of its frame:
+  /// the prediction restarts from it.
+  void measured(const PlanarState& state, const Odometry& odometry, double time);
+  /// A frame without a visual estimate: moves the prediction (if any) by the
+  /// odometric motion since the previous call.
+  void propagate(const Odometry& odometry);
+  /// Replaces the predicted state by `state` (a registration measured otherwise),
+  /// counting the distance driven from zero again; the odometry and time of the
+  /// last estimate are kept.
+  void restart(const PlanarState& state);
+  /// Expresses the prediction in the next key frame: `kPn` is the pose of the
+  /// next key image in the current one (taught odometry). With `keep` false, the
+  /// prediction is dropped (the taught odometry does not link the two).
+  void transfer(const PlanarPose& kPn, bool keep);
+  /// Drops the prediction when the last estimate is older than `max_age` at
+  /// `time` (s); returns true when it did.
+  bool expire(double time, double max_age);
+  /// Drops the prediction.
+  void clear() { valid_ = false; }
+
+  /// There is a prediction.
+  bool valid() const { return valid_; }
+  /// There is a prediction and it was carried less than `max_distance`.
+  bool canSteer() const { return valid_ && travel_ < options_.max_distance; }
+  /// The predicted state (meaningful when valid()).
+  PlanarState predicted() const { return {pose_.x, pose_.y, pose_.yaw}; }
+  /// Distance driven since the last estimate (m).
+  double travel() const { return travel_; }
+  /// Time of the last estimate (s).
+  double estimateTime() const { return time_; }
+  /// The options in use.
+  const DeadReckoningOptions& options() const { return options_; }
+
+ private:
+  DeadReckoningOptions options_;
+  bool valid_ = false;
+  PlanarPose pose_;  // the robot in the target key frame: (s, y, theta)
+  Odometry odometry_;
+  double travel_ = 0.0;
+  double time_ = 0.0;
+};
+
+}  // namespace vmnav

@@ -1,0 +1,143 @@
+#pragma once
+/// @file
+/// Goal acceptance (docs/design.md §2.5, departure `goal_checks`): whether the
+/// robot stopped on the goal key image is on the goal key pose, from the state
+/// estimate, the view off the floor and the floor patches, and how many new
+/// approaches are left.
+///
+/// The floor check measures how far the floor seen in a view has moved from where a key image sees it,
+/// from patches searched around their own positions (patch_search.h): a check of
+/// a pose claimed to be the key image's own that uses no prediction, no guided
+/// matching and no plane fit. At the key pose the displacement is 0 whatever the
+/// calibration error; elsewhere it is about the translation between the two.
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/geometry/floor_motion.h"
+#include "vmnav/memory/key_image.h"
+#include "vmnav/tracking/correspondences.h"
+#include "vmnav/tracking/patch_search.h"
+
+namespace vmnav {
+
+/// Result of floorShiftFromKey().
+struct FloorShift {
+  int candidates = 0;      ///< key floor points searched
+  int found = 0;           ///< found in the view, with both rays on the floor
+  double median_m = -1.0;  ///< median distance on the floor between the two points (m); -1: none found
+  /// The robot's pose in the key robot frame registered from the found pairs
+  /// (estimateFloorMotion): the state measured without any prediction.
+  FloorMotionResult motion;
+};
+
+/// For each of the key image's features, whether its ray points below the
+/// horizon of `rig`'s robot by more than `min_depression` (rad): on the floor.
+std::vector<bool> floorFeatureMask(const KeyImage& key, const CameraRig& rig, double min_depression);
+
+/// The positions (px) of the features that `mask` (floorFeatureMask()) flags.
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const std::vector<bool>& mask);
+
+/// floorFeaturePoints() of floorFeatureMask().
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression);
+
+/// Searches the patches of `key_image` at `key_floor_px` in `view` (both 8-bit
+/// gray, same size) and measures, for each found one, the distance on the floor
+/// (the plane at the camera height of `rig.rMc`) between its key and view rays,
+/// and registers the found pairs (`registration`, its min_depression set to
+/// `min_depression`).
+FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
+                             const cv::Mat& view, const CameraRig& rig, double min_depression,
+                             const PatchSearchOptions& search = {}, FloorMotionOptions registration = {});
+
+/// Options of GoalAcceptance.
+struct GoalAcceptanceOptions {
+  /// Off: the goal counts as reached when the robot stops on it (the paper).
+  bool enabled = true;
+  /// The goal counts as reached only when a visual estimate, once stopped and
+  /// aligned on it, has |y| within this (m) ...
+  double lateral_tolerance = 0.02;
+  /// ... and |s| within this (m). Where the image matches the goal key image
+  /// (s = y = theta = 0) the homography is the identity whatever the calibration
+  /// error, so these tolerances hold the robot to the taught pose itself.
+  double longitudinal_tolerance = 0.02;
+  /// ... and the view agrees with the goal key image: the median image
+  /// displacement (px) of the correspondences off the floor (key rays above the
+  /// floor depression) is below this. Skipped with fewer than 8 such pairs; 0: off.
+  double max_image_shift = 10.0;
+  /// ... and the goal key image's floor patches, searched in the view around
+  /// their own positions (no prediction, no guided matching), are found on the
+  /// floor within this median distance (m) of where the key image sees them. A
+  /// state locked on a wrong prediction cannot pass it. Skipped with fewer than
+  /// `min_floor_patches` such features; fails when fewer than half are found; 0: off.
+  double max_floor_shift = 0.025;
+  int min_floor_patches = 12;  ///< (count, >= 1)
+  PatchSearchOptions patches;  ///< the search of the floor check
+  /// Outside the tolerances, back up `retreat_distance` along the straight line
+  /// through the goal pose and approach again, at most this many times; then
+  /// the goal is missed.
+  int retries = 2;
+  double retreat_distance = 0.5;  ///< (m)
+  /// L of law (4) while backing up (m): tighter than along the route, so that
+  /// one retreat removes most of the lateral offset.
+  double retreat_convergence_distance = 0.15;
+  /// Throws InputError naming every bad field and value.
+  void validate() const;
+};
+
+/// The verdict of GoalAcceptance::check().
+struct GoalVerdict {
+  bool accepted = false;  ///< on the goal key pose
+  /// The floor check failed and registered the floor: `registration` is the
+  /// state measured without any prediction (it replaces the estimate).
+  bool registered = false;
+  PlanarState registration;  ///< see `registered`
+};
+
+/// Decides, once stopped on the goal key image, whether the robot is on it.
+class GoalAcceptance {
+ public:
+  /// `rig`: the navigator's camera; `floor_min_depression` (rad): key rays below
+  /// the horizon by more than this are on the floor; `registration`: the floor
+  /// registration of the failed floor check. Validates `options` (InputError).
+  GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options, double floor_min_depression,
+                 const FloorMotionOptions& registration);
+  /// The goal key image (null: the target is not the goal; nothing is checked).
+  /// Finds its floor features when the floor check is on.
+  void setGoal(const KeyImage* goal);
+  /// This frame's view and correspondences with the goal key image.
+  void observe(const Correspondences& pairs, const cv::Mat& view);
+  /// The verdict on `state`, the estimate once stopped (and aligned) on the goal.
+  GoalVerdict check(const PlanarState& state);
+  /// A new approach is left (retries).
+  bool canRetry() const { return attempts_ < options_.retries; }
+  /// Counts a new approach.
+  void startRetry() { ++attempts_; }
+  /// New approaches started (count).
+  int attempts() const { return attempts_; }
+  /// The figures of the last check for messages: s, y, the image shift, the floor patches.
+  std::string describe(const PlanarState& state) const;
+  /// The options in use.
+  const GoalAcceptanceOptions& options() const { return options_; }
+
+ private:
+  /// The floor check of the last view; registers the floor when it fails.
+  bool floorAgrees(GoalVerdict& verdict);
+  CameraRig rig_;
+  GoalAcceptanceOptions options_;
+  double floor_min_depression_;
+  FloorMotionOptions registration_;
+  const KeyImage* goal_ = nullptr;
+  std::vector<cv::Point2f> goal_floor_px_;
+  cv::Mat view_;
+  double off_floor_shift_ = 0.0;  // median (px) of this frame's pairs off the floor
+  int off_floor_pairs_ = 0;
+  double floor_shift_ = -1.0;  // median (m) of the last floor check, -1: none
+  int floor_found_ = -1;       // patches found by the last floor check, -1: not checked
+  int attempts_ = 0;
+};
+
+}  // namespace vmnav

@@ -1,0 +1,84 @@
+#include "vmnav/navigate/estimate_gate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/option_errors_internal.h"
+
+namespace vmnav {
+
+void EstimateGateOptions::validate() const {
+  internal::OptionErrors e("estimate gate options");
+  e.require(std::isfinite(max_state_jump) && max_state_jump > 0, "max_state_jump", max_state_jump, "> 0 m");
+  e.require(std::isfinite(max_heading_jump) && max_heading_jump > 0, "max_heading_jump", max_heading_jump,
+            "> 0 rad");
+  e.require(std::isfinite(goal_jump_base) && goal_jump_base > 0, "goal_jump_base", goal_jump_base, "> 0 m");
+  e.require(std::isfinite(goal_jump_slope) && goal_jump_slope >= 0, "goal_jump_slope", goal_jump_slope, ">= 0");
+  e.require(std::isfinite(max_prediction_gap) && max_prediction_gap > 0, "max_prediction_gap", max_prediction_gap,
+            "> 0 m");
+  e.require(std::isfinite(max_prediction_heading_gap) && max_prediction_heading_gap > 0,
+            "max_prediction_heading_gap", max_prediction_heading_gap, "> 0 rad");
+  e.nested("families", families);
+  e.throwIfAny();
+}
+
+EstimateGate::EstimateGate(const EstimateGateOptions& options) : options_(options), rejected_(options.families) {
+  options_.validate();
+}
+
+double EstimateGate::jumpTolerance(const GateContext& context) const {
+  if (!context.final_target || !context.prediction) return options_.max_state_jump;
+  return std::min(options_.max_state_jump,
+                  options_.goal_jump_base + options_.goal_jump_slope * std::abs(context.prediction->s));
+}
+
+GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext& context) {
+  GateDecision d;
+  if (options_.enabled) {
+    const double jump = jumpTolerance(context);
+    // A rejected estimate counts towards overriding the gates only with the
+    // others of its family, those whose offset from the reference agrees with
+    // its own: a wrong plane or decomposition is rarely consistent from frame
+    // to frame, a genuine change of the state (or a drifted prediction) is.
+    auto rejects = [&](const PlanarState& reference, const char* why) {
+      if (rejected_.add(estimate, reference, jump, options_.max_heading_jump, context.may_override)) return false;
+      d.accepted = false;
+      d.reason = why;
+      return true;
+    };
+    // Between two frames (1/30 s) the state changes by millimetres: a jump from
+    // the last estimate, carried by the odometry since, is a wrong plane or a bad
+    // decomposition.
+    if (has_last_) {
+      const PlanarState& reference = context.prediction ? *context.prediction : last_;
+      if (!statesAgree(estimate, reference, jump, options_.max_heading_jump) && rejects(reference, "jump"))
+        return d;
+    }
+    // On a new target the first estimates must agree with the state predicted
+    // from the previous target and the taught odometry (a wrong plane or scale
+    // would otherwise pass the target, or several, in one frame).
+    if (!has_last_ && context.prediction && context.prediction_gate) {
+      const PlanarState& p = *context.prediction;
+      const bool off = std::abs(estimate.s - p.s) > options_.max_prediction_gap ||
+                       std::abs(estimate.y - p.y) > options_.max_prediction_gap ||
+                       std::abs(std::remainder(estimate.theta - p.theta, 2 * M_PI)) >
+                           options_.max_prediction_heading_gap;
+      if (off && rejects(p, "disagrees with the odometric prediction")) return d;
+    }
+  }
+  accept(estimate);
+  return d;
+}
+
+void EstimateGate::reset() {
+  has_last_ = false;
+  rejected_.clear();
+}
+
+void EstimateGate::accept(const PlanarState& state) {
+  rejected_.clear();
+  last_ = state;
+  has_last_ = true;
+}
+
+}  // namespace vmnav

@@ -1,0 +1,157 @@
+#include "vmnav/navigate/goal_acceptance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/option_errors_internal.h"
+
+#include "vmnav/geometry/floor_motion.h"
+
+namespace vmnav {
+
+std::vector<bool> floorFeatureMask(const KeyImage& key, const CameraRig& rig, double min_depression) {
+  std::vector<bool> mask(key.features.keypoints.size(), false);
+  Eigen::Vector2d p;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const cv::Point2f& kp = key.features.keypoints[i].pt;
+    const auto ray = rig.camera.lift(Eigen::Vector2d(kp.x, kp.y));
+    mask[i] = ray && floorPoint(*ray, rig.rMc, min_depression, p);
+  }
+  return mask;
+}
+
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const std::vector<bool>& mask) {
+  std::vector<cv::Point2f> px;
+  for (std::size_t i = 0; i < mask.size() && i < key.features.keypoints.size(); ++i)
+    if (mask[i]) px.push_back(key.features.keypoints[i].pt);
+  return px;
+}
+
+std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig& rig, double min_depression) {
+  return floorFeaturePoints(key, floorFeatureMask(key, rig, min_depression));
+}
+
+FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
+                             const cv::Mat& view, const CameraRig& rig, double min_depression,
+                             const PatchSearchOptions& search, FloorMotionOptions registration) {
+  FloorShift r;
+  r.candidates = static_cast<int>(key_floor_px.size());
+  if (key_floor_px.empty()) return r;
+  const std::vector<std::optional<cv::Point2f>> found = searchPatches(key_image, view, key_floor_px, search);
+  std::vector<double> shifts;
+  std::vector<Eigen::Vector3d> key_rays, view_rays;
+  Eigen::Vector2d p_key, p_view;
+  for (std::size_t i = 0; i < key_floor_px.size(); ++i) {
+    if (!found[i]) continue;
+    const auto key_ray = rig.camera.lift(Eigen::Vector2d(key_floor_px[i].x, key_floor_px[i].y));
+    const auto view_ray = rig.camera.lift(Eigen::Vector2d(found[i]->x, found[i]->y));
+    if (key_ray && view_ray && floorPoint(*key_ray, rig.rMc, min_depression, p_key) &&
+        floorPoint(*view_ray, rig.rMc, min_depression, p_view)) {
+      shifts.push_back((p_view - p_key).norm());
+      key_rays.push_back(*key_ray);
+      view_rays.push_back(*view_ray);
+    }
+  }
+  r.found = static_cast<int>(shifts.size());
+  if (shifts.empty()) return r;
+  registration.min_depression = min_depression;
+  r.motion = estimateFloorMotion(key_rays, view_rays, rig.rMc, registration);
+  std::nth_element(shifts.begin(), shifts.begin() + shifts.size() / 2, shifts.end());
+  r.median_m = shifts[shifts.size() / 2];
+  return r;
+}
+
+void GoalAcceptanceOptions::validate() const {
+  internal::OptionErrors e("goal acceptance options");
+  e.require(std::isfinite(lateral_tolerance) && lateral_tolerance > 0, "lateral_tolerance", lateral_tolerance,
+            "> 0 m");
+  e.require(std::isfinite(longitudinal_tolerance) && longitudinal_tolerance > 0, "longitudinal_tolerance",
+            longitudinal_tolerance, "> 0 m");
+  e.require(std::isfinite(max_image_shift) && max_image_shift >= 0, "max_image_shift", max_image_shift,
+            ">= 0 px, 0: off");
+  e.require(std::isfinite(max_floor_shift) && max_floor_shift >= 0, "max_floor_shift", max_floor_shift,
+            ">= 0 m, 0: off");
+  e.require(min_floor_patches >= 1, "min_floor_patches", min_floor_patches, ">= 1");
+  e.require(retries >= 0, "retries", retries, ">= 0");
+  e.require(std::isfinite(retreat_distance) && retreat_distance > 0 && retreat_distance <= 2, "retreat_distance",
+            retreat_distance, "in (0, 2] m");
+  e.require(std::isfinite(retreat_convergence_distance) && retreat_convergence_distance > 0,
+            "retreat_convergence_distance", retreat_convergence_distance, "> 0 m");
+  e.throwIfAny();
+  patches.validate();
+}
+
+GoalAcceptance::GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options,
+                               double floor_min_depression, const FloorMotionOptions& registration)
+    : rig_(rig), options_(options), floor_min_depression_(floor_min_depression), registration_(registration) {
+  options_.validate();
+}
+
+void GoalAcceptance::setGoal(const KeyImage* goal) {
+  goal_ = goal;
+  floor_shift_ = -1.0;
+  const bool check = goal && options_.enabled && options_.max_floor_shift > 0;
+  goal_floor_px_ = check ? floorFeaturePoints(*goal, rig_, floor_min_depression_) : std::vector<cv::Point2f>{};
+}
+
+void GoalAcceptance::observe(const Correspondences& pairs, const cv::Mat& view) {
+  view_ = view;
+  std::vector<double> shifts;
+  Eigen::Vector2d p;
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (!floorPoint(pairs.key_rays[i], rig_.rMc, floor_min_depression_, p))
+      shifts.push_back(std::hypot(pairs.cur_px[i].x - pairs.key_px[i].x, pairs.cur_px[i].y - pairs.key_px[i].y));
+  off_floor_pairs_ = static_cast<int>(shifts.size());
+  off_floor_shift_ = 0.0;
+  if (!shifts.empty()) {
+    std::nth_element(shifts.begin(), shifts.begin() + shifts.size() / 2, shifts.end());
+    off_floor_shift_ = shifts[shifts.size() / 2];
+  }
+}
+
+GoalVerdict GoalAcceptance::check(const PlanarState& state) {
+  GoalVerdict v;
+  floor_found_ = -1;
+  floor_shift_ = -1.0;
+  if (!options_.enabled) {
+    v.accepted = true;
+    return v;
+  }
+  const bool within = std::abs(state.s) <= options_.longitudinal_tolerance &&
+                      std::abs(state.y) <= options_.lateral_tolerance;
+  const bool image_agrees = options_.max_image_shift <= 0 || off_floor_pairs_ < 8 ||
+                            off_floor_shift_ <= options_.max_image_shift;
+  // Always checked: its registration corrects an estimate locked on a wrong prediction.
+  const bool floor_agrees = floorAgrees(v);
+  v.accepted = within && image_agrees && floor_agrees;
+  return v;
+}
+
+bool GoalAcceptance::floorAgrees(GoalVerdict& verdict) {
+  floor_found_ = 0;
+  const int n = static_cast<int>(goal_floor_px_.size());
+  if (options_.max_floor_shift <= 0 || n < options_.min_floor_patches || view_.empty() || !goal_) return true;
+  const FloorShift shift = floorShiftFromKey(goal_->image, goal_floor_px_, view_, rig_, floor_min_depression_,
+                                             options_.patches, registration_);
+  floor_found_ = shift.found;
+  floor_shift_ = shift.median_m;
+  const bool agrees = 2 * shift.found >= n && shift.median_m <= options_.max_floor_shift;
+  if (!agrees && shift.motion.ok) {
+    // The estimates were locked on a wrong prediction (the guided floor points
+    // follow it): the state measured without one replaces them.
+    verdict.registered = true;
+    verdict.registration = shift.motion.state;
+  }
+  return agrees;
+}
+
+std::string GoalAcceptance::describe(const PlanarState& state) const {
+  std::string off = "s = " + formatValue(state.s) + " m, y = " + formatValue(state.y) +
+                    " m, image shift off the floor " + formatValue(off_floor_shift_) + " px";
+  if (!goal_floor_px_.empty() && options_.max_floor_shift > 0 && floor_found_ >= 0)
+    off += ", floor patches found " + std::to_string(floor_found_) + " of " + std::to_string(goal_floor_px_.size()) +
+           (floor_shift_ >= 0 ? ", moved " + formatValue(floor_shift_) + " m" : std::string());
+  return off;
+}
+
+}  // namespace vmnav

@@ -1,0 +1,112 @@
+#pragma once
+// The Navigator's state, in one place (private to src/navigate/): its parts and
+// the few fields of the mission itself. navigator.cpp runs the route phases,
+// navigator_goal.cpp the phases on the goal key image.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vmnav/control/in_place_turn.h"
+#include "vmnav/control/steering_law.h"
+#include "vmnav/control/taught_arc_law.h"
+#include "vmnav/memory/localizer.h"
+#include "vmnav/navigate/blocked_detector.h"
+#include "vmnav/navigate/dead_reckoning.h"
+#include "vmnav/navigate/estimate_gate.h"
+#include "vmnav/navigate/goal_acceptance.h"
+#include "vmnav/navigate/key_state_estimator.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/navigate/route_follower.h"
+#include "vmnav/tracking/correspondences.h"
+
+namespace vmnav {
+
+/// Appends `what` to the report's event, "; "-separated.
+inline void appendEvent(NavigationStepReport& report, const std::string& what) {
+  report.event += (report.event.empty() ? "" : "; ") + what;
+}
+
+struct Navigator::Impl {
+  Impl(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options);
+
+  // --- phases (navigator.cpp) ---
+  /// Localizing or relocalizing: true when a route was planned this frame (the
+  /// frame then goes on to the following phase).
+  bool localizeStep(const Frame& frame, const Odometry& odometry, NavigationStepReport& report);
+  /// Following, aligning or retreating.
+  void followStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
+  /// Advances the target while it is reached; returns whether this frame has an estimate.
+  bool advanceTargets(bool ok, const Frame& frame, const Odometry& odometry, NavigationStepReport& report);
+  /// The target gives no estimate: tries the next key image of the route.
+  bool skipTarget(bool ok, const Frame& frame, const Odometry& odometry, NavigationStepReport& report);
+  /// Steering on the odometric prediction.
+  void deadReckonStep(double dt, NavigationStepReport& report);
+  /// Steering on this frame's estimate.
+  void estimateStep(const Odometry& odometry, double dt, NavigationStepReport& report);
+  /// No estimate and no prediction to steer on: hold, stop, or relocalize.
+  void noEstimateStep(NavigationStepReport& report);
+  bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
+  void setTarget(int position);
+  /// Tracks the target in `image` and estimates the state; true when accepted.
+  bool measure(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report);
+  /// The prediction follows this frame: restarted by the estimate, else moved by odometry.
+  void updatePrediction(bool ok, const Odometry& odometry, double time, const PlanarState& state);
+  /// The route law (forward) or the retreat law on `state`.
+  ControlOutput approachCommand(const PlanarState& state, double dt);
+  /// Guided matching of the goal key image's floor features for the next frame.
+  void guideOnFloor();
+  void stopWith(StopReason reason, NavigationStepReport& report, const std::string& event);
+  /// Common end of a frame: phase, guidance, finite command, blocked check.
+  void finishFrame(NavigationStepReport& report, double dt);
+
+  // --- the goal key image (navigator_goal.cpp) ---
+  /// Stopped on the goal with the estimate `state`.
+  void onGoalStop(const PlanarState& state, double time, NavigationStepReport& report);
+  /// One frame of the in-place turn.
+  void alignStep(bool measured, double time, NavigationStepReport& report);
+  /// GoalAcceptance::check() on `state`, applying a floor registration to the
+  /// prediction and the gates; `state` becomes the registered one when there is one.
+  bool goalAccepted(PlanarState& state);
+  /// Starts a retreat (retries left) or stops with kGoalMissed.
+  void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
+
+  bool finalTarget() const { return follower.finalTarget(); }
+  bool visualProgress() const { return law->progress() == ProgressSource::kVisual; }
+  bool finished() const { return phase == NavigationPhase::kGoalReached || phase == NavigationPhase::kFailed; }
+
+  // --- parts ---
+  const VisualMemory& memory;
+  CameraRig rig;
+  NavigatorOptions options;
+  std::unique_ptr<CorrespondenceSource> source;
+  std::unique_ptr<Localizer> localizer;
+  KeyStateEstimator estimator;
+  RouteFollower follower;
+  EstimateGate gate;
+  DeadReckoning reckoning;
+  GoalAcceptance goal_check;
+  BlockedDetector blocked;
+  std::unique_ptr<SteeringLaw> law;  // along the route and on the approach of the goal
+  RetreatLaw retreat;                // backing up from the goal
+  InPlaceTurn turn;                  // on the goal
+
+  // --- the mission ---
+  int goal = -1;
+  NavigationPhase phase = NavigationPhase::kLocalizing;
+  StopReason stop_reason = StopReason::kNone;
+  int relocalizations = 0;
+  double start_time = -1.0;          // (s) first frame
+  double last_time = 0.0;            // (s) previous frame
+  double last_estimate_time = -1.0;  // (s) last frame steered on an estimate (or a prediction)
+  double lost_since = -1.0;          // (s) start of the current (re)localization
+  double align_start = 0.0;          // (s) start of the in-place turn
+  VelocityCommand last_command;
+  double target_convergence = 0.0;   // L of the route law on the target (m)
+  std::vector<bool> floor_mask;      // the target's key features on the floor, for guided matching
+  bool guide_floor = false;
+  double median_bearing = 0.0;       // (rad) of this frame's estimate
+  bool bearing_ok = false;
+};
+
+}  // namespace vmnav

@@ -1,0 +1,95 @@
+// The Navigator's target (docs/design.md §2.5): setting it, tracking it and
+// estimating the state against it, the prediction, the guided floor matching.
+
+#include <algorithm>
+
+#include "navigate/navigator_internal.h"
+#include "vmnav/geometry/floor_motion.h"
+
+namespace vmnav {
+
+void Navigator::Impl::setTarget(int position) {
+  follower.setTarget(position);
+  const KeyImage& key = memory.keyImage(follower.targetKey());
+  TrackingTarget target;
+  target.key_id = key.id;
+  target.image = key.image;
+  target.features = key.features;
+  source->setTarget(target);
+  estimator.reset();
+  const bool final_target = follower.finalTarget();
+  const bool floor_on_goal = options.floor_motion_on_goal && options.estimator.prefer_floor_plane && final_target;
+  estimator.setFloorMotion(floor_on_goal);
+  const double route_l = options.control.convergence_distance;
+  target_convergence = final_target && options.final_convergence_distance > 0
+                           ? std::min(options.final_convergence_distance, route_l)
+                           : route_l;
+  // The goal key image's features on the floor, searched where the floor's
+  // homography for the predicted motion puts them (descriptors rarely match the
+  // floor seen at a grazing angle).
+  const bool guide = floor_on_goal && options.tracker == TrackerKind::kFeatures;
+  floor_mask = guide ? floorFeatureMask(key, rig, options.estimator.floor_min_depression)
+                     : std::vector<bool>(key.features.keypoints.size(), false);
+  guide_floor = std::find(floor_mask.begin(), floor_mask.end(), true) != floor_mask.end();
+  goal_check.setGoal(final_target ? &key : nullptr);
+  gate.reset();
+}
+
+bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report) {
+  const KeyImage& key = memory.keyImage(follower.targetKey());
+  CorrespondenceResult corr = source->update(image);
+  report.target_key = key.id;
+  report.route_position = follower.position();
+  report.correspondences = static_cast<int>(corr.pairs.size());
+  bearing_ok = false;
+  const bool final_target = finalTarget();
+  if (final_target) goal_check.observe(corr.pairs, image);
+  if (corr.lost || static_cast<int>(corr.pairs.size()) < options.min_correspondences) return false;
+
+  const PlanarState prior = reckoning.predicted();
+  const PlanarState* prediction = reckoning.valid() ? &prior : nullptr;
+  const KeyStateEstimate est = estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
+                                                  static_cast<std::uint64_t>(report.frame_index), prediction, key.nk);
+  if (!est.ok) return false;
+  GateContext context;
+  context.final_target = final_target;
+  context.prediction = prediction;
+  context.prediction_gate = visualProgress();
+  // A family that puts the robot on the target before the wheels could have got
+  // there is a consistent wrong plane, not a genuine change: it never overrides.
+  context.may_override = !(est.state.s > -follower.switchDistance() && follower.tooEarlyTravel(odometry) >= 0);
+  const GateDecision decision = gate.check(est.state, context);
+  if (!decision.accepted) {
+    appendEvent(report, "estimate rejected (" + decision.reason + ")");
+    return false;
+  }
+  report.inliers = est.inliers;
+  for (std::size_t i : est.inlier_indices) {
+    report.cur_points.push_back(corr.pairs.cur_px[i]);
+    report.key_points.push_back(corr.pairs.key_px[i]);
+  }
+  median_bearing = est.median_bearing;
+  bearing_ok = true;
+  report.state = est.state;
+  report.estimate_ok = true;
+  report.floor_plane = est.floor_plane;
+  return true;
+}
+
+void Navigator::Impl::updatePrediction(bool ok, const Odometry& odometry, double time, const PlanarState& state) {
+  if (ok)
+    reckoning.measured(state, odometry, time);
+  else
+    reckoning.propagate(odometry);
+}
+
+void Navigator::Impl::guideOnFloor() {
+  const PlanarState p = reckoning.predicted();
+  vpHomogeneousMatrix rkMrc;
+  rkMrc.buildFrom(vpTranslationVector(p.s, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.theta)));
+  const vpRotationMatrix R = rig.rMc.getRotationMatrix();
+  const Eigen::Vector3d n_k(-R[2][0], -R[2][1], -R[2][2]);  // the floor's normal (down) in the key camera frame
+  source->guide(homographyFromMotion(rkMrc, rig.rMc, n_k, rig.rMc[2][3]), floor_mask);
+}
+
+}  // namespace vmnav

@@ -1,0 +1,305 @@
+// The Navigator's state machine phase by phase, without the simulator: a
+// synthetic memory of one straight path, a synthetic correspondence source that
+// projects a scene of wall and floor points from the true key and robot poses,
+// and a perfect unicycle. Localizing -> following -> aligning -> goal reached,
+// retreating, relocalizing, blocked, not localized, the paper's method.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/control/unicycle.h"
+#include "vmnav/core/error.h"
+#include "vmnav/navigate/navigator.h"
+#include "vmnav/tracking/feature_detector.h"
+
+using namespace vmnav;
+
+namespace {
+
+constexpr int kKeys = 5;           // key images 0.6 m apart along x, heading 0
+constexpr double kSpacing = 0.6;   // (m)
+constexpr double kDt = 1.0 / 30;   // (s)
+
+vpHomogeneousMatrix poseOf(const UnicyclePose& p) {
+  vpHomogeneousMatrix M;
+  M.buildFrom(vpTranslationVector(p.x, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.yaw)));
+  return M;
+}
+
+/// The world: a wall of points at x = 6 m and floor points; the key poses.
+struct Scene {
+  std::vector<Eigen::Vector3d> points;
+  std::map<int, UnicyclePose> key_pose;  // by key id
+  Scene() {
+    for (double y = -3.0; y <= 3.0; y += 0.2)
+      for (double z = 0.05; z <= 2.0; z += 0.15) points.emplace_back(6.0, y, z);
+    for (double x = 0.0; x <= 6.0; x += 0.25)
+      for (double y = -1.5; y <= 1.5; y += 0.25) points.emplace_back(x, y, 0.0);
+  }
+};
+
+/// Pairs between the target key image and the robot's true view.
+class SyntheticSource : public CorrespondenceSource {
+ public:
+  SyntheticSource(const Scene& scene, const CameraRig& rig, const UnicyclePose& robot, const bool& blind)
+      : scene_(scene), rig_(rig), robot_(robot), blind_(blind) {}
+  void setTarget(const TrackingTarget& target) override { key_ = target.key_id; }
+  CorrespondenceResult update(const cv::Mat&) override {
+    CorrespondenceResult r;
+    if (blind_) {
+      r.lost = true;
+      return r;
+    }
+    const vpHomogeneousMatrix kMw = (poseOf(scene_.key_pose.at(key_)) * rig_.rMc).inverse();
+    const vpHomogeneousMatrix cMw = (poseOf(robot_) * rig_.rMc).inverse();
+    for (const Eigen::Vector3d& X : scene_.points) {
+      const Eigen::Vector3d Xk = transform(kMw, X), Xc = transform(cMw, X);
+      const auto pk = rig_.camera.project(Xk), pc = rig_.camera.project(Xc);
+      if (!pk || !pc) continue;
+      r.pairs.key_px.emplace_back(static_cast<float>(pk->x()), static_cast<float>(pk->y()));
+      r.pairs.cur_px.emplace_back(static_cast<float>(pc->x()), static_cast<float>(pc->y()));
+      r.pairs.key_rays.push_back(Xk.normalized());
+      r.pairs.cur_rays.push_back(Xc.normalized());
+    }
+    r.lost = r.pairs.size() < 8;
+    return r;
+  }
+
+ private:
+  static Eigen::Vector3d transform(const vpHomogeneousMatrix& M, const Eigen::Vector3d& X) {
+    const vpColVector p = M * vpColVector(std::vector<double>{X.x(), X.y(), X.z(), 1.0});
+    return {p[0], p[1], p[2]};
+  }
+  const Scene& scene_;
+  CameraRig rig_;
+  const UnicyclePose& robot_;
+  const bool& blind_;
+  int key_ = -1;
+};
+
+/// A mission: the memory, the navigator, the robot, and what happened.
+struct Mission {
+  CameraRig rig = loadCameraRig("perspective");
+  Scene scene;
+  VisualMemory memory;
+  std::map<int, cv::Mat> images;  // key images by id
+  UnicyclePose robot;
+  bool blind = false;    // the source sees nothing
+  bool wheels = true;    // the robot moves when commanded
+  cv::Mat noise;         // an image that matches no key image
+  std::unique_ptr<Navigator> nav;
+  std::vector<NavigationStepReport> log;
+  double t = 0.0;
+
+  explicit Mission(const NavigatorOptions& options) {
+    std::vector<KeyImage> keys(kKeys);
+    for (int i = 0; i < kKeys; ++i) {
+      cv::Mat img(rig.camera.height(), rig.camera.width(), CV_8UC1);
+      cv::RNG rng(100 + i);
+      rng.fill(img, cv::RNG::UNIFORM, 0, 255);
+      cv::GaussianBlur(img, img, cv::Size(5, 5), 1.5);
+      keys[i].image = img;
+      keys[i].features = detectFeatures(img, rig.camera.fieldOfViewMask());
+      keys[i].dk = 6.0 - (kSpacing * i + rig.rMc[0][3]);  // distance of the wall (m)
+      keys[i].dk_estimated = true;
+      if (i > 0) keys[i].odo_from_previous = {kSpacing, 0.0, 0.0};
+    }
+    memory.rig = rig;
+    const int path = memory.addPath("P0", keys);
+    for (int i = 0; i < kKeys; ++i) {
+      const int id = memory.path(path).key_ids[i];
+      scene.key_pose[id] = {kSpacing * i, 0.0, 0.0};
+      images[id] = memory.keyImage(id).image;
+    }
+    noise = cv::Mat(rig.camera.height(), rig.camera.width(), CV_8UC1, cv::Scalar(128));
+    nav = std::make_unique<Navigator>(memory, rig, options,
+                                      std::make_unique<SyntheticSource>(scene, rig, robot, blind));
+  }
+  int key(int index) const { return memory.path(0).key_ids[index]; }
+  /// One frame. Its image is what the localizer and the goal's floor check see:
+  /// the key image nearest to the robot, or `noise` (blind, or asked for).
+  const NavigationStepReport& step(bool noisy = false) {
+    const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
+    Frame f{static_cast<int>(log.size()), t, noisy || blind ? noise : images.at(key(nearest))};
+    NavigationStepReport r = nav->step(f, Odometry{t, robot.x, robot.y, robot.yaw});
+    if (wheels) robot = integrateUnicycle(robot, r.command, kDt);
+    t += kDt;
+    log.push_back(r);
+    return log.back();
+  }
+  /// Steps until finished or `seconds` pass.
+  void run(double seconds) {
+    for (int i = 0; i < seconds / kDt && !nav->finished(); ++i) step();
+  }
+  std::vector<NavigationPhase> phases() const {
+    std::vector<NavigationPhase> p;
+    for (const auto& r : log)
+      if (p.empty() || p.back() != r.phase) p.push_back(r.phase);
+    return p;
+  }
+  bool sawPhase(NavigationPhase phase) const {
+    for (const auto& r : log)
+      if (r.phase == phase) return true;
+    return false;
+  }
+  double errorTo(int index) const { return std::hypot(robot.x - kSpacing * index, robot.y); }
+};
+
+}  // namespace
+
+TEST(NavigatorStates, StepBeforeSetGoalIsAPreconditionFailure) {
+  Mission m(NavigatorOptions{});
+  EXPECT_THROW(m.step(), std::logic_error);
+  EXPECT_THROW(m.nav->setGoal(12345), InputError);
+}
+
+TEST(NavigatorStates, LocalizesFollowsAlignsAndReachesTheGoal) {
+  Mission m(NavigatorOptions{});
+  m.robot = {-0.1, 0.08, 0.15};  // behind key 0, to its left, turned
+  m.nav->setGoal(m.key(4));
+  const NavigationStepReport& first = m.step();
+  EXPECT_EQ(first.phase, NavigationPhase::kFollowing);  // localized and planned in the first frame
+  EXPECT_TRUE(first.route_planned);
+  EXPECT_NE(first.event.find("localized at key image"), std::string::npos) << first.event;
+  EXPECT_EQ(m.nav->route().size(), kKeys);
+  m.run(40.0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  int switches = 0;
+  for (const auto& r : m.log) switches += r.switched;
+  EXPECT_EQ(switches, kKeys - 1);
+  EXPECT_LT(m.errorTo(4), 0.02);
+  EXPECT_LT(std::abs(m.robot.yaw), 0.01);
+  EXPECT_EQ(m.log.back().command.v, 0.0);
+  EXPECT_EQ(m.log.back().command.omega, 0.0);
+  const auto phases = m.phases();
+  EXPECT_EQ(phases.front(), NavigationPhase::kFollowing);
+  EXPECT_EQ(phases.back(), NavigationPhase::kGoalReached);
+  // A finished navigator keeps commanding a stop.
+  EXPECT_EQ(m.step().command.v, 0.0);
+}
+
+TEST(NavigatorStates, AlignsInPlaceOnTheGoalHeading) {
+  Mission m(NavigatorOptions{});
+  m.robot = {kSpacing * 4 - 0.05, 0.0, 0.06};  // just before the goal, turned by 3.4 deg
+  m.nav->setGoal(m.key(4));
+  m.run(30.0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  ASSERT_TRUE(m.sawPhase(NavigationPhase::kAligning));
+  for (const auto& r : m.log)
+    if (r.phase == NavigationPhase::kAligning) EXPECT_EQ(r.command.v, 0.0);
+  EXPECT_LT(std::abs(m.robot.yaw), 0.01);
+}
+
+TEST(NavigatorStates, RetreatsAndApproachesAgainWhenOutsideTheTolerances) {
+  Mission m(NavigatorOptions{});
+  m.robot = {kSpacing * 4 - 0.3, 0.12, 0.0};  // 0.3 m before the goal, 12 cm aside
+  m.nav->setGoal(m.key(4));
+  m.run(60.0);
+  ASSERT_TRUE(m.sawPhase(NavigationPhase::kRetreating));
+  bool backed = false;
+  for (const auto& r : m.log) backed |= r.phase == NavigationPhase::kRetreating && r.command.v < 0;
+  EXPECT_TRUE(backed);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  EXPECT_LT(m.errorTo(4), 0.02);
+}
+
+TEST(NavigatorStates, WithoutRetriesAMissIsAMiss) {
+  NavigatorOptions o;
+  o.goal.retries = 0;
+  Mission m(o);
+  m.robot = {kSpacing * 4 - 0.3, 0.12, 0.0};
+  m.nav->setGoal(m.key(4));
+  m.run(60.0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalMissed);
+  EXPECT_FALSE(m.sawPhase(NavigationPhase::kRetreating));
+  EXPECT_NE(m.log.back().event.find("outside the goal tolerances"), std::string::npos) << m.log.back().event;
+}
+
+TEST(NavigatorStates, DeadReckonsThenRelocalizesAfterALongLoss) {
+  Mission m(NavigatorOptions{});
+  m.robot = {-0.1, 0.0, 0.0};
+  m.nav->setGoal(m.key(4));
+  m.run(2.0);
+  m.blind = true;
+  for (int i = 0; i < 90; ++i) m.step();  // 3 s without any correspondence
+  m.blind = false;
+  m.run(60.0);
+  bool dead_reckoning = false;
+  for (const auto& r : m.log) dead_reckoning |= r.event.rfind("dead reckoning", 0) == 0;
+  EXPECT_TRUE(dead_reckoning);
+  ASSERT_TRUE(m.sawPhase(NavigationPhase::kRelocalizing));
+  for (const auto& r : m.log)
+    if (r.phase == NavigationPhase::kRelocalizing) EXPECT_EQ(r.command.v, 0.0);
+  EXPECT_EQ(m.nav->relocalizations(), 1);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+}
+
+TEST(NavigatorStates, ABlockedRobotStops) {
+  Mission m(NavigatorOptions{});
+  m.robot = {0.0, 0.0, 0.0};
+  m.wheels = false;
+  m.nav->setGoal(m.key(4));
+  m.run(20.0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kBlocked);
+  EXPECT_NEAR(m.t, 5.0, 0.5);
+  EXPECT_EQ(m.log.back().phase, NavigationPhase::kFailed);
+}
+
+TEST(NavigatorStates, AnUnknownViewIsNotLocalized) {
+  Mission m(NavigatorOptions{});
+  m.nav->setGoal(m.key(4));
+  for (int i = 0; i < 400 && !m.nav->finished(); ++i) {
+    const NavigationStepReport& r = m.step(/*noisy=*/true);
+    EXPECT_EQ(r.command.v, 0.0);
+  }
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kNotLocalized);
+  EXPECT_NEAR(m.t, 8.0, 0.2);  // relocalize_timeout
+}
+
+TEST(NavigatorStates, ThePapersMethodStopsRoughlyWithoutTurningOrChecking) {
+  Mission m(NavigatorOptions::paper());
+  m.robot = {-0.1, 0.05, 0.05};
+  m.nav->setGoal(m.key(4));
+  m.run(40.0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  EXPECT_FALSE(m.sawPhase(NavigationPhase::kRetreating));
+  // No in-place turn: the last frames before the stop drive at cruise speed.
+  const auto& before = m.log[m.log.size() - 2];
+  EXPECT_NEAR(before.command.v, 0.2, 1e-9);
+  EXPECT_LT(m.errorTo(4), 0.05);
+}
+
+TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
+  for (Addition a : allAdditions()) {
+    NavigatorOptions vmnav = NavigatorOptions::vmnav();
+    setAddition(vmnav, a, false);
+    EXPECT_NO_THROW(vmnav.validate()) << toString(a);
+    EXPECT_EQ(vmnav.method, "vmnav-" + toString(a));
+    NavigatorOptions paper = NavigatorOptions::paper();
+    setAddition(paper, a, true);
+    EXPECT_NO_THROW(paper.validate()) << toString(a);
+    EXPECT_EQ(parseAddition(toString(a)), a);
+  }
+  EXPECT_THROW(parseAddition("magic"), InputError);
+  // All additions on the paper's method give vmnav's method.
+  NavigatorOptions p = NavigatorOptions::paper();
+  for (Addition a : allAdditions()) setAddition(p, a, true);
+  const NavigatorOptions v = NavigatorOptions::vmnav();
+  EXPECT_EQ(p.follow_taught_curvature, v.follow_taught_curvature);
+  EXPECT_EQ(p.estimator.prefer_floor_plane, v.estimator.prefer_floor_plane);
+  EXPECT_EQ(p.gates.enabled, v.gates.enabled);
+  EXPECT_EQ(p.goal.retries, v.goal.retries);
+  EXPECT_EQ(p.control.decel_distance, v.control.decel_distance);
+  EXPECT_EQ(p.route.switch_rule, v.route.switch_rule);
+}
