@@ -1,5 +1,5 @@
 // vmnav-navigate: follow a visual route to a goal key image, in the simulator or
-// on a recorded image sequence (DESIGN §6). Exit codes: 0 goal reached,
+// on a recorded image sequence (docs/design.md §6). Exit codes: 0 goal reached,
 // 1 mission failed, 2 bad input.
 
 #include <chrono>

@@ -1,6 +1,7 @@
 // vmnav-teach: the human-guided learning stage. Drives the taught paths in the
 // simulator (scripted driver) or reads a recorded image sequence, and writes the
-// visual memory (DESIGN §5, §6). Exit codes: 0 done, 1 failure, 2 bad input.
+// visual memory (docs/design.md §5, §6). Exit codes: 0 done, 1 failure, 2 bad
+// input.
 
 #include <filesystem>
 #include <iomanip>

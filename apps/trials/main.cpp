@@ -1,6 +1,7 @@
 // vmnav-trials: randomized simulated missions (start offset, goal, calibration
 // error, lighting, noise, occluder, dropped frames, odometry errors), run in
-// parallel; writes trials.csv, summary.json and final_errors.png (DESIGN §8).
+// parallel; writes trials.csv, summary.json and final_errors.png
+// (docs/design.md §8).
 // Exit codes: 0 every trial ran (whatever its outcome), 1 a trial could not run
 // (internal error), 2 bad input.
 

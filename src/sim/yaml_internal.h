@@ -1,6 +1,6 @@
 #pragma once
 // Private helpers to read human-written YAML with errors that give file, line
-// and field (DESIGN §5).
+// and field (docs/design.md §5).
 
 #include <Eigen/Core>
 #include <initializer_list>

@@ -60,7 +60,7 @@ OrbOptions keyOrb() {
 
 // A memory of the default paths, key images every `spacing` metres, their true
 // poses in `truth` (by key id; never stored in the memory), dk estimated from
-// the homography with the previous key image and the odometry (DESIGN §2.3).
+// the homography with the previous key image and the odometry (docs/design.md §2.3).
 struct Taught {
   VisualMemory memory;
   std::map<int, Pose2D> truth;

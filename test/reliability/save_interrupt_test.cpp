@@ -1,5 +1,5 @@
 // A teach process killed (SIGKILL) while it saves a memory over an existing one
-// leaves the previous memory intact and loadable (DESIGN §5: atomic saving).
+// leaves the previous memory intact and loadable (docs/design.md §5: atomic saving).
 // Runs save_child as a real child process.
 
 #include <gtest/gtest.h>

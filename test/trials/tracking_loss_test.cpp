@@ -1,6 +1,6 @@
-// Tracking loss (DESIGN §2.5): the camera's view is fully blocked for 3 s in the
-// middle of a straight route. From the navigator's step reports the robot must
-// stop (V = 0) while it is blind, relocalize against the memory once it sees
+// Tracking loss (docs/design.md §2.5): the camera's view is fully blocked for 3 s
+// in the middle of a straight route. From the navigator's step reports the robot
+// must stop (V = 0) while it is blind, relocalize against the memory once it sees
 // again, replan, resume, and reach the goal. The memory comes from the ctest
 // fixture closed_loop_teach_perspective (vmnav-teach on the default world).
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The unified central camera model (Geyer–Daniilidis / Barreto / Mei), DESIGN §2.2.
+/// The unified central camera model (Geyer–Daniilidis / Barreto / Mei), docs/design.md §2.2.
 
 #include <Eigen/Core>
 #include <optional>

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Ground truth of simulated runs, kept apart from the memory (DESIGN §5): TUM
-/// trajectories (`timestamp tx ty tz qx qy qz qw`) and key image poses. Only the
-/// evaluation reads these files; navigation never does.
+/// Ground truth of simulated runs, kept apart from the memory (docs/design.md
+/// §5): TUM trajectories (`timestamp tx ty tz qx qy qz qw`) and key image poses.
+/// Only the evaluation reads these files; navigation never does.
 
 #include <map>
 #include <string>

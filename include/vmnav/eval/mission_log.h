@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The per-frame navigation log `log.csv` (DESIGN §6).
+/// The per-frame navigation log `log.csv` (docs/design.md §6).
 
 #include <fstream>
 #include <optional>

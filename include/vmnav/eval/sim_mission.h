@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// One navigation mission in the simulator, with its outputs (DESIGN §6):
+/// One navigation mission in the simulator, with its outputs (docs/design.md §6):
 /// `log.csv`, `summary.json`, `errors.png`, `trajectory.png`, TUM trajectories and
 /// optionally a video. Used by `vmnav-navigate`, the closed-loop tests and the trials.
 

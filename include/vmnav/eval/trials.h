@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Randomized trials (DESIGN §8): many independent simulated missions, each with
-/// its own seeded draw of start offset, goal, camera calibration error, lighting,
-/// sensor noise, an occluder, dropped frames and odometry errors, run in parallel.
+/// Randomized trials (docs/design.md §8): many independent simulated missions,
+/// each with its own seeded draw of start offset, goal, camera calibration error,
+/// lighting, sensor noise, an occluder, dropped frames and odometry errors, run in
+/// parallel.
 /// The teach ground truth only places the robot and judges the outcome; the
 /// navigator never sees it.
 

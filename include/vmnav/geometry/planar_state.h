@@ -94,9 +94,9 @@ struct PlaneFromMotion {
 /// The plane (`nk`, `dk`) of a homography when the motion between the two views
 /// is known (e.g. from odometry at teach time): solves `lambda cHk = cRk + ctk m^T`
 /// linearly for `lambda` and `m = nk / dk`, with `cMk` from `rkMrc` and `rMc`.
-/// Gives the metric scale `dk` of DESIGN §2.3 and a normal that does not suffer
-/// from the yaw / normal ambiguity of the decomposition when driving along the
-/// normal. Not ok when the translation is below 1 mm or the fit is singular.
+/// Gives the metric scale `dk` of docs/design.md §2.3 and a normal that does not
+/// suffer from the yaw / normal ambiguity of the decomposition when driving along
+/// the normal. Not ok when the translation is below 1 mm or the fit is singular.
 PlaneFromMotion estimatePlaneFromMotion(const Eigen::Matrix3d& cHk, const vpHomogeneousMatrix& rkMrc,
                                         const vpHomogeneousMatrix& rMc);
 

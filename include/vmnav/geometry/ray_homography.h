@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Robust estimation of the homography between two central views from unit rays
-/// (DESIGN §2.3): `Xs ∝ cHk Xs*`.
+/// (docs/design.md §2.3): `Xs ∝ cHk Xs*`.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -2,7 +2,7 @@
 /// @file
 /// The perspective homography through ViSP's `vpHomography` (DLT, RANSAC,
 /// robust): the classical path for pinhole images and a cross-check of
-/// estimateRayHomography() in tests and benchmarks (DESIGN §2.3).
+/// estimateRayHomography() in tests and benchmarks (docs/design.md §2.3).
 
 #include <Eigen/Core>
 #include <cstdint>

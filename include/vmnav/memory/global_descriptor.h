@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Compact whole-image descriptors for localization in the memory (DESIGN §2.8).
+/// Compact whole-image descriptors for localization in the memory (docs/design.md §2.8).
 ///
 /// - Perspective camera (xi = 0): the image reduced (area average) to
 ///   `image_width × image_height` cells, blurred, zero-mean, unit norm.

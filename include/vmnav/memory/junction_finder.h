@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Automatic discovery of junctions between visual paths (paper §2.1.2,
-/// Proposition 1; DESIGN §2.7), from image evidence only.
+/// Proposition 1; docs/design.md §2.7), from image evidence only.
 ///
 /// Two kinds of candidate edges are examined, for every visual path P:
 /// - *leaving P*: from P's last key image L to a key image C of another path

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Localization in the visual memory: the key image closest to a query image
-/// (DESIGN §2.8, paper §2.2: the route starts from it).
+/// (docs/design.md §2.8, paper §2.2: the route starts from it).
 ///
 /// Three stages:
 /// 1. global descriptor of the query against every key image: one matrix-vector

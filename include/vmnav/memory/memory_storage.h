@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A visual memory on disk (DESIGN §5): a directory
+/// A visual memory on disk (docs/design.md §5): a directory
 ///
 ///     MEMORY/
 ///       memory.yaml          index: schema version, camera file, descriptor options,

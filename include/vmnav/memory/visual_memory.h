@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The visual memory: key images organised in visual paths, and the directed
-/// graph over key images used for route planning (DESIGN §2.7, paper §2).
+/// graph over key images used for route planning (docs/design.md §2.7, paper §2).
 
 #include <cstddef>
 #include <memory>

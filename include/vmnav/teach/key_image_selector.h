@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// Choice of the key images of a visual path during teach (paper Hypothesis 2,
-/// DESIGN §2.6): a new key image is stored when what has been tracked since the
-/// last one is about to leave the image; the stored frame is the last one that
-/// still shares enough verified correspondences with the previous key image.
+/// docs/design.md §2.6): a new key image is stored when what has been tracked
+/// since the last one is about to leave the image; the stored frame is the last
+/// one that still shares enough verified correspondences with the previous key
+/// image.
 
 #include <deque>
 #include <optional>

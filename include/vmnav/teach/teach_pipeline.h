@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The teach pipeline (DESIGN §1, §2.6): record key images along each driven path,
-/// estimate their plane distances from odometry and homographies, build the
-/// visual memory, find its junctions and report its connectivity.
+/// The teach pipeline (docs/design.md §1, §2.6): record key images along each
+/// driven path, estimate their plane distances from odometry and homographies,
+/// build the visual memory, find its junctions and report its connectivity.
 
 #include <memory>
 #include <string>

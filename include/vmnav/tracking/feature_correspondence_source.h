@@ -2,7 +2,7 @@
 /// @file
 /// Point-feature correspondences with a key image: descriptor matching when the
 /// target changes or the tracked set thins, pyramidal KLT in between, outliers
-/// removed through the ray homography (DESIGN §2.9, issue 5).
+/// removed through the ray homography (docs/design.md §2.9, issue 5).
 
 #include <vector>
 

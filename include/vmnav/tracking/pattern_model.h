@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The condensation tracker's pattern model (paper §4.1.1, eq. 14; DESIGN §2.9):
+/// The condensation tracker's pattern model (paper §4.1.1, eq. 14; docs/design.md §2.9):
 /// contour points sampled in a window of interest, each with its gradient
 /// orientation, a gray-level profile along the gradient and the slope of the
 /// profile's normalized auto-correlation.

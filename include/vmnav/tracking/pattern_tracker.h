@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The condensation (particle filter) pattern tracker of paper §4.1.1 (DESIGN §2.9).
+/// The condensation (particle filter) pattern tracker of paper §4.1.1 (docs/design.md §2.9).
 
 #include <cstdint>
 #include <random>
