@@ -109,7 +109,10 @@ int run(int argc, char** argv) {
   CLI::App cli{"vmnav-navigate: follow a visual route through a visual memory to a goal key image.\n"
                "Runs in the simulator by default; --images replays a recorded sequence instead.",
                "vmnav-navigate"};
-  cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
+  cli.add_option("--world", a.world,
+                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
+                 "extension)")
+      ->capture_default_str();
   cli.add_option("--memory", a.memory, "visual memory directory (written by vmnav-teach)")->capture_default_str();
   cli.add_option("--start", a.start,
                  "true start pose x,y,yaw_deg in the world (m, m, deg); default: 0.2 m to the left of and "

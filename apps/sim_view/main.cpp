@@ -34,7 +34,10 @@ int main(int argc, char** argv) {
   std::string world_file = "default", camera_file = "perspective", pose_text, out = "view.png";
   std::uint64_t seed = 1;
   bool color = false, effects = false, interactive = false;
-  app.add_option("--world", world_file, "scene file or name in share/worlds")->capture_default_str();
+  app.add_option("--world", world_file,
+                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
+                 "extension)")
+      ->capture_default_str();
   app.add_option("--camera", camera_file, "camera file or preset (perspective, catadioptric)")->capture_default_str();
   app.add_option("--pose", pose_text, "robot pose x,y,yaw_deg (m, m, deg); default: the world's spawn pose");
   app.add_option("--out", out, "output image (PNG)")->capture_default_str();

@@ -87,8 +87,13 @@ int run(int argc, char** argv) {
   CLI::App cli{"vmnav-teach: drive the taught paths and build a visual memory of key images.\n"
                "Runs in the simulator by default; --images builds the memory from a recorded sequence.",
                "vmnav-teach"};
-  cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
-  cli.add_option("--paths", a.paths, "path file or name in share/paths (several paths per file)")
+  cli.add_option("--world", a.world,
+                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
+                 "extension)")
+      ->capture_default_str();
+  cli.add_option("--paths", a.paths,
+                 "paths: a name in share/paths (default, corridor_straight) or a file path (with a / or an "
+                 "extension); several paths per file")
       ->capture_default_str();
   cli.add_option("--path", a.only, "teach only these paths of the file (repeatable)");
   cli.add_option("--camera", a.camera, "camera file (vmnav YAML, ViSP XML, cv::omnidir YAML) or preset "

@@ -105,7 +105,10 @@ int run(int argc, char** argv) {
   cli.add_option("--camera", a.camera,
                  "the true camera (preset perspective, catadioptric, or a file); the navigator gets it with the "
                  "drawn calibration error; default: the memory's");
-  cli.add_option("--world", a.world, "world file or name in share/worlds")->capture_default_str();
+  cli.add_option("--world", a.world,
+                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
+                 "extension)")
+      ->capture_default_str();
   cli.add_option("--groundtruth", a.groundtruth,
                  "teach ground truth directory, used to place the robot and judge the outcome only; "
                  "default: <memory>_groundtruth");

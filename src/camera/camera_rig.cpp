@@ -306,11 +306,10 @@ CentralCamera loadOmnidirCamera(const std::string& path) {
 }
 
 CameraRig loadCameraRig(const std::string& name_or_path) {
-  std::string path = name_or_path;
-  {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) path = resolveDataFile(name_or_path, "cameras", ".yaml");
-  }
+  // A bare name is a preset of share/cameras, a name with a '/' or an extension
+  // a file (resolveDataFile's rule): `--camera perspective` is the preset even
+  // when the working directory holds a `perspective` directory or file.
+  const std::string path = resolveDataFile(name_or_path, "cameras", ".yaml");
   const std::string text = readText(path);
   CameraRig rig;
   rig.source = path;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
@@ -139,6 +140,62 @@ TEST_F(CameraFiles, MissingFileAndPresets) {
     const CameraRig r = loadCameraRig(preset);
     EXPECT_GT(r.camera.width(), 0) << preset;
     EXPECT_EQ(r.camera.isPerspective(), std::string(preset) == "perspective");
+  }
+}
+
+/// Makes `dir` the working directory while alive, then restores the previous one.
+class WorkingDirectory {
+ public:
+  explicit WorkingDirectory(const fs::path& dir) : previous_(fs::current_path()) { fs::current_path(dir); }
+  ~WorkingDirectory() { fs::current_path(previous_); }
+  WorkingDirectory(const WorkingDirectory&) = delete;
+  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
+
+ private:
+  fs::path previous_;
+};
+
+// `--camera perspective` run where the working directory holds a `perspective/`
+// folder (or a file named like a preset): still the preset; `./perspective` is
+// a path, and a directory is an InputError naming it.
+TEST_F(CameraFiles, PresetsWhateverTheWorkingDirectoryHolds) {
+  const fs::path share = fs::path(VMNAV_TEST_SHARE_DIR) / "cameras";
+  const fs::path cwd_dir = dir_ / "cwd";
+  fs::create_directories(cwd_dir / "perspective");
+  fs::create_directories(cwd_dir / "default");
+  std::ofstream(cwd_dir / "catadioptric") << "foo: 1\n";  // a file named like a preset
+  fs::copy_file(share / "perspective.yaml", cwd_dir / "robot.yaml");
+  WorkingDirectory cwd(cwd_dir);
+
+  for (const char* preset : {"perspective", "catadioptric"}) {
+    SCOPED_TRACE(preset);
+    CameraRig r;
+    ASSERT_NO_THROW(r = loadCameraRig(preset));
+    EXPECT_EQ(r.camera.isPerspective(), std::string(preset) == "perspective");
+    EXPECT_EQ(fs::path(r.source).filename(), std::string(preset) + ".yaml");
+    EXPECT_TRUE(fs::path(r.source).is_absolute()) << r.source;
+  }
+  for (const std::string name : {"./perspective", "./default", "perspective/"}) {
+    try {
+      loadCameraRig(name);
+      ADD_FAILURE() << name << ": no InputError";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(name), std::string::npos) << msg;
+      EXPECT_NE(msg.find("is a directory"), std::string::npos) << msg;
+    }
+  }
+  // A path names the file itself, even when it is named like a preset.
+  expectInputError([](const std::string& p) { loadCameraRig(p); }, "./catadioptric", {"vmnav_camera"});
+  // Explicit paths to a file.
+  for (const std::string& name :
+       std::vector<std::string>{"robot.yaml", "./robot.yaml", "./robot", (cwd_dir / "robot.yaml").string()}) {
+    SCOPED_TRACE(name);
+    CameraRig r;
+    ASSERT_NO_THROW(r = loadCameraRig(name));
+    EXPECT_TRUE(r.camera.isPerspective());
+    EXPECT_EQ(fs::path(r.source).filename(), "robot.yaml");
+    EXPECT_EQ(r.name, "perspective");  // the file's own name field
   }
 }
 

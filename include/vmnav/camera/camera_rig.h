@@ -24,8 +24,13 @@ struct CameraRig {
 /// - a ViSP XML calibration (`vpXmlParserCamera`), with a default `rMc`;
 /// - an OpenCV `cv::omnidir` calibration YAML (`camera_matrix`,
 ///   `distortion_coefficients`, `xi`, `image_width`, `image_height`), default `rMc`.
-/// `name_or_path` may also be a preset name: "perspective" or "catadioptric"
-/// (files `share/cameras/<name>.yaml`). Throws InputError naming file, field, value.
+/// `name_or_path` is resolved by resolveDataFile(name_or_path, "cameras", ".yaml"):
+/// a bare name (no `/`, no extension) is a preset, `share/cameras/<name>.yaml`
+/// ("perspective", "catadioptric"), whatever the working directory holds (a
+/// regular file of that name in it only when there is no such preset); a name
+/// with a `/` or an extension is a file path (`./perspective`, `robot.yaml`). A
+/// directory is never read as a camera file. Throws InputError naming file,
+/// field, value.
 CameraRig loadCameraRig(const std::string& name_or_path);
 
 /// Loads a ViSP XML perspective calibration. `camera_name` selects the camera in

@@ -39,10 +39,11 @@ Pose2D pathStartPose(const TaughtPath& path);
 /// End pose: the last waypoint, heading from the one before.
 Pose2D pathEndPose(const TaughtPath& path);
 
-/// Loads the paths of a YAML path file. `file` may be a path or the name of a file
-/// of `share/paths/` ("default"). Throws InputError with file, line and field for
-/// missing fields, wrong types, NaN, fewer than 2 waypoints, corners too tight
-/// for the turn radius.
+/// Loads the paths of a YAML path file. `file` is resolved by
+/// resolveDataFile(file, "paths", ".yaml"): a bare name ("default") is the file
+/// of `share/paths/`, a name with a `/` or an extension a file path. Throws
+/// InputError with file, line and field for missing fields, wrong types, NaN,
+/// fewer than 2 waypoints, corners too tight for the turn radius.
 std::vector<TaughtPath> loadPaths(const std::string& file);
 
 /// Checks one path (names `source` in messages): finite waypoints, positive

@@ -105,10 +105,13 @@ struct World {
   void validate() const;
 };
 
-/// Loads a scene file. `path` may be a file or the name of a world of
-/// `share/worlds/` ("default"). Texture files are looked up beside the scene file,
-/// then in `share/textures/`. Throws InputError with file, line and field for a
-/// missing field, a wrong type, an unknown texture, NaN or a bad value.
+/// Loads a scene file. `path` is resolved by resolveDataFile(path, "worlds",
+/// ".yaml"): a bare name ("default", no `/`, no extension) is the world of
+/// `share/worlds/` whatever the working directory holds; a name with a `/` or
+/// an extension is a file; a directory is never read as one. Texture files are
+/// looked up beside the scene file, then in `share/textures/`. Throws InputError
+/// with file, line and field for a missing field, a wrong type, an unknown
+/// texture, NaN or a bad value.
 World loadWorld(const std::string& path);
 
 }  // namespace vmnav
