@@ -60,7 +60,9 @@ void printSummary(const MissionSummary& s, const std::string& out) {
   if (s.has_ground_truth)
     std::cout << "  final error: " << s.final_position_error_m * 100 << " cm, " << s.final_heading_error_deg
               << " deg; lateral error along the route: max " << s.max_lateral_error_m * 100 << " cm, rms "
-              << s.rms_lateral_error_m * 100 << " cm\n";
+              << s.rms_lateral_error_m * 100 << " cm, held over " << std::defaultfloat
+              << MissionEvaluator::kHeldDistance << " m " << std::fixed << s.max_held_lateral_offset_m * 100
+              << " cm\n";
   std::cout << std::setprecision(2) << "  frame time: mean " << s.mean_frame_ms << " ms, max " << s.max_frame_ms
             << " ms; real-time factor " << (s.wall_time_s > 0 ? s.mission_time_s / s.wall_time_s : 0.0) << "x";
   if (s.command_latency_s > 0) std::cout << "; command latency " << s.command_latency_s * 1000 << " ms";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -82,11 +83,48 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
     last_pose_ = wPr;
     if (auto lat = lateralError(*wPr)) {
       lateral_.push_back(*lat);
+      lateral_distance_.push_back(distance_gt_);
       // The start transient (converging from the start offset) ends when the
       // robot first comes close to the taught path.
       if (converged_from_ < 0 && *lat < kConvergedLateral) converged_from_ = static_cast<long>(lateral_.size()) - 1;
     }
   }
+}
+
+LateralErrorFigures MissionEvaluator::lateralFigures() const {
+  LateralErrorFigures f;
+  f.known = !lateral_.empty();
+  for (double e : lateral_) f.max_lateral_error_including_start_m = std::max(f.max_lateral_error_including_start_m, e);
+  // After the start transient (every frame when the robot never converged).
+  const std::size_t from = converged_from_ < 0 ? 0 : static_cast<std::size_t>(converged_from_);
+  if (from < lateral_.size()) {
+    double sum2 = 0;
+    for (std::size_t i = from; i < lateral_.size(); ++i) {
+      f.max_lateral_error_m = std::max(f.max_lateral_error_m, lateral_[i]);
+      sum2 += lateral_[i] * lateral_[i];
+    }
+    f.rms_lateral_error_m = std::sqrt(sum2 / static_cast<double>(lateral_.size() - from));
+  }
+  // Held offset, every frame: for each frame i, the stretch [i, j] with j the
+  // first frame at least kHeldDistance of travel further; the smallest error in
+  // it (sliding-window minimum, a deque of indices of increasing errors); the
+  // largest of those minima.
+  const std::size_t n = lateral_.size();
+  const double window = kHeldDistance - 1e-9;  // distances are sums of steps
+  std::deque<std::size_t> q;
+  std::size_t j = 0, pushed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    j = std::max(j, i);
+    while (j < n && lateral_distance_[j] - lateral_distance_[i] < window) ++j;
+    if (j == n) break;  // no stretch that long from here on
+    for (; pushed <= j; ++pushed) {
+      while (!q.empty() && lateral_[q.back()] >= lateral_[pushed]) q.pop_back();
+      q.push_back(pushed);
+    }
+    while (q.front() < i) q.pop_front();
+    f.max_held_lateral_offset_m = std::max(f.max_held_lateral_offset_m, lateral_[q.front()]);
+  }
+  return f;
 }
 
 MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_key, double wall_time_s) const {
@@ -126,17 +164,11 @@ MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_
       s.final_lateral_error_m = st->y;
     }
   }
-  for (double e : lateral_) s.max_lateral_error_including_start_m = std::max(s.max_lateral_error_including_start_m, e);
-  // After the start transient (every frame when the robot never converged).
-  const std::size_t from = converged_from_ < 0 ? 0 : static_cast<std::size_t>(converged_from_);
-  if (from < lateral_.size()) {
-    double sum2 = 0;
-    for (std::size_t i = from; i < lateral_.size(); ++i) {
-      s.max_lateral_error_m = std::max(s.max_lateral_error_m, lateral_[i]);
-      sum2 += lateral_[i] * lateral_[i];
-    }
-    s.rms_lateral_error_m = std::sqrt(sum2 / static_cast<double>(lateral_.size() - from));
-  }
+  const LateralErrorFigures lat = lateralFigures();
+  s.max_lateral_error_m = lat.max_lateral_error_m;
+  s.rms_lateral_error_m = lat.rms_lateral_error_m;
+  s.max_lateral_error_including_start_m = lat.max_lateral_error_including_start_m;
+  s.max_held_lateral_offset_m = lat.max_held_lateral_offset_m;
   if (!frame_ms_.empty()) {
     std::vector<double> v = frame_ms_;
     double sum = 0;
@@ -173,6 +205,7 @@ std::string MissionSummary::toJson() const {
   gt("max_lateral_error_m", max_lateral_error_m);
   gt("rms_lateral_error_m", rms_lateral_error_m);
   gt("max_lateral_error_including_start_m", max_lateral_error_including_start_m);
+  gt("max_held_lateral_offset_m", max_held_lateral_offset_m);
   j["mean_frame_ms"] = mean_frame_ms;
   j["median_frame_ms"] = median_frame_ms;
   j["max_frame_ms"] = max_frame_ms;

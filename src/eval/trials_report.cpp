@@ -44,9 +44,9 @@ const char* kColumns[] = {
     "odometry_radius_error_right", "odometry_track_error", "wheel_slip_m_s_per_n", "mission_timeout_s",
     "outcome", "failure_reason", "stop_reason", "navigator_reached", "collided", "final_position_error_m",
     "final_heading_error_deg", "final_longitudinal_error_m", "final_lateral_error_m", "max_lateral_error_m",
-    "rms_lateral_error_m", "distance_m", "mission_time_s", "relocalizations", "frames", "dropped_frames",
-    "final_v_mps", "final_omega_radps", "stopped_at_end", "max_abs_v_mps", "max_abs_omega_radps",
-    "non_finite_commands", "commands_over_limits", "error",
+    "rms_lateral_error_m", "max_held_lateral_offset_m", "distance_m", "mission_time_s", "relocalizations",
+    "frames", "dropped_frames", "final_v_mps", "final_omega_radps", "stopped_at_end", "max_abs_v_mps",
+    "max_abs_omega_radps", "non_finite_commands", "commands_over_limits", "error",
     // Timings last: they vary from run to run, everything before them does not.
     "mean_frame_ms", "max_frame_ms", "wall_time_s"};
 
@@ -161,7 +161,7 @@ std::string trialsCsvRow(const TrialResult& r) {
      << cell(r.stop_reason) << ',' << (r.stop_reason == toString(StopReason::kGoalReached) ? 1 : 0) << ','
      << (r.collided ? 1 : 0) << ',' << m.final_position_error_m << ',' << m.final_heading_error_deg << ','
      << m.final_longitudinal_error_m << ',' << m.final_lateral_error_m << ',' << m.max_lateral_error_m << ','
-     << m.rms_lateral_error_m << ',' << m.distance_m << ',' << m.mission_time_s << ',' << r.relocalizations << ','
+     << m.rms_lateral_error_m << ',' << m.max_held_lateral_offset_m << ',' << m.distance_m << ',' << m.mission_time_s << ',' << r.relocalizations << ','
      << r.frames << ',' << r.dropped_frames << ',' << r.final_v << ',' << r.final_omega << ','
      << (r.stopped_at_end ? 1 : 0) << ',' << m.max_abs_v << ',' << m.max_abs_omega << ',' << r.non_finite_commands
      << ',' << r.commands_over_limits << ',' << cell(r.error) << ',' << std::setprecision(4) << r.mean_frame_ms

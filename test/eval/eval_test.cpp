@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -95,6 +96,104 @@ TEST(MissionEvaluator, TrueStateIsTheRobotInTheKeyFrame) {
   EXPECT_FALSE(blind.lateralError({0, 0, 0}));
 }
 
+namespace {
+/// A straight taught path along +x from (0, 0) to (10, 0): one visual path of two
+/// key images (graph only, no pixels) and its ground truth.
+struct StraightTaughtPath {
+  VisualMemory memory;
+  TeachGroundTruth truth;
+  Route route;
+  StraightTaughtPath() {
+    memory.addPath("P0", std::vector<KeyImage>(2));
+    const VisualPath& p = memory.paths().front();
+    const int a = p.key_ids.at(0), b = p.key_ids.at(1);
+    truth.key_images[a] = {a, p.id, 0, 0.0, {0, 0, 0}};
+    truth.key_images[b] = {b, p.id, 1, 50.0, {10, 0, 0}};
+    for (int i = 0; i <= 500; ++i)
+      truth.trajectories[p.id].push_back({i * 0.1, toHomogeneous(Pose2D{i * 0.02, 0, 0})});
+    route.found = true;
+    route.steps = {{a, p.id, 0}, {b, p.id, 1}};
+    RouteSegment seg;
+    seg.path_id = p.id;
+    seg.first_index = 0;
+    seg.last_index = 1;
+    seg.first_step = 0;
+    route.segments = {seg};
+  }
+};
+
+/// The lateral figures of a robot driven along x from 0 to `length` (m) at 0.2 m/s,
+/// 30 frames/s, `offset(x)` to the left of the taught path.
+LateralErrorFigures driveAlong(const StraightTaughtPath& taught, double length,
+                               const std::function<double(double)>& offset) {
+  MissionEvaluator ev(taught.memory, &taught.truth);
+  ev.setRoute(taught.route);
+  const double step = 0.2 / 30;
+  NavigationStepReport report;
+  for (int i = 0; i * step <= length + 1e-12; ++i) {
+    const double x = i * step;
+    report.frame_index = i;
+    report.timestamp = i / 30.0;
+    ev.add(report, Pose2D{x, offset(x), 0}, Odometry{report.timestamp, x, offset(x), 0});
+  }
+  return ev.lateralFigures();
+}
+}  // namespace
+
+// max_lateral_error_m counts from the first frame within 5 cm of the taught path;
+// max_held_lateral_offset_m reports an offset held over 1 m of travel from the start.
+TEST(MissionEvaluator, HeldLateralOffset) {
+  const StraightTaughtPath taught;
+  {
+    SCOPED_TRACE("holds 25 cm for 4 m, never within 5 cm");
+    const LateralErrorFigures f = driveAlong(taught, 4.0, [](double) { return 0.25; });
+    ASSERT_TRUE(f.known);
+    EXPECT_NEAR(f.max_held_lateral_offset_m, 0.25, 1e-9);
+    EXPECT_NEAR(f.max_lateral_error_m, 0.25, 1e-9);  // never converged: every frame
+    EXPECT_NEAR(f.max_lateral_error_including_start_m, 0.25, 1e-9);
+  }
+  {
+    SCOPED_TRACE("holds 25 cm for 4 m, then converges (a 4.9 cm peak later)");
+    const auto offset = [](double x) {
+      if (x < 4.0) return 0.25;
+      if (x < 4.5) return 0.25 - (x - 4.0) / 0.5 * 0.23;  // down to 2 cm
+      if (x >= 6.0 && x < 6.2) return 0.049;
+      return 0.02;
+    };
+    const LateralErrorFigures f = driveAlong(taught, 8.0, offset);
+    EXPECT_LT(f.max_lateral_error_m, MissionEvaluator::kConvergedLateral);  // the figure the issue found
+    EXPECT_GE(f.max_lateral_error_m, 0.049 - 1e-9);
+    EXPECT_NEAR(f.max_lateral_error_including_start_m, 0.25, 1e-9);
+    EXPECT_NEAR(f.max_held_lateral_offset_m, 0.25, 1e-9);  // the held offset is reported
+  }
+  {
+    SCOPED_TRACE("converges from a 25 cm start offset as the control law does (L = 0.3 m)");
+    const double L = 0.3;
+    const auto offset = [L](double x) { return 0.25 * (1 + x / L) * std::exp(-x / L); };
+    const LateralErrorFigures f = driveAlong(taught, 8.0, offset);
+    // The stretch from the start: its smallest error is the one after 1 m of travel
+    // (a little less than 1 m along x: the sideways motion counts as travel too).
+    EXPECT_GE(f.max_held_lateral_offset_m, offset(1.0) - 1e-9);
+    EXPECT_LE(f.max_held_lateral_offset_m, offset(0.95));
+    EXPECT_LT(f.max_held_lateral_offset_m, MissionEvaluator::kConvergedLateral);
+    EXPECT_NEAR(f.max_lateral_error_including_start_m, 0.25, 1e-9);
+    EXPECT_LT(f.max_lateral_error_m, MissionEvaluator::kConvergedLateral);
+  }
+  {
+    SCOPED_TRACE("a brief 30 cm peak is not held");
+    const LateralErrorFigures f =
+        driveAlong(taught, 6.0, [](double x) { return x >= 3.0 && x < 3.3 ? 0.30 : 0.01; });
+    EXPECT_NEAR(f.max_held_lateral_offset_m, 0.01, 1e-9);
+    EXPECT_NEAR(f.max_lateral_error_m, 0.30, 1e-9);
+  }
+  {
+    SCOPED_TRACE("a run shorter than 1 m holds nothing over 1 m");
+    const LateralErrorFigures f = driveAlong(taught, 0.8, [](double) { return 0.25; });
+    EXPECT_EQ(f.max_held_lateral_offset_m, 0.0);
+    EXPECT_NEAR(f.max_lateral_error_m, 0.25, 1e-9);
+  }
+}
+
 TEST(MissionLog, RowsHaveEveryColumn) {
   const fs::path f = scratch("log.csv");
   MissionLogWriter log(f.string());
@@ -127,10 +226,12 @@ TEST(MissionSummary, JsonHasTheContractFields) {
   s.route_keyimages = {1, 2, 3};
   const auto j = nlohmann::json::parse(s.toJson());
   for (const char* k : {"success", "route_keyimages", "distance_m", "final_position_error_m",
-                        "final_heading_error_deg", "max_lateral_error_m", "rms_lateral_error_m", "mean_frame_ms",
+                        "final_heading_error_deg", "max_lateral_error_m", "rms_lateral_error_m",
+                        "max_lateral_error_including_start_m", "max_held_lateral_offset_m", "mean_frame_ms",
                         "max_frame_ms"})
     EXPECT_TRUE(j.contains(k)) << k;
   MissionSummary blind;
   const auto jb = nlohmann::json::parse(blind.toJson());
   EXPECT_TRUE(jb["final_position_error_m"].is_null());
+  EXPECT_TRUE(jb["max_held_lateral_offset_m"].is_null());
 }

@@ -37,6 +37,14 @@ struct MissionSummary {
   double max_lateral_error_m = 0.0;
   double rms_lateral_error_m = 0.0;     ///< same frames
   double max_lateral_error_including_start_m = 0.0;  ///< every frame
+  /// The largest lateral error held over at least MissionEvaluator::kHeldDistance
+  /// (1 m) of travel: the maximum, over every stretch of the run at least that
+  /// long (distance travelled), of the smallest lateral error within it; every
+  /// frame counts, from the start (before the robot first comes within
+  /// kConvergedLateral too). An offset held from the start is the start offset
+  /// not taken out; a brief peak (a turn cut, one bad estimate) does not count.
+  /// 0 when the run travels less than that (m).
+  double max_held_lateral_offset_m = 0.0;
   double mean_frame_ms = 0.0;           ///< navigator step time
   double median_frame_ms = 0.0;         ///< navigator step time
   double max_frame_ms = 0.0;            ///< navigator step time
@@ -53,11 +61,22 @@ struct MissionSummary {
   std::string toJson() const;
 };
 
+/// The lateral-error figures of a run (MissionSummary has their meanings).
+struct LateralErrorFigures {
+  bool known = false;                           ///< at least one frame had a lateral error
+  double max_lateral_error_m = 0.0;             ///< after the start transient
+  double rms_lateral_error_m = 0.0;             ///< same frames
+  double max_lateral_error_including_start_m = 0.0;  ///< every frame
+  double max_held_lateral_offset_m = 0.0;       ///< held over kHeldDistance of travel, every frame
+};
+
 /// Accumulates a run frame by frame.
 class MissionEvaluator {
  public:
   /// The start transient ends when the robot first comes this close to the taught path (m).
   static constexpr double kConvergedLateral = 0.05;
+  /// A lateral offset counts as held (max_held_lateral_offset_m) over this much travel (m).
+  static constexpr double kHeldDistance = 1.0;
   /// `truth` may be null (no ground truth: only the navigator's own figures).
   MissionEvaluator(const VisualMemory& memory, const TeachGroundTruth* truth);
   /// The state of `wPr` relative to key image `key_id`'s true pose; nullopt without truth.
@@ -68,6 +87,8 @@ class MissionEvaluator {
   void add(const NavigationStepReport& report, const std::optional<Pose2D>& wPr, const Odometry& odometry);
   /// Sets the route whose taught segments count for the lateral error (call on replans).
   void setRoute(const Route& route);
+  /// The lateral-error figures of the frames recorded so far (also in summarize()).
+  LateralErrorFigures lateralFigures() const;
   /// The summary, after the run.
   MissionSummary summarize(const Navigator& navigator, int goal_key, double wall_time_s) const;
 
@@ -77,6 +98,7 @@ class MissionEvaluator {
   std::vector<std::vector<Eigen::Vector2d>> polylines_;
   std::vector<double> frame_ms_;
   std::vector<double> lateral_;  // true lateral error, every frame with ground truth (m)
+  std::vector<double> lateral_distance_;  // true distance travelled at each of those frames (m)
   std::vector<int> targeted_;  // key images targeted, in order
   long converged_from_ = -1;     // index in lateral_ where the start transient ended (-1: not yet)
   std::optional<Pose2D> first_pose_, last_pose_;
