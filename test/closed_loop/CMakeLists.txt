@@ -36,6 +36,8 @@ set(cl_cases
   "command_latency:ClosedLoop.CommandLatency:teach_perspective"
   "groundtruth_independence:ClosedLoop.GroundTruthIndependence:teach_perspective"
   "bearing_baseline:ClosedLoop.BearingBaseline:teach_perspective"
+  "paper_method_perspective:ClosedLoop.PaperMethodPerspective:teach_perspective"
+  "paper_method_catadioptric:ClosedLoop.PaperMethodCatadioptric:teach_catadioptric"
   "bad_inputs:ClosedLoop.BadInputs:teach_perspective")
 foreach(c ${cl_cases})
   string(REPLACE ":" ";" parts ${c})

@@ -141,6 +141,27 @@ TEST(ClosedLoop, PatternTracker) {
   checkMission(r.summary, 0.05, 3.0, 0.0);
 }
 
+/// The paper's method as written (--method paper: law (4) on the straight line
+/// through each key pose, a key image reached when the whole state is small, a
+/// rough stop with V = 0 on the goal key image, none of vmnav's additions). The
+/// default mission's goal is 0.47 m after the last key image of a left turn,
+/// where the robot arrives about 30 deg off the goal's axis and 18 cm aside:
+/// law (4) on the goal's line (L = 0.3 m) leaves 4-8 cm and 8-12 deg at the
+/// stop, more than the paper's own 5 cm and 3 deg (README, "Closed loop").
+void checkPaperMission(const std::string& camera, double max_pos_m, double max_heading_deg) {
+  RunResult r = navigate("--memory " + quote(memory(camera)) + " --method paper", kWork + "/run_paper_" + camera);
+  printFigures("the paper's method, " + camera, r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  ASSERT_FALSE(r.summary.is_null());
+  EXPECT_EQ(r.summary.value("method", std::string()), "paper");
+  checkMission(r.summary, max_pos_m, max_heading_deg, 0.0);
+  EXPECT_EQ(r.summary.value("relocalizations", -1), 0);
+  EXPECT_TRUE(fs::exists(kWork + "/run_paper_" + camera + "/errors.png"));  // the paper's Fig. 14
+}
+
+TEST(ClosedLoop, PaperMethodPerspective) { checkPaperMission("perspective", 0.06, 10.0); }
+TEST(ClosedLoop, PaperMethodCatadioptric) { checkPaperMission("catadioptric", 0.10, 15.0); }
+
 /// The columns of log.csv that the navigator computes (1-16), without the step time and the truth.
 std::vector<std::string> navigatorColumns(const std::string& log) {
   std::ifstream in(log);

@@ -2,7 +2,7 @@
 /// @file
 /// The robot state relative to a key image from one set of correspondences:
 /// robust ray homography, decomposition, planar state with the metric scale
-/// (DESIGN §2.3), with the floor plane preferred when it is seen.
+/// (docs/design.md §2.3), with the floor plane preferred when it is seen.
 
 #include <cstdint>
 #include <vector>
