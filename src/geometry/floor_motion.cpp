@@ -7,7 +7,7 @@
 
 #include <Eigen/Dense>
 
-#include "uniform_index.h"
+#include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {

@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "uniform_index.h"
+#include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {

@@ -19,7 +19,7 @@ VelocityCommand stopCommand() { return {0.0, 0.0}; }
 
 std::unique_ptr<SteeringLaw> makeRouteLaw(const NavigatorOptions& o) {
   if (o.controller == ControllerKind::kBearing) return std::make_unique<BearingLaw>(o.control, o.bearing);
-  if (o.follow_taught_curvature) return std::make_unique<TaughtArcLaw>(o.control);
+  if (o.route.follow_taught_curvature) return std::make_unique<TaughtArcLaw>(o.control);
   return std::make_unique<ChainedFormLaw>(o.control);
 }
 

@@ -67,7 +67,7 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
   const NavigatorOptions from = on ? NavigatorOptions::vmnav() : NavigatorOptions::paper();
   o.method += (on ? "+" : "-") + toString(addition);
   switch (addition) {
-    case Addition::kTaughtArc: o.follow_taught_curvature = from.follow_taught_curvature; break;
+    case Addition::kTaughtArc: o.route.follow_taught_curvature = from.route.follow_taught_curvature; break;
     case Addition::kLongitudinalSwitch: o.route.switch_rule = from.route.switch_rule; break;
     case Addition::kFloor:
       o.estimator.prefer_floor_plane = from.estimator.prefer_floor_plane;
@@ -102,7 +102,7 @@ NavigatorOptions NavigatorOptions::vmnav() { return NavigatorOptions(); }
 NavigatorOptions NavigatorOptions::paper() {
   NavigatorOptions o;
   o.method = "paper";
-  o.follow_taught_curvature = false;               // the straight line Γ through each key pose
+  o.route.follow_taught_curvature = false;               // the straight line Γ through each key pose
   o.route.switch_rule = SwitchRule::kWholeState;   // reached when the whole state is small
   o.route.min_progress_fraction = 0.0;
   o.control.decel_distance = 0.0;                  // a rough stop: V = 0 on the goal key image

@@ -296,7 +296,7 @@ TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
   NavigatorOptions p = NavigatorOptions::paper();
   for (Addition a : allAdditions()) setAddition(p, a, true);
   const NavigatorOptions v = NavigatorOptions::vmnav();
-  EXPECT_EQ(p.follow_taught_curvature, v.follow_taught_curvature);
+  EXPECT_EQ(p.route.follow_taught_curvature, v.route.follow_taught_curvature);
   EXPECT_EQ(p.estimator.prefer_floor_plane, v.estimator.prefer_floor_plane);
   EXPECT_EQ(p.gates.enabled, v.gates.enabled);
   EXPECT_EQ(p.goal.retries, v.goal.retries);

@@ -109,16 +109,15 @@ struct NavigatorOptions {
   /// images are 0.3-1 m apart).
   ChainedFormControllerOptions control;
   BearingControllerOptions bearing;  ///< the baseline's gain
-  /// With ControllerKind::kChainedForm: in turns, regulate onto the arc through
-  /// the previous and the target key image with the path-following feedforward
-  /// (TaughtArcLaw, departure `taught_arc`), instead of onto the straight line
-  /// through the target key pose (ChainedFormLaw, the paper).
-  bool follow_taught_curvature = true;
   LocalizerOptions localizer;     ///< closest key image search
   /// Where the route starts: the localizer's answer or a near-equally supported
   /// candidate with a cheaper route (departure `route_start`).
   RouteStartOptions route_start;
-  RouteFollowerOptions route;     ///< switching and the progress check
+  /// Switching and the progress check; with ControllerKind::kChainedForm,
+  /// route.follow_taught_curvature selects TaughtArcLaw (in turns, the arc
+  /// through the previous and the target key image, departure `taught_arc`)
+  /// over ChainedFormLaw (the straight line through the target key pose, the paper).
+  RouteFollowerOptions route;
   EstimateGateOptions gates;      ///< the gates on estimates (departure `gates`)
   DeadReckoningOptions dead_reckoning;  ///< (departure `dead_reckoning`)
   GoalAcceptanceOptions goal;     ///< goal tolerances, checks and retries (departure `goal_checks`)
