@@ -14,6 +14,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+# Module order (core < camera < ... < sim < eval): a back edge fails the configure
+# here, and the build through the vmnav_layers target below.
+include(VmnavLayers)
 include(GNUInstallDirs)
 include(VmnavDependencies)
 include(VmnavHelpers)
@@ -22,6 +25,18 @@ include(VmnavHelpers)
 set(VMNAV_SOURCE_SHARE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/share)
 
 add_subdirectory(src)
+
+# The module order again at every build, so an include added after configuring
+# fails the next build before the libraries compile.
+add_custom_target(vmnav_layers ALL
+  COMMAND ${CMAKE_COMMAND} -DVMNAV_LAYERS_ROOT=${CMAKE_CURRENT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/VmnavLayers.cmake
+  COMMENT "Checking the module order (cmake/VmnavLayers.cmake)"
+  VERBATIM)
+add_dependencies(vmnav_core vmnav_layers)
+if(TARGET vmnav_sim)
+  add_dependencies(vmnav_sim vmnav_layers)
+endif()
 if(VMNAV_BUILD_APPS)
   add_subdirectory(apps)
 endif()

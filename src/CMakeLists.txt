@@ -20,9 +20,11 @@ target_include_directories(vmnav_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vmnav_core SYSTEM PUBLIC ${VISP_INCLUDE_DIRS})
+# Boost (header-only Boost.Graph) is private: only src/memory/visual_memory.cpp
+# uses it, behind VisualMemory's pimpl; no public header includes boost.
 target_link_libraries(vmnav_core
-  PUBLIC ${VISP_LIBRARIES} ${OpenCV_LIBS} Eigen3::Eigen Boost::boost
-  PRIVATE ${VMNAV_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
+  PUBLIC ${VISP_LIBRARIES} ${OpenCV_LIBS} Eigen3::Eigen
+  PRIVATE Boost::boost ${VMNAV_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(vmnav_core PRIVATE
   VMNAV_BUILD_SHARE_DIR="${VMNAV_SOURCE_SHARE_DIR}"
   VMNAV_INSTALL_SHARE_SUBDIR="${CMAKE_INSTALL_DATADIR}/vmnav")
