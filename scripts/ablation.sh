@@ -44,20 +44,25 @@ for row in $rows; do
     --out "$dir" > "$out/$row.log" 2>&1 || echo "ablation: $row exited with $?" >&2
 done
 python3 - "$out" $rows <<'PY'
-import json, os, sys
+import csv, json, os, sys
 out, rows = sys.argv[1], sys.argv[2:]
-lines = ["| row | succeeded | final position p50 / p90 (cm) | heading p50 / p90 (deg) | failures |",
-         "| --- | --- | --- | --- | --- |"]
+lines = ["| row | within 3 cm, 1.5° | within 5 cm, 3° (the paper's figures) | final position p50 / p90 (cm) | "
+         "heading p50 / p90 (deg) | relocalizations | failures |",
+         "| --- | --- | --- | --- | --- | --- | --- |"]
 for row in rows:
     p = os.path.join(out, row, "summary.json")
     if not os.path.exists(p):
-        lines.append(f"| `{row}` | not run | | | |")
+        lines.append(f"| `{row}` | not run | | | | | |")
         continue
     s = json.load(open(p))
+    trials = list(csv.DictReader(open(os.path.join(out, row, "trials.csv"))))
+    paper = sum(1 for t in trials if t["navigator_reached"] == "1" and float(t["final_position_error_m"]) <= 0.05
+                and float(t["final_heading_error_deg"]) <= 3.0)
+    reloc = sum(int(t.get("relocalizations", "0") or 0) for t in trials)
     pe, he = s["final_position_error_m"], s["final_heading_error_deg"]
     fails = ", ".join(f"{k} {v}" for k, v in sorted(s.get("failure_reasons", {}).items())) or "-"
-    lines.append(f"| `{row}` | {s['successes']}/{s['trials']} | {pe['p50']*100:.2f} / {pe['p90']*100:.2f} | "
-                 f"{he['p50']:.2f} / {he['p90']:.2f} | {fails} |")
+    lines.append(f"| `{row}` | {s['successes']}/{s['trials']} | {paper}/{len(trials)} | "
+                 f"{pe['p50']*100:.2f} / {pe['p90']*100:.2f} | {he['p50']:.2f} / {he['p90']:.2f} | {reloc} | {fails} |")
 text = "\n".join(lines) + "\n"
 open(os.path.join(out, "table.md"), "w").write(text)
 print(text, end="")

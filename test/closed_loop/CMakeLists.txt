@@ -17,6 +17,14 @@ foreach(cam perspective catadioptric)
     FIXTURES_SETUP teach_${cam})
 endforeach()
 
+# The paper's Hypothesis 2 as the paper states it: key images chosen by the
+# condensation pattern tracker (vmnav-teach --tracker pattern).
+add_test(NAME closed_loop_teach_pattern
+  COMMAND ${CMAKE_COMMAND} -E env VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR}
+          $<TARGET_FILE:vmnav-teach> --camera perspective --tracker pattern --out ${cl_dir}/memory_pattern)
+set_tests_properties(closed_loop_teach_pattern PROPERTIES LABELS closed_loop TIMEOUT 1800
+  FIXTURES_SETUP teach_pattern)
+
 add_executable(closed_loop_test closed_loop_test.cpp)
 target_compile_options(closed_loop_test PRIVATE ${VMNAV_WARNINGS})
 target_link_libraries(closed_loop_test PRIVATE vmnav::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -38,6 +46,7 @@ set(cl_cases
   "bearing_baseline:ClosedLoop.BearingBaseline:teach_perspective"
   "paper_method_perspective:ClosedLoop.PaperMethodPerspective:teach_perspective"
   "paper_method_catadioptric:ClosedLoop.PaperMethodCatadioptric:teach_catadioptric"
+  "pattern_taught_memory:ClosedLoop.PatternTaughtMemory:teach_pattern"
   "bad_inputs:ClosedLoop.BadInputs:teach_perspective")
 foreach(c ${cl_cases})
   string(REPLACE ":" ";" parts ${c})

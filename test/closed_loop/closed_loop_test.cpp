@@ -162,6 +162,16 @@ void checkPaperMission(const std::string& camera, double max_pos_m, double max_h
 TEST(ClosedLoop, PaperMethodPerspective) { checkPaperMission("perspective", 0.06, 10.0); }
 TEST(ClosedLoop, PaperMethodCatadioptric) { checkPaperMission("catadioptric", 0.10, 15.0); }
 
+/// A memory whose key images the condensation pattern tracker chose (the
+/// paper's Hypothesis 2: a new key image when too few patterns stay tracked),
+/// repeated with the same tracker.
+TEST(ClosedLoop, PatternTaughtMemory) {
+  RunResult r = navigate("--memory " + quote(memory("pattern")) + " --tracker pattern", kWork + "/run_pattern_memory");
+  printFigures("perspective, memory taught and repeated with the pattern tracker", r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  checkMission(r.summary, 0.05, 3.0, 0.0);
+}
+
 /// The columns of log.csv that the navigator computes (1-16), without the step time and the truth.
 std::vector<std::string> navigatorColumns(const std::string& log) {
   std::ifstream in(log);
