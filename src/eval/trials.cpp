@@ -70,7 +70,7 @@ void throwIfBad(const std::vector<std::string>& bad, const std::string& what) {
   if (bad.empty()) return;
   std::string msg;
   for (std::size_t i = 0; i < bad.size(); ++i) msg += (i ? "; " : "") + bad[i];
-  throw InputError(what, "", "bad values: " + msg);
+  throw InputError(what + ": " + msg);  // options: no file, every bad field named
 }
 
 }  // namespace

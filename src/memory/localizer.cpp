@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <functional>
 #include <sstream>
 
 #include <Eigen/Core>
@@ -90,9 +91,16 @@ void LocalizerOptions::validate() const {
     add("ambiguity_score_margin", formatValue(ambiguity_score_margin), "must be in [0, 2]");
   if (!(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0))
     add("ambiguity_ratio", formatValue(ambiguity_ratio), "must be in (0, 1]");
-  if (bad.tellp() > 0) throw InputError("", "LocalizerOptions", bad.str());
-  orb.validate();
-  matching.validate();
+  // The nested options are checked too, so that every bad field is named at once.
+  for (const auto& [name, check] : {std::pair<const char*, std::function<void()>>{"orb", [this] { orb.validate(); }},
+                                    {"matching", [this] { matching.validate(); }}}) {
+    try {
+      check();
+    } catch (const InputError& e) {
+      add(name, e.what(), "nested options");
+    }
+  }
+  if (bad.tellp() > 0) throw InputError("LocalizerOptions: " + bad.str());
   homography.validate();
 }
 

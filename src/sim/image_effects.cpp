@@ -33,7 +33,7 @@ void ImageEffects::validate() const {
     check(f + "size", o.size.minCoeff(), o.size.allFinite() && o.size.minCoeff() > 0);
     check(f + "gray", o.gray, o.gray >= 0 && o.gray <= 255);
   }
-  if (!bad.empty()) throw InputError("ImageEffects", "", "bad values: " + bad);
+  if (!bad.empty()) throw InputError(std::string("ImageEffects: ") + bad);  // options: no file, every bad field named
 }
 
 }  // namespace vmnav

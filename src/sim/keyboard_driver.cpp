@@ -26,7 +26,7 @@ void KeyboardDriver::Options::validate() const {
   check("max_speed", max_speed);
   check("curvature_step", curvature_step);
   check("max_curvature", max_curvature);
-  if (!bad.empty()) throw InputError("KeyboardDriver::Options", "", "bad values: " + bad);
+  if (!bad.empty()) throw InputError(std::string("KeyboardDriver::Options: ") + bad);  // options: no file, every bad field named
 }
 
 KeyboardDriver::KeyboardDriver() : KeyboardDriver(Options()) {}

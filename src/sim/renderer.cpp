@@ -104,7 +104,7 @@ void RendererOptions::validate() const {
   if (anisotropy < 1 || anisotropy > 16) add("anisotropy", anisotropy);
   if (!(lighting_cell >= 0.05 && lighting_cell <= 10)) add("lighting_cell", lighting_cell);
   if (!(surface_gain_sigma >= 0 && surface_gain_sigma < 1)) add("surface_gain_sigma", surface_gain_sigma);
-  if (!bad.empty()) throw InputError("RendererOptions", "", "bad values: " + bad);
+  if (!bad.empty()) throw InputError(std::string("RendererOptions: ") + bad);  // options: no file, every bad field named
 }
 
 namespace {

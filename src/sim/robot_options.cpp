@@ -32,7 +32,7 @@ void RobotOptions::validate() const {
   check("odometry_radius_error_left", odometry_radius_error_left, std::abs(odometry_radius_error_left) < 0.5);
   check("odometry_radius_error_right", odometry_radius_error_right, std::abs(odometry_radius_error_right) < 0.5);
   check("odometry_track_error", odometry_track_error, std::abs(odometry_track_error) < 0.5);
-  if (!bad.empty()) throw InputError("RobotOptions", "", "bad values: " + bad);
+  if (!bad.empty()) throw InputError(std::string("RobotOptions: ") + bad);  // options: no file, every bad field named
 }
 
 }  // namespace vmnav

@@ -25,7 +25,7 @@ void ScriptedDriver::Options::validate() const {
   check("steering_noise", steering_noise, steering_noise >= 0);
   check("noise_time_constant", noise_time_constant, noise_time_constant > 0);
   check("sample_spacing", sample_spacing, sample_spacing > 0 && sample_spacing <= 0.2);
-  if (!bad.empty()) throw InputError("ScriptedDriver::Options", "", "bad values: " + bad);
+  if (!bad.empty()) throw InputError(std::string("ScriptedDriver::Options: ") + bad);  // options: no file, every bad field named
 }
 
 ScriptedDriver::ScriptedDriver(const TaughtPath& path) : ScriptedDriver(path, Options()) {}

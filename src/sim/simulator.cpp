@@ -33,7 +33,7 @@ void Simulator::Options::validate() const {
   if (!(physics_step > 0 && physics_step <= 0.01)) bad += "physics_step = " + formatValue(physics_step);
   if (!(camera_rate > 0 && camera_rate <= 1000 && std::isfinite(camera_rate)))
     bad += (bad.empty() ? "" : "; ") + std::string("camera_rate = ") + formatValue(camera_rate);
-  if (!bad.empty()) throw InputError("Simulator::Options", "", "bad values: " + bad);
+  if (!bad.empty()) throw InputError(std::string("Simulator::Options: ") + bad);  // options: no file, every bad field named
   effects.validate();
   robot.validate();
   renderer.validate();
