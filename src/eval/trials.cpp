@@ -1,7 +1,6 @@
 #include "vmnav/eval/trials.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +8,8 @@
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
+
+#include "vmnav/core/parallel_for.h"
 
 #include "vmnav/core/error.h"
 #include "vmnav/eval/sim_mission.h"
@@ -344,43 +344,31 @@ std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOption
   }
 
   std::vector<TrialResult> results(draws.size());
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;
   int finished = 0;
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= draws.size()) return;
-      TrialResult r;
+  auto run = [&](std::size_t i) {
+    TrialResult r;
+    try {
+      r = runTrial(inputs, options, draws[i]);
+    } catch (const std::exception& e) {
+      r.draw = draws[i];
+      r.ran = false;
+      r.error = e.what();
+      r.failure_reason = "error";
+      r.stop_reason = "none";
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    results[i] = std::move(r);
+    ++finished;
+    if (progress) {
       try {
-        r = runTrial(inputs, options, draws[i]);
-      } catch (const std::exception& e) {
-        r.draw = draws[i];
-        r.ran = false;
-        r.error = e.what();
-        r.failure_reason = "error";
-        r.stop_reason = "none";
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      results[i] = std::move(r);
-      ++finished;
-      if (progress) {
-        try {
-          progress(results[i], finished, static_cast<int>(draws.size()));
-        } catch (...) {
-          // A failing progress display must not stop the trials.
-        }
+        progress(results[i], finished, static_cast<int>(draws.size()));
+      } catch (...) {
+        // A failing progress display must not stop the trials.
       }
     }
   };
-  const int n_threads = std::min<int>(options.jobs, static_cast<int>(draws.size()));
-  if (n_threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int t = 0; t < n_threads; ++t) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-  }
+  parallelFor(draws.size(), static_cast<unsigned>(std::max(1, options.jobs)), run);
   return results;
 }
 

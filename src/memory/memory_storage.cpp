@@ -17,6 +17,8 @@
 #include <set>
 #include <sstream>
 #include <thread>
+
+#include "vmnav/core/parallel_for.h"
 #include <unordered_map>
 
 #include <opencv2/imgcodecs.hpp>
@@ -662,17 +664,7 @@ VisualMemory loadMemory(const std::string& dir_in) {
     }
   };
   const unsigned nthreads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-  if (entries.size() < 8 || nthreads == 1) {
-    for (std::size_t i = 0; i < entries.size(); ++i) load_one(i);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < nthreads; ++t)
-      pool.emplace_back([&] {
-        for (std::size_t i; (i = next.fetch_add(1)) < entries.size();) load_one(i);
-      });
-    for (auto& t : pool) t.join();
-  }
+  parallelFor(entries.size(), entries.size() < 8 ? 1u : nthreads, load_one);
   for (const auto& err : errors)
     if (!err.empty()) throw InputError(err);
 
