@@ -255,6 +255,8 @@ TEST(ClosedLoop, BadInputs) {
       "--memory " + quote(memory("perspective")) + " --goal 999999",
       "--memory " + quote(memory("perspective")) + " --start 1,2",
       "--memory " + quote(dir + "/missing"),
+      "--memory " + quote(memory("perspective")) + " --method thesis",
+      "--memory " + quote(memory("perspective")) + " --without gates,magic",
   };
   for (const std::string& args : cases) {
     RunResult r = navigate(args, dir + "/out");
