@@ -75,12 +75,13 @@ struct BenchMemory {
 std::unique_ptr<BenchMemory> makeMemory(const CameraRig& rig, int n) {
   auto bm = std::make_unique<BenchMemory>();
   bm->memory = VisualMemory(rig);
-  const cv::Mat detect_mask = orbDetectionMask(rig.camera.fieldOfViewMask());
+  const FeatureDetectorOptions orb = FeatureDetectorOptions::memoryDefaults();
+  const cv::Mat detect_mask = featureDetectionMask(rig.camera.fieldOfViewMask(), orb);
   std::vector<KeyImage> bases;
   for (const cv::Mat& view : baseViews(rig, bm->query)) {
     KeyImage k;
     k.image = view;
-    k.features = detectOrbFeatures(k.image, detect_mask, OrbOptions{});
+    k.features = detectFeatures(k.image, detect_mask, orb);
     k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, bm->memory.descriptor_options);
     bases.push_back(k);
   }
@@ -138,9 +139,9 @@ void BM_Localize(benchmark::State& state, const std::string& camera) {
 void BM_QueryFeatures(benchmark::State& state, const std::string& camera) {
   BenchMemory& bm = cached(camera, 1000);
   const LocalizerOptions o;
-  const cv::Mat mask = orbDetectionMask(bm.memory.rig.camera.fieldOfViewMask(), o.orb);
+  const cv::Mat mask = featureDetectionMask(bm.memory.rig.camera.fieldOfViewMask(), o.orb);
   for (auto _ : state) {
-    const KeyFeatures f = detectOrbFeatures(bm.query, mask, o.orb);
+    const KeyFeatures f = detectFeatures(bm.query, mask, o.orb);
     benchmark::DoNotOptimize(f.keypoints.data());
   }
 }

@@ -157,7 +157,7 @@ Localizer::Localizer(const VisualMemory& memory, LocalizerOptions options)
     coarseDescriptor(ix.full.row(static_cast<int>(i)), ix.grid, ix.panoramic, ix.x_sigma,
                      ix.coarse.row(static_cast<Eigen::Index>(i)).data());
   }
-  ix.fov_mask = orbDetectionMask(cam.fieldOfViewMask(), options_.orb);
+  ix.fov_mask = featureDetectionMask(cam.fieldOfViewMask(), options_.orb);
 }
 
 Localizer::~Localizer() = default;
@@ -209,7 +209,9 @@ LocalizationResult Localizer::localize(const cv::Mat& image) const {
     res.reason = "the memory has no key image";
     return res;
   }
-  const KeyFeatures qf = detectOrbFeatures(image, index_->fov_mask, options_.orb);
+  FeatureDetectorOptions detection = options_.orb;
+  detection.erode_mask = false;  // index_->fov_mask is eroded already
+  const KeyFeatures qf = detectFeatures(image, index_->fov_mask, detection);
   res.query_features = static_cast<int>(qf.keypoints.size());
   const internal::LiftedFeatures ql = internal::liftFeatures(qf, cam);
   const int k = std::min<int>(options_.rerank, static_cast<int>(cands.size()));

@@ -19,11 +19,11 @@ LiftedFeatures liftFeatures(const KeyFeatures& f, const CentralCamera& camera) {
   return out;
 }
 
-PairEvidence verifyPair(const LiftedFeatures& cur, const LiftedFeatures& key, const BinaryMatchOptions& match,
+PairEvidence verifyPair(const LiftedFeatures& cur, const LiftedFeatures& key, const FeatureMatchOptions& match,
                         const RayHomographyOptions& homography, int min_matches) {
   PairEvidence ev;
   if (!cur.features || !key.features) return ev;
-  const auto matches = matchBinaryFeatures(cur.features->descriptors, key.features->descriptors, match);
+  const auto matches = matchDescriptors(cur.features->descriptors, key.features->descriptors, match);
   std::vector<Eigen::Vector3d> cr, kr;
   cr.reserve(matches.size());
   kr.reserve(matches.size());

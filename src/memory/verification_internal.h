@@ -9,7 +9,7 @@
 
 #include "vmnav/camera/central_camera.h"
 #include "vmnav/geometry/ray_homography.h"
-#include "vmnav/memory/orb_features.h"
+#include "vmnav/tracking/feature_matcher.h"
 #include "vmnav/tracking/key_features.h"
 
 namespace vmnav::internal {
@@ -36,7 +36,7 @@ struct PairEvidence {
 
 /// Matches `cur` (query) to `key` and estimates `cHk` on the matched rays.
 /// Skips the homography when there are fewer than `min_matches` matches.
-PairEvidence verifyPair(const LiftedFeatures& cur, const LiftedFeatures& key, const BinaryMatchOptions& match,
+PairEvidence verifyPair(const LiftedFeatures& cur, const LiftedFeatures& key, const FeatureMatchOptions& match,
                         const RayHomographyOptions& homography, int min_matches);
 
 }  // namespace vmnav::internal

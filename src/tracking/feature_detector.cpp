@@ -13,7 +13,7 @@ namespace vmnav {
 
 void FeatureDetectorOptions::validate() const {
   internal::OptionErrors e("FeatureDetectorOptions");
-  e.require(max_features > 0, "max_features", max_features, "must be > 0");
+  e.require(max_features >= 8, "max_features", max_features, "must be >= 8");
   e.require(grid_cols >= 1, "grid_cols", grid_cols, "must be >= 1");
   e.require(grid_rows >= 1, "grid_rows", grid_rows, "must be >= 1");
   e.require(fast_threshold >= 1 && fast_threshold <= 254, "fast_threshold", fast_threshold,
@@ -24,39 +24,29 @@ void FeatureDetectorOptions::validate() const {
             "must be in (1, 2]");
   e.require(patch_size >= 7 && patch_size % 2 == 1, "patch_size", patch_size,
             "must be odd and >= 7");
+  if (edge_threshold)
+    e.require(*edge_threshold >= 0, "edge_threshold", *edge_threshold, "must be >= 0");
   e.require(oversampling >= 1.0 && std::isfinite(oversampling), "oversampling", oversampling,
             "must be >= 1");
   e.throwIfAny();
 }
 
-KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask,
-                           const FeatureDetectorOptions& options) {
-  options.validate();
-  if (gray.empty() || gray.type() != CV_8UC1)
-    throw InputError("", "image", "detectFeatures needs a non-empty 8-bit gray image");
-  if (!mask.empty() && (mask.size() != gray.size() || mask.type() != CV_8UC1))
-    throw InputError("", "mask", "detectFeatures: mask must be 8-bit and of the image's size");
+namespace {
 
-  // Erode the field-of-view mask so that descriptor patches stay inside it.
+// Erosion by the descriptor patch radius, into a new buffer.
+cv::Mat erodeByPatchRadius(const cv::Mat& mask, int patch_size) {
+  const int r = patch_size / 2 + 1;
   cv::Mat eroded;
-  const int radius = options.patch_size / 2 + 1;
-  if (!mask.empty()) {
-    cv::erode(mask, eroded, cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                                      cv::Size(2 * radius + 1, 2 * radius + 1)));
-  }
+  cv::erode(mask, eroded, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+  return eroded;
+}
 
-  const int raw = static_cast<int>(std::ceil(options.max_features * options.oversampling));
-  cv::Ptr<cv::ORB> orb =
-      cv::ORB::create(raw, static_cast<float>(options.scale_factor), options.pyramid_levels,
-                      options.patch_size, 0, 2, cv::ORB::HARRIS_SCORE, options.patch_size,
-                      options.fast_threshold);
-  std::vector<cv::KeyPoint> kps;
-  orb->detect(gray, kps, eroded);
-
-  // Grid bucketing, round robin: the i-th strongest corner of every cell comes
-  // before the (i+1)-th of any cell, so texture-poor cells keep their share.
-  const double cw = static_cast<double>(gray.cols) / options.grid_cols;
-  const double ch = static_cast<double>(gray.rows) / options.grid_rows;
+// Grid bucketing, round robin: the i-th strongest corner of every cell comes
+// before the (i+1)-th of any cell, so texture-poor cells keep their share.
+std::vector<cv::KeyPoint> bucket(const std::vector<cv::KeyPoint>& kps, cv::Size image,
+                                 const FeatureDetectorOptions& options) {
+  const double cw = static_cast<double>(image.width) / options.grid_cols;
+  const double ch = static_cast<double>(image.height) / options.grid_rows;
   std::vector<int> order(kps.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
@@ -74,13 +64,49 @@ KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask,
   std::vector<cv::KeyPoint> kept;
   kept.reserve(order.size());
   for (int idx : order) kept.push_back(kps[idx]);
+  return kept;
+}
+
+}  // namespace
+
+cv::Mat featureDetectionMask(const cv::Mat& fov_mask, const FeatureDetectorOptions& options) {
+  if (fov_mask.empty() || static_cast<std::size_t>(cv::countNonZero(fov_mask)) == fov_mask.total())
+    return fov_mask;
+  return erodeByPatchRadius(fov_mask, options.patch_size);  // the caller's mask is left as it is
+}
+
+KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask,
+                           const FeatureDetectorOptions& options) {
+  options.validate();
+  if (gray.empty() || gray.type() != CV_8UC1)
+    throw InputError("", "image", "detectFeatures needs a non-empty 8-bit gray (CV_8UC1) image");
+  if (!mask.empty() && (mask.size() != gray.size() || mask.type() != CV_8UC1))
+    throw InputError("", "mask", "detectFeatures: mask must be CV_8UC1 of the image's size");
+
+  const cv::Mat detection_mask =
+      options.erode_mask && !mask.empty() ? erodeByPatchRadius(mask, options.patch_size) : mask;
+  const int edge = options.edge_threshold.value_or(options.patch_size);
+  const auto orb = [&](int n) {
+    return cv::ORB::create(n, static_cast<float>(options.scale_factor), options.pyramid_levels, edge, 0, 2,
+                           cv::ORB::HARRIS_SCORE, options.patch_size, options.fast_threshold);
+  };
 
   KeyFeatures out;
+  if (!options.bucketing) {
+    orb(options.max_features)->detectAndCompute(gray, detection_mask, out.keypoints, out.descriptors);
+    if (out.descriptors.empty()) out.descriptors = cv::Mat(0, 32, CV_8U);
+    return out;
+  }
+
+  const cv::Ptr<cv::ORB> detector = orb(static_cast<int>(std::ceil(options.max_features * options.oversampling)));
+  std::vector<cv::KeyPoint> kps;
+  detector->detect(gray, kps, detection_mask);
+  std::vector<cv::KeyPoint> kept = bucket(kps, gray.size(), options);
   if (kept.empty()) {
     out.descriptors = cv::Mat(0, 32, CV_8U);
     return out;
   }
-  orb->compute(gray, kept, out.descriptors);
+  detector->compute(gray, kept, out.descriptors);
   out.keypoints = std::move(kept);
   if (out.descriptors.empty()) out.descriptors = cv::Mat(0, 32, CV_8U);
   return out;

@@ -1,14 +1,12 @@
-// Global descriptors, binary matching, Hypothesis-1 admissibility, options
-// validation and localization outcomes on synthetic images.
+// Global descriptors, Hypothesis-1 admissibility, options validation and
+// localization outcomes on synthetic images (the ORB detector and binary matcher
+// the memory uses are tested with the tracking: test/tracking/feature_detector_test.cpp).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
-#include <map>
-#include <random>
 
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "memory_fixtures.h"
@@ -102,71 +100,32 @@ TEST(GlobalDescriptor, PanoramaTurnsIntoACircularShift) {
   }
 }
 
-TEST(BinaryMatching, AgreesWithOpenCvBruteForce) {
-  std::mt19937 rng(4);
-  for (int trial = 0; trial < 20; ++trial) {
-    const int nq = 1 + static_cast<int>(rng() % 300), nt = 1 + static_cast<int>(rng() % 300);
-    const int cols = trial % 3 == 0 ? 61 : 32;  // also a width that is not a multiple of 8
-    cv::Mat q(nq, cols, CV_8U), t(nt, cols, CV_8U);
-    cv::randu(q, 0, 256);
-    cv::randu(t, 0, 256);
-    // Plant near copies so that some matches pass the ratio test.
-    for (int i = 0; i < std::min(nq, nt) / 2; ++i) {
-      t.row(i).copyTo(q.row(i));
-      q.at<uchar>(i, 0) ^= 0x3;
-    }
-    BinaryMatchOptions o;
-    o.ratio = 0.8;
-    o.max_distance = 200;
-    const auto ours = matchBinaryFeatures(q, t, o);
-    cv::BFMatcher bf(cv::NORM_HAMMING);
-    std::vector<std::vector<cv::DMatch>> knn;
-    bf.knnMatch(q, t, knn, 2);
-    std::map<int, cv::DMatch> best_per_train;
-    for (const auto& m : knn) {
-      if (m.empty() || m[0].distance > o.max_distance) continue;
-      if (m.size() > 1 && !(m[0].distance < o.ratio * m[1].distance)) continue;
-      auto it = best_per_train.find(m[0].trainIdx);
-      if (it == best_per_train.end() || m[0].distance < it->second.distance) best_per_train[m[0].trainIdx] = m[0];
-    }
-    ASSERT_EQ(ours.size(), best_per_train.size()) << "trial " << trial;
-    for (const auto& m : ours) {
-      ASSERT_TRUE(best_per_train.count(m.trainIdx));
-      EXPECT_EQ(m.distance, best_per_train[m.trainIdx].distance);
-    }
+// The memory detects and matches with the tracking's feature stack, with its own
+// defaults (those of the former memory/orb_features.h).
+TEST(MemoryFeatureOptions, KeepTheMemorysDefaults) {
+  for (const FeatureDetectorOptions& o :
+       {LocalizerOptions{}.orb, FeatureDetectorOptions::memoryDefaults()}) {
+    EXPECT_EQ(o.max_features, 600);
+    EXPECT_FALSE(o.bucketing);
+    EXPECT_EQ(o.scale_factor, 1.2);
+    EXPECT_EQ(o.pyramid_levels, 4);
+    EXPECT_EQ(o.edge_threshold.value_or(-1), 19);
+    EXPECT_EQ(o.patch_size, 31);
+    EXPECT_EQ(o.fast_threshold, 12);
+    EXPECT_FALSE(o.erode_mask);
   }
-  EXPECT_TRUE(matchBinaryFeatures(cv::Mat(0, 32, CV_8U), cv::Mat(5, 32, CV_8U)).empty());
-  EXPECT_THROW(matchBinaryFeatures(cv::Mat(3, 32, CV_8U), cv::Mat(3, 16, CV_8U)), InputError);
-}
-
-TEST(OrbFeatures, DetectionStaysInsideTheFieldOfView) {
-  const CameraRig rig = loadCameraRig("catadioptric");
-  const cv::Mat fov = rig.camera.fieldOfViewMask();
-  const cv::Mat img = test::texturedImage(5, rig.camera.width(), rig.camera.height());  // texture everywhere
-  const OrbOptions o;
-  const cv::Mat detect = orbDetectionMask(fov, o);
-  const cv::Mat fov_copy = fov.clone();
-  const KeyFeatures f = detectOrbFeatures(img, detect, o);
-  EXPECT_EQ(cv::norm(fov, fov_copy, cv::NORM_INF), 0.0);  // the caller's mask is untouched
-  ASSERT_GT(f.keypoints.size(), 100u);
-  EXPECT_TRUE(f.consistent());
-  EXPECT_EQ(f.descriptors.cols, 32);
-  const int r = o.patch_size / 2;
-  for (const auto& kp : f.keypoints) {
-    // The whole descriptor patch (level 0) is in the field of view.
-    for (int dy = -r; dy <= r; dy += r)
-      for (int dx = -r; dx <= r; dx += r) {
-        const int x = static_cast<int>(std::lround(kp.pt.x)) + dx, y = static_cast<int>(std::lround(kp.pt.y)) + dy;
-        if (dx * dx + dy * dy > r * r) continue;
-        ASSERT_GT(fov.at<uchar>(y, x), 0) << kp.pt;
-      }
+  for (const FeatureMatchOptions& o : {LocalizerOptions{}.matching, JunctionFinderOptions{}.matching}) {
+    EXPECT_EQ(o.ratio, 0.8);
+    EXPECT_EQ(o.max_distance, 64);
+    EXPECT_EQ(o.mode, MatchMode::kUniqueTrain);
   }
-  OrbOptions bad;
-  bad.max_features = 2;
-  bad.scale_factor = 3.0;
+  // The localizer names the bad fields of its nested options.
+  LocalizerOptions bad;
+  bad.orb.max_features = 2;
+  bad.matching.max_distance = -1;
   const std::string msg = messageOf([&] { bad.validate(); });
   EXPECT_NE(msg.find("max_features = 2"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("scale_factor = 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("max_distance = -1"), std::string::npos) << msg;
 }
 
 TEST(JunctionAdmissibility, ForwardOnlyBoundedTurns) {
@@ -208,11 +167,12 @@ TEST(Localizer, FindsTheKeyImageOrReportsNotFound) {
   const CameraRig rig = test::smallPinholeRig(320, 240, 220.0);
   VisualMemory m(rig);
   std::vector<KeyImage> keys;
-  const cv::Mat detect = orbDetectionMask(rig.camera.fieldOfViewMask());
+  const FeatureDetectorOptions orb = FeatureDetectorOptions::memoryDefaults();
+  const cv::Mat detect = featureDetectionMask(rig.camera.fieldOfViewMask(), orb);
   for (unsigned i = 0; i < 12; ++i) {
     KeyImage k;
     k.image = test::texturedImage(50 + i, 320, 240);
-    k.features = detectOrbFeatures(k.image, detect);
+    k.features = detectFeatures(k.image, detect, orb);
     keys.push_back(k);
   }
   m.addPath("a", keys);
@@ -262,11 +222,12 @@ TEST(Localizer, FindsTheKeyImageOrReportsNotFound) {
 TEST(Localizer, AmbiguousPlacesAreNotConfident) {
   const CameraRig rig = test::smallPinholeRig(320, 240, 220.0);
   VisualMemory m(rig);
-  const cv::Mat detect = orbDetectionMask(rig.camera.fieldOfViewMask());
+  const FeatureDetectorOptions orb = FeatureDetectorOptions::memoryDefaults();
+  const cv::Mat detect = featureDetectionMask(rig.camera.fieldOfViewMask(), orb);
   auto key = [&](unsigned seed) {
     KeyImage k;
     k.image = test::texturedImage(seed, 320, 240);
-    k.features = detectOrbFeatures(k.image, detect);
+    k.features = detectFeatures(k.image, detect, orb);
     return k;
   };
   // The same view taught twice, in two unconnected paths.

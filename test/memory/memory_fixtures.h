@@ -1,6 +1,6 @@
 #pragma once
-// Small synthetic memories for the memory tests and benchmarks: textured images,
-// ORB features, a small pinhole camera.
+// Small synthetic memories for the memory tests and benchmarks: textured images
+// (support/textured_image.h), ORB features, a small pinhole camera.
 
 #include <random>
 #include <string>
@@ -8,9 +8,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "support/textured_image.h"
 #include "vmnav/camera/camera_rig.h"
-#include "vmnav/memory/orb_features.h"
 #include "vmnav/memory/visual_memory.h"
+#include "vmnav/tracking/feature_detector.h"
 
 namespace vmnav::test {
 
@@ -23,32 +24,15 @@ inline CameraRig smallPinholeRig(int w = 160, int h = 120, double f = 110.0) {
   return rig;
 }
 
-/// A random textured 8-bit image (blobs, lines and noise): plenty of corners.
-inline cv::Mat texturedImage(unsigned seed, int w, int h) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> gray(0, 255), xs(0, w - 1), ys(0, h - 1), rad(2, std::max(3, w / 12));
-  cv::Mat img(h, w, CV_8UC1, cv::Scalar(gray(rng)));
-  for (int i = 0; i < 60; ++i)
-    cv::circle(img, {xs(rng), ys(rng)}, rad(rng), cv::Scalar(gray(rng)), cv::FILLED, cv::LINE_AA);
-  for (int i = 0; i < 30; ++i)
-    cv::rectangle(img, {xs(rng), ys(rng)}, {xs(rng), ys(rng)}, cv::Scalar(gray(rng)), cv::FILLED);
-  for (int i = 0; i < 25; ++i)
-    cv::line(img, {xs(rng), ys(rng)}, {xs(rng), ys(rng)}, cv::Scalar(gray(rng)), 1 + static_cast<int>(rng() % 3));
-  cv::Mat noise(h, w, CV_8UC1);
-  cv::RNG(seed).fill(noise, cv::RNG::UNIFORM, 0, 12);  // seeded: the same seed gives the same image
-  img += noise;
-  return img;
-}
-
 /// A key image of `rig`'s size with ORB features and varied odometry / dk.
 inline KeyImage texturedKey(unsigned seed, const CameraRig& rig) {
   KeyImage k;
   k.image = texturedImage(seed, rig.camera.width(), rig.camera.height());
-  OrbOptions o;
+  FeatureDetectorOptions o = FeatureDetectorOptions::memoryDefaults();
   o.max_features = 200;
   o.edge_threshold = 8;
   o.patch_size = 15;
-  k.features = detectOrbFeatures(k.image, cv::Mat(), o);
+  k.features = detectFeatures(k.image, cv::Mat(), o);
   std::mt19937 rng(seed * 7 + 1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   k.odo_from_previous = Eigen::Vector3d(0.3 + 0.2 * u(rng), 0.05 * u(rng), 0.1 * u(rng));

@@ -15,10 +15,11 @@
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/junction_finder.h"
 #include "vmnav/memory/localizer.h"
-#include "vmnav/memory/orb_features.h"
 #include "vmnav/sim/paths.h"
 #include "vmnav/sim/renderer.h"
 #include "vmnav/sim/world.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/feature_matcher.h"
 
 namespace vmnav {
 namespace {
@@ -52,8 +53,8 @@ Eigen::Vector3d relative(const Pose2D& a, const Pose2D& b) {
 
 vpHomogeneousMatrix cameraPose(const Pose2D& p, const CameraRig& rig) { return toHomogeneous(p) * rig.rMc; }
 
-OrbOptions keyOrb() {
-  OrbOptions o;
+FeatureDetectorOptions keyOrb() {
+  FeatureDetectorOptions o = FeatureDetectorOptions::memoryDefaults();
   o.max_features = 600;
   return o;
 }
@@ -71,7 +72,8 @@ struct Taught {
 
 double estimateDk(const VisualMemory& m, const KeyImage& cur, const KeyImage& key, const Eigen::Vector3d& odo_key_to_cur) {
   const CentralCamera& cam = m.rig.camera;
-  const auto matches = matchBinaryFeatures(cur.features.descriptors, key.features.descriptors);
+  const auto matches = matchDescriptors(cur.features.descriptors, key.features.descriptors,
+                                        FeatureMatchOptions::memoryDefaults());
   std::vector<Eigen::Vector3d> cr, kr;
   for (const auto& mt : matches) {
     const auto a = cam.lift(Eigen::Vector2d(cur.features.keypoints[mt.queryIdx].pt.x, cur.features.keypoints[mt.queryIdx].pt.y));
@@ -110,7 +112,7 @@ std::vector<TaughtPath> taughtPaths() {
 // the first key image of a path is not the last one of the previous path.
 Taught teach(const CameraRig& rig, double spacing, double start_offset) {
   Taught t{VisualMemory(rig), {}, {}, {}, spacing};
-  const cv::Mat mask = orbDetectionMask(rig.camera.fieldOfViewMask(), keyOrb());
+  const cv::Mat mask = featureDetectionMask(rig.camera.fieldOfViewMask(), keyOrb());
   for (const TaughtPath& path : taughtPaths()) {
     const auto samples = samplePath(path, 0.01);
     const double len = samples.back().s;
@@ -123,7 +125,7 @@ Taught teach(const CameraRig& rig, double spacing, double start_offset) {
       const Pose2D p = poseAt(samples, s);
       KeyImage k;
       k.image = renderView(scene().world, rig, cameraPose(p, rig));
-      k.features = detectOrbFeatures(k.image, mask, keyOrb());
+      k.features = detectFeatures(k.image, mask, keyOrb());
       if (i > 0) k.odo_from_previous = relative(poses.back(), p);
       keys.push_back(std::move(k));
       poses.push_back(p);
@@ -339,13 +341,13 @@ TEST(MemoryRendered, CatadioptricJunctionsAndLocalizationAnyHeading) {
 TEST(MemoryRendered, SamePlaceJunctionUsesTheTaughtNormal) {
   for (const char* preset : {"perspective", "catadioptric"}) {
     const CameraRig rig = loadCameraRig(preset);
-    const cv::Mat mask = orbDetectionMask(rig.camera.fieldOfViewMask(), keyOrb());
+    const cv::Mat mask = featureDetectionMask(rig.camera.fieldOfViewMask(), keyOrb());
     const auto samples = samplePath(scene().paths[0], 0.01);
     const double end = samples.back().s;
     auto key = [&](const Pose2D& p) {
       KeyImage k;
       k.image = renderView(scene().world, rig, cameraPose(p, rig));
-      k.features = detectOrbFeatures(k.image, mask, keyOrb());
+      k.features = detectFeatures(k.image, mask, keyOrb());
       k.dk = 2.0;
       return k;
     };

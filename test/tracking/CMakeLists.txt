@@ -3,3 +3,4 @@ vmnav_add_test(NAME tracking_pattern_tracker_test SOURCES pattern_tracker_test.c
 vmnav_add_test(NAME tracking_feature_correspondence_test SOURCES feature_correspondence_test.cpp LABELS unit)
 vmnav_add_test(NAME tracking_cube_sequence_test SOURCES cube_sequence_test.cpp LABELS unit)
 vmnav_add_test(NAME tracking_patch_search_test SOURCES patch_search_test.cpp LABELS unit)
+vmnav_add_test(NAME tracking_feature_stack_equivalence_test SOURCES feature_stack_equivalence_test.cpp LABELS unit)

@@ -1,8 +1,16 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "support/textured_image.h"
+#include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
 #include "vmnav/tracking/feature_detector.h"
 #include "vmnav/tracking/feature_matcher.h"
@@ -11,6 +19,15 @@ namespace vmnav {
 namespace {
 
 const char* kCube0 = "/usr/share/visp-images-data/ViSP-images/cube/image.0000.pgm";
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 cv::Mat loadCube0() {
   cv::Mat im = cv::imread(kCube0, cv::IMREAD_GRAYSCALE);
@@ -23,6 +40,7 @@ TEST(FeatureDetector, OptionsValidateNamesEveryBadField) {
   EXPECT_NO_THROW(o.validate());
   o.max_features = 0;
   o.patch_size = 8;
+  o.edge_threshold = -1;
   try {
     o.validate();
     FAIL() << "expected InputError";
@@ -30,11 +48,17 @@ TEST(FeatureDetector, OptionsValidateNamesEveryBadField) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("max_features"), std::string::npos) << msg;
     EXPECT_NE(msg.find("patch_size"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("edge_threshold = -1"), std::string::npos) << msg;
   }
+  EXPECT_NO_THROW(FeatureDetectorOptions::memoryDefaults().validate());
   FeatureMatchOptions m;
   EXPECT_NO_THROW(m.validate());
+  EXPECT_NO_THROW(FeatureMatchOptions::memoryDefaults().validate());
   m.ratio = 1.5;
   EXPECT_THROW(m.validate(), InputError);
+  m.ratio = 0.8;
+  m.max_distance = -1;
+  EXPECT_NE(messageOf([&] { m.validate(); }).find("max_distance = -1"), std::string::npos);
 }
 
 TEST(FeatureDetector, RejectsBadImages) {
@@ -99,6 +123,76 @@ TEST(FeatureMatcher, MatchesUnderKnownHomography) {
   EXPECT_GT(good, 0.9 * m.size());
   for (std::size_t i = 1; i < m.size(); ++i) EXPECT_LT(m[i - 1].queryIdx, m[i].queryIdx);
   EXPECT_TRUE(matchFeatures(KeyFeatures{}, b).empty());
+}
+
+// The memory's mode (one match per train row) against OpenCV's brute force.
+TEST(FeatureMatcher, UniqueTrainAgreesWithOpenCvBruteForce) {
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int nq = 1 + static_cast<int>(rng() % 300), nt = 1 + static_cast<int>(rng() % 300);
+    const int cols = trial % 3 == 0 ? 61 : 32;  // also a width that is not a multiple of 8
+    cv::Mat q(nq, cols, CV_8U), t(nt, cols, CV_8U);
+    cv::randu(q, 0, 256);
+    cv::randu(t, 0, 256);
+    // Plant near copies so that some matches pass the ratio test.
+    for (int i = 0; i < std::min(nq, nt) / 2; ++i) {
+      t.row(i).copyTo(q.row(i));
+      q.at<uchar>(i, 0) ^= 0x3;
+    }
+    FeatureMatchOptions o = FeatureMatchOptions::memoryDefaults();
+    o.ratio = 0.8;
+    o.max_distance = 200;
+    const auto ours = matchDescriptors(q, t, o);
+    cv::BFMatcher bf(cv::NORM_HAMMING);
+    std::vector<std::vector<cv::DMatch>> knn;
+    bf.knnMatch(q, t, knn, 2);
+    std::map<int, cv::DMatch> best_per_train;
+    for (const auto& m : knn) {
+      if (m.empty() || m[0].distance > o.max_distance) continue;
+      if (m.size() > 1 && !(m[0].distance < o.ratio * m[1].distance)) continue;
+      auto it = best_per_train.find(m[0].trainIdx);
+      if (it == best_per_train.end() || m[0].distance < it->second.distance) best_per_train[m[0].trainIdx] = m[0];
+    }
+    ASSERT_EQ(ours.size(), best_per_train.size()) << "trial " << trial;
+    for (const auto& m : ours) {
+      ASSERT_TRUE(best_per_train.count(m.trainIdx));
+      EXPECT_EQ(m.distance, best_per_train[m.trainIdx].distance);
+    }
+  }
+  const FeatureMatchOptions memory = FeatureMatchOptions::memoryDefaults();
+  EXPECT_TRUE(matchDescriptors(cv::Mat(0, 32, CV_8U), cv::Mat(5, 32, CV_8U), memory).empty());
+  EXPECT_THROW(matchDescriptors(cv::Mat(3, 32, CV_8U), cv::Mat(3, 16, CV_8U), memory), InputError);
+}
+
+// Plain ORB (the memory's way) in a catadioptric field of view.
+TEST(FeatureDetector, PlainOrbStaysInsideTheFieldOfView) {
+  const CameraRig rig = loadCameraRig("catadioptric");
+  const cv::Mat fov = rig.camera.fieldOfViewMask();
+  const cv::Mat img = test::texturedImage(5, rig.camera.width(), rig.camera.height());  // texture everywhere
+  const FeatureDetectorOptions o = FeatureDetectorOptions::memoryDefaults();
+  const cv::Mat detect = featureDetectionMask(fov, o);
+  const cv::Mat fov_copy = fov.clone();
+  const KeyFeatures f = detectFeatures(img, detect, o);
+  EXPECT_EQ(cv::norm(fov, fov_copy, cv::NORM_INF), 0.0);  // the caller's mask is untouched
+  ASSERT_GT(f.keypoints.size(), 100u);
+  EXPECT_TRUE(f.consistent());
+  EXPECT_EQ(f.descriptors.cols, 32);
+  const int r = o.patch_size / 2;
+  for (const auto& kp : f.keypoints) {
+    // The whole descriptor patch (level 0) is in the field of view.
+    for (int dy = -r; dy <= r; dy += r)
+      for (int dx = -r; dx <= r; dx += r) {
+        const int x = static_cast<int>(std::lround(kp.pt.x)) + dx, y = static_cast<int>(std::lround(kp.pt.y)) + dy;
+        if (dx * dx + dy * dy > r * r) continue;
+        ASSERT_GT(fov.at<uchar>(y, x), 0) << kp.pt;
+      }
+  }
+  FeatureDetectorOptions bad = FeatureDetectorOptions::memoryDefaults();
+  bad.max_features = 2;
+  bad.scale_factor = 3.0;
+  const std::string msg = messageOf([&] { bad.validate(); });
+  EXPECT_NE(msg.find("max_features = 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scale_factor = 3"), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -27,8 +27,8 @@
 
 #include "vmnav/geometry/ray_homography.h"
 #include "vmnav/memory/junction.h"
-#include "vmnav/memory/orb_features.h"
 #include "vmnav/memory/visual_memory.h"
+#include "vmnav/tracking/feature_matcher.h"
 
 namespace vmnav {
 
@@ -75,7 +75,8 @@ struct JunctionFinderOptions {
   /// Keep at most one junction per (A's path, B's path, direction) pair (the one
   /// of least transitionCost()); false: every admissible candidate.
   bool one_per_path_pair = true;
-  BinaryMatchOptions matching;      ///< descriptor matching
+  /// Descriptor matching (see FeatureMatchOptions::memoryDefaults()).
+  FeatureMatchOptions matching = FeatureMatchOptions::memoryDefaults();
   RayHomographyOptions homography;  ///< RANSAC and inlier threshold
   /// Throws InputError naming every bad field and value.
   void validate() const;

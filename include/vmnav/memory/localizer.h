@@ -19,8 +19,9 @@
 #include <opencv2/core.hpp>
 
 #include "vmnav/geometry/ray_homography.h"
-#include "vmnav/memory/orb_features.h"
 #include "vmnav/memory/visual_memory.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/feature_matcher.h"
 
 namespace vmnav {
 
@@ -46,8 +47,12 @@ struct LocalizerOptions {
   /// inliers.
   double ambiguity_score_margin = 0.05;
   double ambiguity_ratio = 0.8;  ///< see `ambiguity_score_margin`, in (0, 1]
-  OrbOptions orb;               ///< query feature detection
-  BinaryMatchOptions matching;  ///< query-to-key descriptor matching
+  /// Query feature detection (plain ORB, see FeatureDetectorOptions::memoryDefaults()).
+  /// Detects inside the camera's field-of-view mask eroded once by featureDetectionMask():
+  /// `erode_mask` is not used.
+  FeatureDetectorOptions orb = FeatureDetectorOptions::memoryDefaults();
+  /// Query-to-key descriptor matching (see FeatureMatchOptions::memoryDefaults()).
+  FeatureMatchOptions matching = FeatureMatchOptions::memoryDefaults();
   /// Verification (inlier angle, RANSAC). Only the inlier count matters here, so
   /// the defaults trade precision for speed: no refinement, 0.99 confidence, at
   /// most 500 samples.

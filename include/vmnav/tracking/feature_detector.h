@@ -1,7 +1,12 @@
 #pragma once
 /// @file
-/// Detection of well-spread point features (ORB keypoints and descriptors) inside a
-/// camera's field-of-view mask: used once per key image and on re-detection.
+/// Detection of ORB point features (keypoints and 256-bit descriptors) inside a
+/// camera's field of view: the one detector of the project. The tracking uses it
+/// with grid bucketing (well-spread features, once per key image and on
+/// re-detection); the visual memory (localizer queries, key images) as plain ORB
+/// (FeatureDetectorOptions::memoryDefaults()).
+
+#include <optional>
 
 #include <opencv2/core.hpp>
 
@@ -9,31 +14,71 @@
 
 namespace vmnav {
 
-/// Options of detectFeatures(). Defaults suit 640×480 images.
+/// Options of detectFeatures(). The defaults are the tracking's (640×480 images,
+/// grid bucketing); memoryDefaults() gives the visual memory's.
 struct FeatureDetectorOptions {
-  int max_features = 1000;      ///< upper bound on the returned features (count)
-  int grid_cols = 8;            ///< buckets across the image for spatial spreading (count)
-  int grid_rows = 6;            ///< buckets down the image (count)
-  /// FAST threshold of the detector (gray levels). Low on purpose: the grid keeps
-  /// only the strongest corners of each bucket, so low-contrast areas still get some.
+  int max_features = 1000;      ///< upper bound on the returned features (count, >= 8)
+  /// Spread the features over the image: the detector keeps `oversampling` ×
+  /// `max_features` corners, then takes them round robin over a grid of
+  /// `grid_cols` × `grid_rows` cells (the i-th strongest corner of every cell before
+  /// the (i+1)-th of any cell). false: plain ORB, the `max_features` corners of best
+  /// Harris score wherever they are (grid and oversampling unused).
+  bool bucketing = true;
+  int grid_cols = 8;            ///< buckets across the image for spatial spreading (count, >= 1)
+  int grid_rows = 6;            ///< buckets down the image (count, >= 1)
+  /// FAST threshold of the detector (gray levels, 1..254). Low on purpose: the grid
+  /// keeps only the strongest corners of each bucket, so low-contrast areas still get some.
   int fast_threshold = 12;
-  int pyramid_levels = 4;       ///< ORB scale levels (count, >= 1)
-  double scale_factor = 1.2;    ///< ORB pyramid ratio between levels (> 1)
+  int pyramid_levels = 4;       ///< ORB scale levels (count, 1..12)
+  double scale_factor = 1.2;    ///< ORB pyramid ratio between levels (in (1, 2])
   int patch_size = 31;          ///< ORB descriptor patch (px, odd, >= 7)
+  /// ORB border of each pyramid level without features (px, >= 0); unset: `patch_size`.
+  std::optional<int> edge_threshold;
   /// Oversampling of the raw detector output before bucketing (dimensionless, >= 1).
   double oversampling = 4.0;
+  /// true: the mask given to detectFeatures() is a field-of-view mask, eroded there
+  /// (at each call) by the descriptor patch radius so that no descriptor reads pixels
+  /// outside the field of view. false: the mask is used as it is, typically a
+  /// featureDetectionMask() computed once per camera.
+  bool erode_mask = true;
+
   /// Throws InputError naming every bad field and value.
   void validate() const;
+
+  /// The visual memory's detection (localizer queries, key images): plain ORB
+  /// (no bucketing), 600 features, scale 1.2, 4 levels, edge 19 px, patch 31 px,
+  /// FAST 12, and a mask used as it is (pass featureDetectionMask()).
+  static FeatureDetectorOptions memoryDefaults() {
+    FeatureDetectorOptions o;
+    o.max_features = 600;
+    o.bucketing = false;
+    o.scale_factor = 1.2;
+    o.pyramid_levels = 4;
+    o.edge_threshold = 19;
+    o.patch_size = 31;
+    o.fast_threshold = 12;
+    o.erode_mask = false;
+    return o;
+  }
 };
 
 /// Detects ORB keypoints (FAST corners ranked by Harris score, oriented, over a
-/// scale pyramid) in `gray` (CV_8UC1), keeps them well spread over the image by a
-/// grid bucketing, and computes their 256-bit ORB descriptors (32 bytes per row).
-/// `mask` (CV_8UC1, same size, 0 = not seen; may be empty = whole image) is eroded
-/// by the descriptor patch radius so that no descriptor reads pixels outside the
-/// field of view. Deterministic: the same image gives the same features.
-/// Throws InputError for an empty or non-8-bit image or a mask of another size.
+/// scale pyramid) in `gray` (CV_8UC1) where `mask` is non-zero, and computes their
+/// 256-bit ORB descriptors (32 bytes per row; an empty result has 0 × 32
+/// descriptors). `mask` (CV_8UC1, same size; may be empty = whole image) is eroded
+/// first when `options.erode_mask` (see there). With `options.bucketing` the
+/// features are spread over the image by grid bucketing, else they are plain
+/// `cv::ORB::detectAndCompute()` output. Deterministic: the same image gives the
+/// same features. Throws InputError for invalid options, an empty or non-8-bit
+/// image, or a mask that is not CV_8UC1 of the image's size.
 KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask = cv::Mat(),
                            const FeatureDetectorOptions& options = {});
+
+/// The detection mask of a field-of-view mask (CV_8UC1): eroded by the descriptor
+/// patch radius (`options.patch_size / 2 + 1`) so that no descriptor reads pixels
+/// outside the field of view, in a new buffer; the mask itself (not a copy) when it
+/// is empty or non-zero everywhere. Compute it once per camera and detect with
+/// `erode_mask = false`.
+cv::Mat featureDetectionMask(const cv::Mat& fov_mask, const FeatureDetectorOptions& options = {});
 
 }  // namespace vmnav
