@@ -87,11 +87,14 @@ GoalAcceptance::GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions
   options_.validate();
 }
 
-void GoalAcceptance::setGoal(const KeyImage* goal) {
+void GoalAcceptance::setGoal(const KeyImage* goal, const std::vector<bool>& floor_mask) {
   goal_ = goal;
   floor_shift_ = -1.0;
-  const bool check = goal && options_.enabled && options_.max_floor_shift > 0;
-  goal_floor_px_ = check ? floorFeaturePoints(*goal, rig_, floor_min_depression_) : std::vector<cv::Point2f>{};
+  goal_floor_px_.clear();
+  if (!goal || !options_.enabled || options_.max_floor_shift <= 0) return;
+  goal_floor_px_ = floor_mask.size() == goal->features.keypoints.size()
+                       ? floorFeaturePoints(*goal, floor_mask)
+                       : floorFeaturePoints(*goal, rig_, floor_min_depression_);
 }
 
 void GoalAcceptance::observe(const Correspondences& pairs, const cv::Mat& view) {

@@ -43,7 +43,8 @@ std::unique_ptr<CorrespondenceSource> makeSource(const NavigatorOptions& o, cons
 
 }  // namespace
 
-Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const NavigatorOptions& o)
+Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const NavigatorOptions& o,
+                      std::unique_ptr<CorrespondenceSource> s)
     : memory(m),
       rig(r),
       options(o),
@@ -56,21 +57,23 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
       law(makeRouteLaw(o)),
       retreat(withConvergence(o.control, o.goal.retreat_convergence_distance), o.goal.retreat_distance),
       turn(o.align) {
-  source = makeSource(o, r.camera);
+  source = s ? std::move(s) : makeSource(o, r.camera);
   localizer = std::make_unique<Localizer>(m, o.localizer);
 }
 
-Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options) {
-  options.validate();
-  if (memory.empty()) throw InputError("memory", "", "the visual memory holds no key image");
-  impl_ = std::make_unique<Impl>(memory, rig, options);
-}
+Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options)
+    : Navigator(memory, rig, options, nullptr, true) {}
 
 Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options,
                      std::unique_ptr<CorrespondenceSource> source)
-    : Navigator(memory, rig, options) {
-  if (!source) throw InputError("navigator", "source", "the correspondence source is null");
-  impl_->source = std::move(source);
+    : Navigator(memory, rig, options, std::move(source), false) {}
+
+Navigator::Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options,
+                     std::unique_ptr<CorrespondenceSource> source, bool own_source) {
+  if (!own_source && !source) throw InputError("navigator", "source", "the correspondence source is null");
+  options.validate();
+  if (memory.empty()) throw InputError("memory", "", "the visual memory holds no key image");
+  impl_ = std::make_unique<Impl>(memory, rig, options, std::move(source));
 }
 
 Navigator::~Navigator() = default;

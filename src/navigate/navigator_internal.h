@@ -28,7 +28,9 @@ inline void appendEvent(NavigationStepReport& report, const std::string& what) {
 }
 
 struct Navigator::Impl {
-  Impl(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options);
+  /// `source`: the correspondence source; null: the one `options.tracker` selects.
+  Impl(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options,
+       std::unique_ptr<CorrespondenceSource> source);
 
   // --- phases (navigator.cpp) ---
   /// Localizing or relocalizing: true when a route was planned this frame (the

@@ -31,7 +31,7 @@ void Navigator::Impl::setTarget(int position) {
   floor_mask = guide ? floorFeatureMask(key, rig, options.estimator.floor_min_depression)
                      : std::vector<bool>(key.features.keypoints.size(), false);
   guide_floor = std::find(floor_mask.begin(), floor_mask.end(), true) != floor_mask.end();
-  goal_check.setGoal(final_target ? &key : nullptr);
+  goal_check.setGoal(final_target ? &key : nullptr, guide ? floor_mask : std::vector<bool>{});
   gate.reset();
 }
 

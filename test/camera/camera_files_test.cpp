@@ -7,6 +7,7 @@
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
+#include "support/working_directory.h"
 
 namespace vmnav {
 namespace {
@@ -143,17 +144,7 @@ TEST_F(CameraFiles, MissingFileAndPresets) {
   }
 }
 
-/// Makes `dir` the working directory while alive, then restores the previous one.
-class WorkingDirectory {
- public:
-  explicit WorkingDirectory(const fs::path& dir) : previous_(fs::current_path()) { fs::current_path(dir); }
-  ~WorkingDirectory() { fs::current_path(previous_); }
-  WorkingDirectory(const WorkingDirectory&) = delete;
-  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
-
- private:
-  fs::path previous_;
-};
+using vmnav::test::WorkingDirectory;
 
 // `--camera perspective` run where the working directory holds a `perspective/`
 // folder (or a file named like a preset): still the preset; `./perspective` is

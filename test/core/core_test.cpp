@@ -12,6 +12,7 @@
 #include "vmnav/core/error.h"
 #include "vmnav/core/image_sequence.h"
 #include "vmnav/core/output_dir.h"
+#include "support/working_directory.h"
 
 namespace fs = std::filesystem;
 using namespace vmnav;
@@ -24,17 +25,7 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-/// Makes `dir` the working directory while alive, then restores the previous one.
-class WorkingDirectory {
- public:
-  explicit WorkingDirectory(const fs::path& dir) : previous_(fs::current_path()) { fs::current_path(dir); }
-  ~WorkingDirectory() { fs::current_path(previous_); }
-  WorkingDirectory(const WorkingDirectory&) = delete;
-  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
-
- private:
-  fs::path previous_;
-};
+using vmnav::test::WorkingDirectory;
 
 /// The message of the InputError `f` throws ("" and a test failure when it throws none).
 template <typename F>

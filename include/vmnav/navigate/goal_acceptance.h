@@ -106,8 +106,10 @@ class GoalAcceptance {
   GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options, double floor_min_depression,
                  const FloorMotionOptions& registration);
   /// The goal key image (null: the target is not the goal; nothing is checked).
-  /// Finds its floor features when the floor check is on.
-  void setGoal(const KeyImage* goal);
+  /// Finds its floor features when the floor check is on, from `floor_mask`
+  /// (floorFeatureMask() of `goal` for this rig) when the caller has it, else
+  /// computed here.
+  void setGoal(const KeyImage* goal, const std::vector<bool>& floor_mask = {});
   /// This frame's view and correspondences with the goal key image.
   void observe(const Correspondences& pairs, const cv::Mat& view);
   /// The verdict on `state`, the estimate once stopped (and aligned) on the goal.

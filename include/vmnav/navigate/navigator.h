@@ -114,6 +114,9 @@ class Navigator {
 
  private:
   struct Impl;
+  /// Both public constructors: `own_source` builds the one `options.tracker` selects.
+  Navigator(const VisualMemory& memory, const CameraRig& rig, const NavigatorOptions& options,
+            std::unique_ptr<CorrespondenceSource> source, bool own_source);
   std::unique_ptr<Impl> impl_;
 };
 
