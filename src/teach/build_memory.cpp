@@ -1,6 +1,7 @@
 // buildMemory(): from recorded paths to a visual memory (features, descriptors,
 // odometry between key images, plane distances, junctions, connectivity).
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -88,6 +89,15 @@ std::string TeachReport::text() const {
       os << ", WARNING: " << p.hypothesis2_violations << " key images without enough verified correspondences "
          << "(Hypothesis 2) - drive slower or in a richer scene";
     os << "\n";
+    if (!p.poor_stretches.empty()) {
+      os << "    scene too poor for Hypothesis 2 (path length, odometry):";
+      const std::size_t shown = std::min<std::size_t>(p.poor_stretches.size(), 12);
+      for (std::size_t i = 0; i < shown; ++i)
+        os << (i ? "," : "") << " " << p.poor_stretches[i].from_m << "-" << p.poor_stretches[i].to_m << " m ("
+           << p.poor_stretches[i].key_images << ")";
+      if (shown < p.poor_stretches.size()) os << ", and " << p.poor_stretches.size() - shown << " more";
+      os << "\n";
+    }
   }
   os << "  junctions: " << junctions << "\n";
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
@@ -172,6 +182,7 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     info.frames = rp.frames;
     info.dk_estimated = estimated;
     info.hypothesis2_violations = rp.hypothesis2_violations;
+    info.poor_stretches = rp.poor_stretches;
     info.length_odometry_m = length;
     rep.paths.push_back(info);
   }

@@ -23,6 +23,9 @@ void KeyImageSelectorOptions::validate() const {
   if (!(border_margin >= 0.0 && std::isfinite(border_margin)))
     bad("border_margin", border_margin, "must be >= 0 px");
   if (verify_interval < 1) bad("verify_interval", verify_interval, "must be >= 1");
+  if (!(min_spacing >= 0.0 && std::isfinite(min_spacing))) bad("min_spacing", min_spacing, "must be >= 0 m");
+  if (min_poor_count < 4 || min_poor_count > min_count)
+    bad("min_poor_count", min_poor_count, "must be in [4, min_count]");
   if (!msg.empty()) throw InputError("KeyImageSelectorOptions: " + msg);
 }
 
@@ -71,10 +74,17 @@ int KeyImageSelector::verifyAgainstKey(const Frame& frame, int tracked, KeyFeatu
   return h.ok ? h.num_inliers : 0;
 }
 
-KeyImageDecision KeyImageSelector::storeKey(const Frame& frame, int verified, bool hypothesis2,
-                                            KeyFeatures features) {
+bool KeyImageSelector::tooClose(double path_length_m) const {
+  return options_.min_spacing > 0.0 && std::isfinite(path_length_m) && std::isfinite(key_length_m_) &&
+         path_length_m - key_length_m_ < options_.min_spacing;
+}
+
+KeyImageDecision KeyImageSelector::storeKey(const Frame& frame, double path_length_m, int verified,
+                                            bool hypothesis2, KeyFeatures features) {
   KeyImageDecision d;
   d.store = true;
+  d.path_length_m = path_length_m;
+  key_length_m_ = path_length_m;
   d.image = frame.image;
   d.frame_index = frame.index;
   d.timestamp = frame.timestamp;
@@ -90,42 +100,60 @@ KeyImageDecision KeyImageSelector::storeKey(const Frame& frame, int verified, bo
   source_.setTarget(TrackingTarget{count_ - 1, frame.image, key_features_});
   history_.clear();
   verified_.reset();
+  poor_history_.clear();
+  poor_verified_.reset();
   since_verify_ = 0;
   reference_ = -1;
   return d;
 }
 
-KeyImageDecision KeyImageSelector::chooseAndStore(const Frame& current) {
-  // The newest good frame since the last verified one that passes verification,
-  // else the last verified frame, else the best that could be found.
-  std::optional<Candidate> chosen;
-  for (auto& c : history_) {
+std::optional<KeyImageSelector::Candidate> KeyImageSelector::newestVerifying(std::deque<Candidate>& frames,
+                                                                            int count) const {
+  for (auto& c : frames) {
+    if (tooClose(c.path_length_m)) break;  // newest first: the older ones are closer still
     if (c.matched < 0) c.matched = verifyAgainstKey(c.frame, c.verified, &c.features);
-    if (c.matched >= options_.min_count) {
-      chosen = c;
-      break;
-    }
+    if (c.matched >= count) return c;
   }
-  if (!chosen && verified_) chosen = verified_;
+  return std::nullopt;
+}
+
+std::optional<KeyImageSelector::Candidate> KeyImageSelector::strictCandidate() {
+  // The newest good frame since the last verified one that passes verification,
+  // else the last verified frame; never one closer to the last key image than
+  // min_spacing.
+  if (auto c = newestVerifying(history_, options_.min_count)) return c;
+  if (verified_ && !tooClose(verified_->path_length_m)) return verified_;
+  return std::nullopt;
+}
+
+KeyImageDecision KeyImageSelector::storePoor(const Frame& current) {
+  // A poor scene: the newest frame that keeps min_poor_count verified
+  // correspondences, else the best that could be found (the current frame is
+  // never too close).
+  std::optional<Candidate> chosen = newestVerifying(poor_history_, options_.min_poor_count);
+  if (!chosen && poor_verified_ && !tooClose(poor_verified_->path_length_m)) chosen = poor_verified_;
   if (!chosen) {
-    // Nothing passes: keep the best remembered frame (or the current one).
-    Candidate best;
-    best.frame = current;
+    Candidate best{current, last_length_m_, status_.verified, -1, {}};
     best.matched = verifyAgainstKey(current, status_.verified, &best.features);
-    for (auto& c : history_)
-      if (c.matched > best.matched) best = c;
+    for (const auto* frames : {&history_, &poor_history_})
+      for (const auto& c : *frames)
+        if (!tooClose(c.path_length_m) && c.matched > best.matched) best = c;
     chosen = best;
   }
-  const bool ok = chosen->matched >= options_.min_count;
-  KeyImageDecision d = storeKey(chosen->frame, std::max(0, chosen->matched), ok,
-                                std::move(chosen->features));
-  last_is_key_ = chosen->frame.index == current.index;
+  return store(*chosen, current);
+}
+
+KeyImageDecision KeyImageSelector::store(Candidate& chosen, const Frame& current) {
+  const bool ok = chosen.matched >= options_.min_count;
+  KeyImageDecision d = storeKey(chosen.frame, chosen.path_length_m, std::max(0, chosen.matched), ok,
+                                std::move(chosen.features));
+  last_is_key_ = chosen.frame.index == current.index;
   // Re-synchronize the source on the current frame.
   if (!last_is_key_) track(current);
   return d;
 }
 
-void KeyImageSelector::track(const Frame& frame) {
+bool KeyImageSelector::track(const Frame& frame) {
   const CorrespondenceResult r = source_.update(frame.image);
   const int s = surviving(r);
   status_.verified = r.verified && !r.lost ? static_cast<int>(r.pairs.size()) : 0;
@@ -133,52 +161,66 @@ void KeyImageSelector::track(const Frame& frame) {
   status_.lost = r.lost;
   if (reference_ < 0) reference_ = s;
   status_.reference = reference_;
-  const bool good = !r.lost && status_.verified >= options_.min_count && s >= options_.min_count &&
-                    s >= options_.min_surviving_fraction * reference_;
-  if (!good) return;
-  Candidate c{frame, status_.verified, -1, {}};
+  const auto good = [&](int count) {
+    return !r.lost && status_.verified >= count && s >= count && s >= options_.min_surviving_fraction * reference_;
+  };
+  // Hypothesis 2 holds (min_count), or, in a poor scene, the frame still tracks
+  // with min_poor_count: it joins the history of its kind.
+  const bool strict = good(options_.min_count);
+  if (!strict && !good(options_.min_poor_count)) return false;
+  const int count = strict ? options_.min_count : options_.min_poor_count;
+  std::deque<Candidate>& frames = strict ? history_ : poor_history_;
+  std::optional<Candidate>& verified = strict ? verified_ : poor_verified_;
+  Candidate c{frame, last_length_m_, status_.verified, -1, {}};
   if (++since_verify_ >= options_.verify_interval) {
     since_verify_ = 0;
     c.matched = verifyAgainstKey(frame, status_.verified, &c.features);
     status_.matched = c.matched;
-    if (c.matched < options_.min_count) return;  // not good after all
-    verified_ = c;
-    history_.clear();
-    return;
+    if (c.matched < count) return false;  // not good after all
+    verified = c;
+    frames.clear();
+    return strict;
   }
-  history_.push_front(std::move(c));
+  frames.push_front(std::move(c));
+  if (!strict && frames.size() > kMaxPoorHistory) frames.pop_back();
+  return strict;
 }
 
-KeyImageDecision KeyImageSelector::process(const Frame& frame) {
+KeyImageDecision KeyImageSelector::process(const Frame& frame, double path_length_m) {
   KeyImageDecision none;
   if (frame.image.empty()) return none;
   if (frame.image.type() != CV_8UC1 || frame.image.cols != camera_.width() ||
       frame.image.rows != camera_.height())
     throw InputError("", "frame.image", "KeyImageSelector needs 8-bit gray frames of the camera's size");
   last_frame_ = Frame{frame.index, frame.timestamp, frame.image.clone()};
+  last_length_m_ = path_length_m;
   status_ = KeyImageSelectorStatus{};
   if (!has_key_) {
-    KeyImageDecision d = storeKey(last_frame_, 0, true, KeyFeatures{});
+    KeyImageDecision d = storeKey(last_frame_, path_length_m, 0, true, KeyFeatures{});
     last_is_key_ = true;
     return d;
   }
   last_is_key_ = false;
-  const std::size_t before = history_.size();
-  const bool had_verified = verified_.has_value();
-  const int verified_index = verified_ ? verified_->frame.index : -1;
-  track(last_frame_);
-  // The frame was accepted when it joined the history or became the verified one.
-  const bool accepted = history_.size() > before ||
-                        (verified_ && (!had_verified || verified_->frame.index != verified_index));
-  if (accepted) return none;
-  return chooseAndStore(last_frame_);
+  const std::size_t poor_before = poor_history_.size();
+  const int poor_index = poor_verified_ ? poor_verified_->frame.index : -1;
+  // Hypothesis 2 still holds, or the last key image is too close for another.
+  if (track(last_frame_) || tooClose(path_length_m)) return none;
+  if (std::optional<Candidate> c = strictCandidate()) return store(*c, last_frame_);
+  // A poor scene: go on while the frame still tracks with min_poor_count.
+  const bool poor_good = poor_history_.size() > poor_before ||
+                         (poor_verified_ && poor_verified_->frame.index != poor_index);
+  status_.poor_scene = true;
+  if (poor_good) return none;
+  return storePoor(last_frame_);
 }
 
 KeyImageDecision KeyImageSelector::storeLastFrame() {
-  if (!has_key_ || last_is_key_ || last_frame_.image.empty()) return KeyImageDecision{};
+  if (!has_key_ || last_is_key_ || last_frame_.image.empty() || tooClose(last_length_m_))
+    return KeyImageDecision{};
   KeyFeatures f;
   const int v = verifyAgainstKey(last_frame_, status_.verified, &f);
-  KeyImageDecision d = storeKey(last_frame_, std::max(0, v), v >= options_.min_count, std::move(f));
+  KeyImageDecision d =
+      storeKey(last_frame_, last_length_m_, std::max(0, v), v >= options_.min_count, std::move(f));
   last_is_key_ = true;
   return d;
 }
@@ -194,19 +236,22 @@ std::vector<KeyImageDecision> KeyImageSelector::finish() {
     std::optional<Candidate> mid;
     for (auto& c : history_) {
       if (c.frame.index == last_frame_.index) continue;
+      if (tooClose(c.path_length_m)) break;
       if (c.matched < 0) c.matched = verifyAgainstKey(c.frame, c.verified, &c.features);
       if (c.matched >= options_.min_count) {
         mid = c;
         break;
       }
     }
-    if (!mid && verified_ && verified_->frame.index != last_frame_.index) mid = verified_;
+    if (!mid && verified_ && verified_->frame.index != last_frame_.index && !tooClose(verified_->path_length_m))
+      mid = verified_;
     if (mid) {
-      out.push_back(storeKey(mid->frame, mid->matched, true, std::move(mid->features)));
+      out.push_back(storeKey(mid->frame, mid->path_length_m, mid->matched, mid->matched >= options_.min_count,
+                             std::move(mid->features)));
       v = verifyAgainstKey(last_frame_, 0, &f);
     }
   }
-  out.push_back(storeKey(last_frame_, std::max(0, v), v >= options_.min_count, std::move(f)));
+  out.push_back(storeKey(last_frame_, last_length_m_, std::max(0, v), v >= options_.min_count, std::move(f)));
   last_is_key_ = true;
   return out;
 }

@@ -14,6 +14,8 @@ struct PathRecorder::Impl {
   std::deque<std::pair<int, Odometry>> odometry;  // frames of the path: index -> odometry
   RecordedPath path;
   double max_key_rotation = 0.0;  // (rad)
+  std::deque<std::pair<int, double>> length;  // frames of the path: index -> path length (m)
+  double length_m = 0.0;
 
   Odometry odometryOf(int frame_index) const {
     for (auto it = odometry.rbegin(); it != odometry.rend(); ++it)
@@ -30,8 +32,28 @@ struct PathRecorder::Impl {
     k.verified_matches = d.verified_matches;
     k.hypothesis2 = d.hypothesis2;
     k.features = d.features;
+    k.path_length_m = lengthOf(d.frame_index);
     if (!d.hypothesis2) ++path.hypothesis2_violations;
     path.keys.push_back(std::move(k));
+  }
+  double lengthOf(int frame_index) const {
+    for (auto it = length.rbegin(); it != length.rend(); ++it)
+      if (it->first == frame_index) return it->second;
+    return length_m;
+  }
+  // Consecutive flagged key images, as stretches of path length.
+  void findPoorStretches() {
+    path.poor_stretches.clear();
+    for (std::size_t i = 0; i < path.keys.size(); ++i) {
+      if (path.keys[i].hypothesis2) continue;
+      PoorStretch s;
+      s.from_m = i > 0 ? path.keys[i - 1].path_length_m : path.keys[i].path_length_m;
+      for (; i < path.keys.size() && !path.keys[i].hypothesis2; ++i) {
+        s.to_m = path.keys[i].path_length_m;
+        ++s.key_images;
+      }
+      path.poor_stretches.push_back(s);
+    }
   }
 };
 
@@ -48,9 +70,11 @@ PathRecorder::~PathRecorder() = default;
 
 bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
   ++impl_->path.frames;
+  if (!impl_->odometry.empty()) impl_->length_m += odometryDelta(impl_->odometry.back().second, odometry).head<2>().norm();
   impl_->odometry.emplace_back(frame.index, odometry);
+  impl_->length.emplace_back(frame.index, impl_->length_m);
   if (frame.image.empty()) return false;
-  KeyImageDecision d = impl_->selector->process(frame);
+  KeyImageDecision d = impl_->selector->process(frame, impl_->length_m);
   if (!d.store && impl_->max_key_rotation > 0 && !impl_->path.keys.empty()) {
     const double turned = odometryDelta(impl_->path.keys.back().odometry, odometry).z();
     if (std::abs(turned) >= impl_->max_key_rotation) d = impl_->selector->storeLastFrame();
@@ -61,6 +85,7 @@ bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
 
 RecordedPath PathRecorder::finish() {
   for (const KeyImageDecision& d : impl_->selector->finish()) impl_->keep(d);
+  impl_->findPoorStretches();
   return impl_->path;
 }
 

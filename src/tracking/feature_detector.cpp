@@ -26,6 +26,10 @@ void FeatureDetectorOptions::validate() const {
             "must be odd and >= 7");
   if (edge_threshold)
     e.require(*edge_threshold >= 0, "edge_threshold", *edge_threshold, "must be >= 0");
+  e.require(min_fast_threshold >= 1 && min_fast_threshold <= fast_threshold, "min_fast_threshold",
+            min_fast_threshold, "must be in [1, fast_threshold]");
+  e.require(min_cell_share >= 0.0 && min_cell_share <= 1.0, "min_cell_share", min_cell_share,
+            "must be in [0, 1]");
   e.require(oversampling >= 1.0 && std::isfinite(oversampling), "oversampling", oversampling,
             "must be >= 1");
   e.throwIfAny();
@@ -67,6 +71,61 @@ std::vector<cv::KeyPoint> bucket(const std::vector<cv::KeyPoint>& kps, cv::Size 
   return kept;
 }
 
+// Grid cell of a keypoint.
+int cellOf(const cv::KeyPoint& k, cv::Size image, const FeatureDetectorOptions& options) {
+  const int cx = std::min(options.grid_cols - 1, static_cast<int>(k.pt.x * options.grid_cols / image.width));
+  const int cy = std::min(options.grid_rows - 1, static_cast<int>(k.pt.y * options.grid_rows / image.height));
+  return cy * options.grid_cols + std::max(0, cx);
+}
+
+// The contrast fallback (FeatureDetectorOptions::min_fast_threshold): the cells of
+// `kps` (detected at fast_threshold, `requested` corners at most) holding fewer
+// than min_cell_share of their even share are detected again at the lower
+// threshold, and their corners replace those of the first pass. Returns false
+// (and leaves `kps` alone) when no cell is poor or the fallback is off.
+bool contrastFallback(const cv::Mat& gray, const cv::Mat& mask, int requested, int edge,
+                      const FeatureDetectorOptions& options, std::vector<cv::KeyPoint>* kps) {
+  if (options.min_fast_threshold >= options.fast_threshold || options.min_cell_share <= 0.0) return false;
+  const int cells = options.grid_cols * options.grid_rows;
+  const double share = static_cast<double>(requested) / cells;
+  std::vector<int> count(static_cast<std::size_t>(cells), 0);
+  for (const auto& k : *kps) ++count[static_cast<std::size_t>(cellOf(k, gray.size(), options))];
+  cv::Mat poor_mask(gray.size(), CV_8U, cv::Scalar(0));
+  std::vector<bool> poor(static_cast<std::size_t>(cells), false);
+  int poor_cells = 0;
+  for (int c = 0; c < cells; ++c) {
+    if (count[static_cast<std::size_t>(c)] >= options.min_cell_share * share) continue;
+    const int cx = c % options.grid_cols, cy = c / options.grid_cols;
+    const int x0 = cx * gray.cols / options.grid_cols, x1 = (cx + 1) * gray.cols / options.grid_cols;
+    const int y0 = cy * gray.rows / options.grid_rows, y1 = (cy + 1) * gray.rows / options.grid_rows;
+    poor_mask(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(255);
+    poor[static_cast<std::size_t>(c)] = true;
+    ++poor_cells;
+  }
+  if (poor_cells == 0) return false;
+  if (!mask.empty()) cv::bitwise_and(poor_mask, mask, poor_mask);
+  const int wanted = static_cast<int>(std::ceil(share * poor_cells));
+  std::vector<cv::KeyPoint> weak;
+  cv::ORB::create(wanted, static_cast<float>(options.scale_factor), options.pyramid_levels, edge, 0, 2,
+                  cv::ORB::HARRIS_SCORE, options.patch_size, options.min_fast_threshold)
+      ->detect(gray, weak, poor_mask);
+  std::vector<cv::KeyPoint> merged;
+  merged.reserve(kps->size() + weak.size());
+  for (const auto& k : *kps)
+    if (!poor[static_cast<std::size_t>(cellOf(k, gray.size(), options))]) merged.push_back(k);
+  // At most a cell's share from each poor cell, strongest first.
+  std::stable_sort(weak.begin(), weak.end(),
+                   [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.response > b.response; });
+  std::fill(count.begin(), count.end(), 0);
+  for (const auto& k : weak) {
+    const int c = cellOf(k, gray.size(), options);
+    if (!poor[static_cast<std::size_t>(c)] || ++count[static_cast<std::size_t>(c)] > std::ceil(share)) continue;
+    merged.push_back(k);
+  }
+  *kps = std::move(merged);
+  return true;
+}
+
 }  // namespace
 
 cv::Mat featureDetectionMask(const cv::Mat& fov_mask, const FeatureDetectorOptions& options) {
@@ -93,14 +152,21 @@ KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask,
 
   KeyFeatures out;
   if (!options.bucketing) {
-    orb(options.max_features)->detectAndCompute(gray, detection_mask, out.keypoints, out.descriptors);
+    const cv::Ptr<cv::ORB> detector = orb(options.max_features);
+    detector->detectAndCompute(gray, detection_mask, out.keypoints, out.descriptors);
+    if (contrastFallback(gray, detection_mask, options.max_features, edge, options, &out.keypoints)) {
+      out.descriptors.release();
+      if (!out.keypoints.empty()) detector->compute(gray, out.keypoints, out.descriptors);
+    }
     if (out.descriptors.empty()) out.descriptors = cv::Mat(0, 32, CV_8U);
     return out;
   }
 
-  const cv::Ptr<cv::ORB> detector = orb(static_cast<int>(std::ceil(options.max_features * options.oversampling)));
+  const int requested = static_cast<int>(std::ceil(options.max_features * options.oversampling));
+  const cv::Ptr<cv::ORB> detector = orb(requested);
   std::vector<cv::KeyPoint> kps;
   detector->detect(gray, kps, detection_mask);
+  contrastFallback(gray, detection_mask, requested, edge, options, &kps);
   std::vector<cv::KeyPoint> kept = bucket(kps, gray.size(), options);
   if (kept.empty()) {
     out.descriptors = cv::Mat(0, 32, CV_8U);

@@ -31,18 +31,33 @@ struct Drive {
   int frames = 0;
 };
 
-// Teach drive through the textured corridor: `pose(k)` gives the robot pose of
-// frame k (k < n).
+// The textured corridor with every texture's contrast scaled by `gain` about
+// mid-grey (0: a uniform grey corridor, no feature at all).
+test::RayCastScene dimCorridor(double gain) {
+  const test::RayCastScene bright = test::texturedCorridor();
+  test::RayCastScene s;
+  for (const auto& q : bright.quads) {
+    cv::Mat t;
+    q.mips.front().convertTo(t, CV_8U, gain, 128.0 * (1.0 - gain));
+    s.quads.emplace_back(q.origin, q.u, q.v, t);
+  }
+  return s;
+}
+
+// Teach drive through `scene` (default: the textured corridor): `pose(k)` gives
+// the robot pose of frame k (k < n); with `step_m` > 0 the selector is given the
+// path length k × step_m.
 template <typename PoseFn>
 Drive teach(const CameraRig& rig, CorrespondenceSource& src, const KeyImageSelectorOptions& o,
-            int n, PoseFn pose) {
-  const test::RayCastScene scene = test::texturedCorridor();
+            int n, PoseFn pose, const test::RayCastScene& scene = test::texturedCorridor(),
+            double step_m = 0.0) {
   test::RayCastRenderer renderer(rig.camera, 1);
   KeyImageSelector sel(rig.camera, src, o);
   Drive d;
   for (int k = 0; k < n; ++k) {
     Frame f{k, 0.2 * k, renderer.render(scene, pose(k) * rig.rMc)};
-    KeyImageDecision dec = sel.process(f);
+    KeyImageDecision dec =
+        step_m > 0 ? sel.process(f, step_m * k) : sel.process(f);
     if (std::getenv("VMNAV_VERBOSE"))
       std::printf("frame %d: verified %d surviving %d ref %d matched %d lost %d%s\n", k,
                   sel.status().verified, sel.status().surviving, sel.status().reference,
@@ -62,6 +77,7 @@ TEST(KeyImageSelector, OptionsValidation) {
   o.min_count = 2;
   o.border_margin = -1;
   o.min_surviving_fraction = 2;
+  o.min_spacing = -0.1;
   try {
     o.validate();
     FAIL();
@@ -70,6 +86,65 @@ TEST(KeyImageSelector, OptionsValidation) {
     EXPECT_NE(m.find("min_count"), std::string::npos) << m;
     EXPECT_NE(m.find("border_margin"), std::string::npos) << m;
     EXPECT_NE(m.find("min_surviving_fraction"), std::string::npos) << m;
+    EXPECT_NE(m.find("min_spacing"), std::string::npos) << m;
+  }
+  KeyImageSelectorOptions p;
+  p.min_poor_count = p.min_count + 1;
+  EXPECT_THROW(p.validate(), InputError);
+  p.min_poor_count = 3;
+  EXPECT_THROW(p.validate(), InputError);
+}
+
+// A featureless corridor: every frame fails Hypothesis 2. Key image selection
+// must not collapse to one key image per frame: the spacing bound holds, every
+// key image after the first is flagged, and the path still ends on its last frame.
+TEST(KeyImageSelector, FeaturelessSceneKeepsTheSpacingBound) {
+  const CameraRig rig = loadCameraRig("perspective");
+  FeatureCorrespondenceSource src(rig.camera);
+  KeyImageSelectorOptions o;
+  const double step = 0.04;  // m per frame
+  const int n = 101;         // 4 m
+  const Drive d = teach(rig, src, o, n, [&](int k) { return test::robotPose(step * k, 0.0, 0.0); },
+                        dimCorridor(0.0), step);
+  std::printf("featureless 4 m corridor: %zu key images at frames", d.keys.size());
+  for (const auto& k : d.keys) std::printf(" %d", k.frame_index);
+  std::printf("\n");
+  ASSERT_GE(d.keys.size(), 2u);
+  EXPECT_EQ(d.keys.back().frame_index, n - 1);
+  // At most one key image per min_spacing of path, plus the final one.
+  EXPECT_LE(d.keys.size(), static_cast<std::size_t>(std::floor(step * (n - 1) / o.min_spacing)) + 2);
+  for (std::size_t i = 1; i < d.keys.size(); ++i) {
+    EXPECT_FALSE(d.keys[i].hypothesis2) << "key image " << i;
+    if (i + 1 < d.keys.size())
+      EXPECT_GE(d.keys[i].path_length_m - d.keys[i - 1].path_length_m, o.min_spacing - 1e-9) << "key image " << i;
+  }
+}
+
+// A dim, low-contrast corridor where no frame has min_count verified
+// correspondences with the previous key image, but tracking still holds with
+// min_poor_count: key images are spaced as far as tracking allows (not one per
+// frame, not one per min_spacing), each verifies against the previous one with
+// min_poor_count (independent check), and they are flagged.
+TEST(KeyImageSelector, PoorSceneKeyImagesStayApartAndVerify) {
+  const CameraRig rig = loadCameraRig("perspective");
+  FeatureCorrespondenceSource src(rig.camera);
+  KeyImageSelectorOptions o;
+  o.min_count = 400;  // more than this scene ever gives: Hypothesis 2 as stated cannot hold
+  o.min_poor_count = 30;
+  const double step = 0.04;
+  const int n = 151;  // 6 m
+  const Drive d = teach(rig, src, o, n, [&](int k) { return test::robotPose(step * k, 0.0, 0.0); },
+                        dimCorridor(0.25), step);
+  std::printf("low-contrast 6 m corridor: %zu key images at frames", d.keys.size());
+  for (const auto& k : d.keys) std::printf(" %d (%d)", k.frame_index, k.verified_matches);
+  std::printf("\n");
+  ASSERT_GE(d.keys.size(), 2u);
+  EXPECT_LT(d.keys.size(), static_cast<std::size_t>(step * (n - 1) / o.min_spacing) / 2);
+  for (std::size_t i = 1; i + 1 < d.keys.size(); ++i) {
+    EXPECT_FALSE(d.keys[i].hypothesis2) << "key image " << i;
+    EXPECT_GE(d.keys[i].verified_matches, o.min_poor_count) << "key image " << i;
+    EXPECT_GE(verifiedBetween(rig.camera, d.keys[i - 1].features, d.keys[i].features), o.min_poor_count)
+        << "key images " << i - 1 << " and " << i;
   }
 }
 

@@ -50,6 +50,15 @@ struct RecordedKeyImage {
   int verified_matches = 0;  ///< verified correspondences with the previous key image (0 for the first)
   bool hypothesis2 = true;   ///< the selector verified Hypothesis 2 with the previous key image
   KeyFeatures features;      ///< features detected when it was stored (empty: detect in buildMemory)
+  double path_length_m = 0.0;  ///< odometric path length from the start of the path (m)
+};
+
+/// A stretch of a taught path where the scene was too poor for Hypothesis 2:
+/// consecutive key images stored without enough verified correspondences.
+struct PoorStretch {
+  double from_m = 0.0;  ///< path length of the last good key image before it (m, odometry)
+  double to_m = 0.0;    ///< path length of its last flagged key image (m, odometry)
+  int key_images = 0;   ///< flagged key images in it
 };
 
 /// A recorded visual path.
@@ -58,6 +67,7 @@ struct RecordedPath {
   std::vector<RecordedKeyImage> keys;  ///< key images, in order
   int frames = 0;  ///< frames seen
   int hypothesis2_violations = 0;  ///< key images stored without enough verified correspondences
+  std::vector<PoorStretch> poor_stretches;  ///< where they are, in path order
 };
 
 /// Records the key images of one path from a stream of frames and odometry.
@@ -90,6 +100,7 @@ struct TeachReport {
     int frames = 0;      ///< frames seen
     int dk_estimated = 0;   ///< key images whose dk was estimated
     int hypothesis2_violations = 0;  ///< see RecordedPath
+    std::vector<PoorStretch> poor_stretches;  ///< see RecordedPath
     double length_odometry_m = 0.0;  ///< path length from odometry (m)
   };
   std::vector<PathInfo> paths;      ///< one per path, in order

@@ -29,6 +29,19 @@ struct FeatureDetectorOptions {
   /// FAST threshold of the detector (gray levels, 1..254). Low on purpose: the grid
   /// keeps only the strongest corners of each bucket, so low-contrast areas still get some.
   int fast_threshold = 12;
+  /// Contrast fallback (docs/design.md §2.11): the grid cells (`grid_cols` ×
+  /// `grid_rows`, in both modes) where `fast_threshold` finds fewer than
+  /// `min_cell_share` of a cell's even share of `max_features` are searched again
+  /// at this lower threshold, so that plain paint, carpet and dim rooms keep
+  /// corners while textured cells are left exactly as they were (gray levels,
+  /// 1..fast_threshold; equal to `fast_threshold`: no fallback). The default, 5,
+  /// is 2.5 times the sensor noise of a usual camera (σ ≈ 2 gray levels): FAST
+  /// needs 9 contiguous pixels beyond the threshold, which noise of that level
+  /// almost never makes.
+  int min_fast_threshold = 5;
+  /// See `min_fast_threshold` (fraction of max_features / (grid_cols × grid_rows), [0, 1];
+  /// 0: no fallback).
+  double min_cell_share = 0.25;
   int pyramid_levels = 4;       ///< ORB scale levels (count, 1..12)
   double scale_factor = 1.2;    ///< ORB pyramid ratio between levels (in (1, 2])
   int patch_size = 31;          ///< ORB descriptor patch (px, odd, >= 7)
@@ -47,7 +60,8 @@ struct FeatureDetectorOptions {
 
   /// The visual memory's detection (localizer queries, key images): plain ORB
   /// (no bucketing), 600 features, scale 1.2, 4 levels, edge 19 px, patch 31 px,
-  /// FAST 12, and a mask used as it is (pass featureDetectionMask()).
+  /// FAST 12 with the contrast fallback at 5 in cells under a quarter of their
+  /// share, and a mask used as it is (pass featureDetectionMask()).
   static FeatureDetectorOptions memoryDefaults() {
     FeatureDetectorOptions o;
     o.max_features = 600;
@@ -57,6 +71,8 @@ struct FeatureDetectorOptions {
     o.edge_threshold = 19;
     o.patch_size = 31;
     o.fast_threshold = 12;
+    o.min_fast_threshold = 5;
+    o.min_cell_share = 0.25;
     o.erode_mask = false;
     return o;
   }
@@ -68,7 +84,9 @@ struct FeatureDetectorOptions {
 /// descriptors). `mask` (CV_8UC1, same size; may be empty = whole image) is eroded
 /// first when `options.erode_mask` (see there). With `options.bucketing` the
 /// features are spread over the image by grid bucketing, else they are plain
-/// `cv::ORB::detectAndCompute()` output. Deterministic: the same image gives the
+/// `cv::ORB::detectAndCompute()` output. In either mode the grid cells that are
+/// poor at `fast_threshold` get the corners of `min_fast_threshold` instead (the
+/// contrast fallback, see FeatureDetectorOptions). Deterministic: the same image gives the
 /// same features. Throws InputError for invalid options, an empty or non-8-bit
 /// image, or a mask that is not CV_8UC1 of the image's size.
 KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask = cv::Mat(),
