@@ -3,6 +3,8 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+
+#include "vmnav/core/planar_pose.h"
 #include <utility>
 
 #include "verification_internal.h"
@@ -37,6 +39,12 @@ void JunctionFinderOptions::validate() const {
     add("min_turn_radius", formatValue(min_turn_radius), "must be finite and >= 0");
   if (!(turn_cost >= 0.0) || !std::isfinite(turn_cost)) add("turn_cost", formatValue(turn_cost), "must be finite and >= 0");
   if (same_path_min_gap < 0) add("same_path_min_gap", std::to_string(same_path_min_gap), "must be >= 0");
+  const std::pair<const char*, double> consensus_fields[] = {{"consensus_distance", consensus_distance},
+                                                            {"consensus_relative", consensus_relative},
+                                                            {"consensus_heading", consensus_heading},
+                                                            {"odometry_drift", odometry_drift}};
+  for (const auto& [field, value] : consensus_fields)
+    if (!(value >= 0.0) || !std::isfinite(value)) add(field, formatValue(value), "must be finite and >= 0");
   if (bad.tellp() > 0) throw InputError("", "JunctionFinderOptions", bad.str());
   matching.validate();
   homography.validate();
@@ -182,6 +190,101 @@ struct Finder {
   }
 };
 
+// Odometric pose of every key image in its path's frame (the path's first key
+// image), and its path length from there (m).
+struct PathPoses {
+  std::map<int, PlanarPose> pose;
+  std::map<int, double> length;
+  explicit PathPoses(const VisualMemory& m) {
+    for (const VisualPath& p : m.paths()) {
+      PlanarPose w;
+      double l = 0.0;
+      for (std::size_t i = 0; i < p.key_ids.size(); ++i) {
+        const KeyImage& k = m.keyImage(p.key_ids[i]);
+        if (i > 0) {
+          w = compose(w, PlanarPose{k.odo_from_previous.x(), k.odo_from_previous.y(), k.odo_from_previous.z()});
+          l += k.odo_from_previous.head<2>().norm();
+        }
+        pose[k.id] = w;
+        length[k.id] = l;
+      }
+    }
+  }
+};
+
+// Where the candidate places the frame of the lower-numbered of its two paths
+// in the frame of the other: `hiPlo`.
+PlanarPose placement(const VisualMemory& m, const PathPoses& poses, const Junction& j) {
+  const PlanarPose bPa{j.s, j.y, j.theta};
+  // Frame of A's path in the frame of B's path: W(B) * bPa * W(A)^-1.
+  const PlanarPose qPp = compose(compose(poses.pose.at(j.to), bPa), inverse(poses.pose.at(j.from)));
+  return m.keyImage(j.from).path_id < m.keyImage(j.to).path_id ? qPp : inverse(qPp);
+}
+
+}  // namespace
+
+std::vector<JunctionCandidate> filterByConsensus(const VisualMemory& m, std::vector<JunctionCandidate> accepted,
+                                                 const JunctionFinderOptions& o, JunctionSearchReport* report) {
+  if (!o.consensus) return accepted;
+  const PathPoses poses(m);
+  auto pathsOf = [&](const JunctionCandidate& c) {
+    const int a = m.keyImage(c.junction.from).path_id, b = m.keyImage(c.junction.to).path_id;
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  std::map<std::pair<int, int>, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < accepted.size(); ++i) groups[pathsOf(accepted[i])].push_back(i);
+  // How far apart two candidates' placements may be.
+  auto disagreement = [&](const JunctionCandidate& ci, const JunctionCandidate& cj, double* dpos, double* dyaw) {
+    const PlanarPose d = between(placement(m, poses, ci.junction), placement(m, poses, cj.junction));
+    *dpos = std::hypot(d.x, d.y);
+    *dyaw = std::abs(d.yaw);
+    // The path length between the two candidates' key images, along each path.
+    double along = 0.0;
+    for (const int ki : {ci.junction.from, ci.junction.to})
+      for (const int kj : {cj.junction.from, cj.junction.to})
+        if (m.keyImage(ki).path_id == m.keyImage(kj).path_id) along += std::abs(poses.length.at(ki) - poses.length.at(kj));
+    const double di = std::hypot(ci.junction.s, ci.junction.y), dj = std::hypot(cj.junction.s, cj.junction.y);
+    const bool agree = *dpos <= o.consensus_distance + o.consensus_relative * (di + dj) + o.odometry_drift * along &&
+                       *dyaw <= o.consensus_heading + o.odometry_drift * along;
+    return agree;
+  };
+  std::vector<bool> keep(accepted.size(), true);
+  for (const auto& [paths, members] : groups) {
+    // Support of each candidate: the others that agree with it.
+    std::size_t seed = members.front();
+    for (const std::size_t i : members) {
+      int support = 0;
+      for (const std::size_t j : members) {
+        double dp = 0.0, dy = 0.0;
+        if (i != j && disagreement(accepted[i], accepted[j], &dp, &dy)) ++support;
+      }
+      accepted[i].support = support;
+      const double cost_i = transitionCost(accepted[i].junction.s, accepted[i].junction.y, accepted[i].junction.theta, o);
+      const double cost_s =
+          transitionCost(accepted[seed].junction.s, accepted[seed].junction.y, accepted[seed].junction.theta, o);
+      if (support > accepted[seed].support || (support == accepted[seed].support && cost_i < cost_s)) seed = i;
+    }
+    for (const std::size_t i : members) {
+      double dp = 0.0, dy = 0.0;
+      if (i == seed || disagreement(accepted[i], accepted[seed], &dp, &dy)) continue;
+      keep[i] = false;
+      JunctionCandidate c = accepted[i];
+      c.accepted = false;
+      c.reason = "disagrees with the placement of paths " + std::to_string(paths.first) + " and " +
+                 std::to_string(paths.second) + " that " + std::to_string(accepted[seed].support + 1) +
+                 " candidate(s) agree on, by " + formatValue(dp) + " m and " + formatValue(dy) +
+                 " rad: aliasing (a repeated or twin view)?";
+      if (report) report->outvoted.push_back(c);
+    }
+  }
+  std::vector<JunctionCandidate> kept;
+  for (std::size_t i = 0; i < accepted.size(); ++i)
+    if (keep[i]) kept.push_back(accepted[i]);
+  return kept;
+}
+
+namespace {
+
 std::string poseText(double s, double y, double th) {
   std::ostringstream os;
   os << " (s " << s << " m, y " << y << " m, theta " << th << " rad)";
@@ -239,31 +342,21 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
   if (memory.rig.camera.width() <= 0) throw InputError("", "camera", "the memory has no valid camera");
   JunctionSearchReport report;
   Finder f{memory, o, {}, {}, 0};
-  std::vector<JunctionCandidate> chosen;
+  // Every accepted candidate, with its (A's path, B's path, direction) group.
+  std::vector<JunctionCandidate> accepted;
+  std::vector<int> group_of;
+  int groups = 0;
   auto consider = [&](const std::vector<std::pair<int, int>>& edges) {
-    // All candidates of one (path pair, direction): keep the closest accepted one(s).
-    const JunctionCandidate* best = nullptr;
-    double best_cost = 0.0;
-    std::vector<JunctionCandidate> accepted;
     for (auto [a, b] : edges) {
       if (a == b || pathEdge(memory, a, b)) continue;
       JunctionCandidate c = f.evaluate(a, b);
       if (c.junction.matches >= o.min_matches) report.examined.push_back(c);
-      if (c.accepted) accepted.push_back(c);
-    }
-    for (const auto& c : accepted) {
-      if (!o.one_per_path_pair) {
-        chosen.push_back(c);
-        continue;
-      }
-      // The easiest transition: the shortest and straightest.
-      const double cost = transitionCost(c.junction.s, c.junction.y, c.junction.theta, o);
-      if (!best || cost < best_cost) {
-        best = &c;
-        best_cost = cost;
+      if (c.accepted) {
+        accepted.push_back(c);
+        group_of.push_back(groups);
       }
     }
-    if (o.one_per_path_pair && best) chosen.push_back(*best);
+    ++groups;
   };
   const auto& paths = memory.paths();
   for (const VisualPath& p : paths) {
@@ -289,6 +382,35 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
       consider(entering);
     }
   }
+  // Aliasing: candidates must agree with the others between the same two paths.
+  std::vector<JunctionCandidate> agreed;
+  std::vector<int> agreed_group;
+  {
+    std::map<std::pair<int, int>, int> group_by_edge;
+    for (std::size_t i = 0; i < accepted.size(); ++i)
+      group_by_edge[{accepted[i].junction.from, accepted[i].junction.to}] = group_of[i];
+    agreed = filterByConsensus(memory, accepted, o, &report);
+    for (const auto& c : agreed) agreed_group.push_back(group_by_edge.at({c.junction.from, c.junction.to}));
+  }
+  // Per group, keep the easiest transition: the shortest and straightest.
+  std::vector<JunctionCandidate> chosen;
+  std::map<int, std::size_t> best;
+  for (std::size_t i = 0; i < agreed.size(); ++i) {
+    if (!o.one_per_path_pair) {
+      chosen.push_back(agreed[i]);
+      continue;
+    }
+    const auto cost = [&](std::size_t k) {
+      return transitionCost(agreed[k].junction.s, agreed[k].junction.y, agreed[k].junction.theta, o);
+    };
+    auto it = best.find(agreed_group[i]);
+    if (it == best.end()) best.emplace(agreed_group[i], i);
+    else if (cost(i) < cost(it->second)) it->second = i;
+  }
+  if (o.one_per_path_pair)
+    for (const auto& [g, i] : best) chosen.push_back(agreed[i]);
+  for (const auto& c : chosen)
+    if (c.support == 0) report.uncorroborated.push_back(c.junction);
   report.pairs_tested = f.pairs_tested;
   for (const auto& c : chosen)
     if (memory.addJunction(c.junction)) report.added.push_back(c.junction);

@@ -99,7 +99,16 @@ std::string TeachReport::text() const {
       os << "\n";
     }
   }
-  os << "  junctions: " << junctions << "\n";
+  os << "  junctions: " << junctions;
+  if (junctions_outvoted > 0)
+    os << " (" << junctions_outvoted << " candidate(s) outvoted by the other candidates of their paths: aliasing)";
+  os << "\n";
+  if (!junctions_uncorroborated.empty()) {
+    os << "    uncorroborated (one image pair is the only evidence):";
+    for (std::size_t i = 0; i < junctions_uncorroborated.size(); ++i)
+      os << (i ? "," : "") << " " << junctions_uncorroborated[i];
+    os << "\n";
+  }
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
   if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
   os << "\n";
@@ -186,7 +195,14 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     info.length_odometry_m = length;
     rep.paths.push_back(info);
   }
-  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions).size());
+  JunctionSearchReport search;
+  rep.junctions = static_cast<int>(findJunctions(memory, options.junctions, &search).size());
+  rep.junctions_outvoted = static_cast<int>(search.outvoted.size());
+  auto name = [&](int id) {
+    const KeyImage& k = memory.keyImage(id);
+    return memory.path(k.path_id).name + "[" + std::to_string(k.index) + "]";
+  };
+  for (const Junction& j : search.uncorroborated) rep.junctions_uncorroborated.push_back(name(j.from) + " -> " + name(j.to));
   rep.connectivity = memory.connectivity();
   if (report) *report = rep;
   return memory;

@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
 #include "memory_fixtures.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 #include "vmnav/memory/junction_finder.h"
 #include "vmnav/memory/localizer.h"
 
@@ -243,6 +245,97 @@ TEST(Localizer, AmbiguousPlacesAreNotConfident) {
   EXPECT_FALSE(r.confident);
   EXPECT_NE(r.reason.find("ambiguous"), std::string::npos) << r.reason;
 
+}
+
+}  // namespace
+}  // namespace vmnav
+
+namespace vmnav {
+namespace {
+
+// Junction consensus (docs/design.md §2.7.1): candidates between two paths must
+// agree on where one path's odometric frame lies in the other's. Two parallel
+// lanes 0.4 m apart (P0, P1) and a third path (P2); true candidates with
+// estimate noise agree; a candidate aliased one door period (4 m) along the
+// lanes and one through a twin poster (turned 90°) are outvoted; a lone
+// candidate is kept, with no support.
+TEST(JunctionConsensus, OutvotesAliasedCandidates) {
+  const CameraRig rig = test::smallPinholeRig();
+  VisualMemory m(rig);
+  unsigned seed = 500;
+  for (int p = 0; p < 3; ++p) {
+    std::vector<KeyImage> keys;
+    for (int i = 0; i < 12; ++i) {
+      KeyImage k = test::texturedKey(++seed, rig);
+      k.odo_from_previous = i == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.5, 0.0, 0.0);
+      keys.push_back(std::move(k));
+    }
+    m.addPath("P" + std::to_string(p), std::move(keys));
+  }
+  // Key i of a lane is at x = 0.5 i in its path's frame; P1's frame is P0's moved by y = +0.4.
+  const PlanarPose p1P0{0.0, -0.4, 0.0};
+  auto candidate = [&](int from_path, int i, int to_path, int j, const PlanarPose& error) {
+    const PlanarPose w_from{0.5 * i, 0.0, 0.0}, w_to{0.5 * j, 0.0, 0.0};
+    const PlanarPose toPfrom = from_path == 0 ? p1P0 : inverse(p1P0);  // frame of from's path in to's
+    const PlanarPose bPa = compose(compose(inverse(w_to), compose(toPfrom, w_from)), error);
+    JunctionCandidate c;
+    c.accepted = true;
+    c.junction.from = m.paths()[from_path].key_ids[i];
+    c.junction.to = m.paths()[to_path].key_ids[j];
+    c.junction.s = bPa.x;
+    c.junction.y = bPa.y;
+    c.junction.theta = bPa.yaw;
+    return c;
+  };
+  std::vector<JunctionCandidate> cands = {
+      candidate(0, 11, 1, 10, {0.05, -0.03, 0.02}),   // true, P0 -> P1
+      candidate(0, 11, 1, 11, {-0.04, 0.02, -0.03}),  // true
+      candidate(0, 11, 1, 9, {0.08, 0.05, 0.04}),     // true
+      candidate(1, 3, 0, 4, {-0.06, 0.04, 0.01}),     // true, P1 -> P0
+      candidate(0, 11, 1, 3, {-4.0, 0.0, 0.0}),       // aliased: one door period along the lanes
+      candidate(1, 2, 0, 3, {0.3, 0.2, 1.57}),        // aliased: a twin poster on a wall at 90°
+  };
+  JunctionCandidate lone;  // P1 -> P2, nothing else between them
+  lone.accepted = true;
+  lone.junction.from = m.paths()[1].key_ids.back();
+  lone.junction.to = m.paths()[2].key_ids.front();
+  lone.junction.s = -0.5;
+  lone.junction.y = 0.1;
+  lone.junction.theta = 0.2;
+  cands.push_back(lone);
+
+  JunctionSearchReport report;
+  const std::vector<JunctionCandidate> kept = filterByConsensus(m, cands, JunctionFinderOptions{}, &report);
+  ASSERT_EQ(kept.size(), 5u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(kept[i].junction.from, cands[i].junction.from);
+    EXPECT_EQ(kept[i].junction.to, cands[i].junction.to);
+    EXPECT_EQ(kept[i].support, 3) << i;
+  }
+  EXPECT_EQ(kept[4].junction.from, lone.junction.from);
+  EXPECT_EQ(kept[4].support, 0);
+  ASSERT_EQ(report.outvoted.size(), 2u);
+  EXPECT_EQ(report.outvoted[0].junction.to, cands[4].junction.to);
+  EXPECT_EQ(report.outvoted[1].junction.to, cands[5].junction.to);
+  for (const auto& c : report.outvoted) {
+    EXPECT_FALSE(c.accepted);
+    EXPECT_NE(c.reason.find("aliasing"), std::string::npos) << c.reason;
+  }
+
+  // Without the test every candidate is kept; bad options are named.
+  JunctionFinderOptions off;
+  off.consensus = false;
+  EXPECT_EQ(filterByConsensus(m, cands, off).size(), cands.size());
+  JunctionFinderOptions bad;
+  bad.odometry_drift = -1.0;
+  bad.consensus_heading = std::numeric_limits<double>::quiet_NaN();
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("odometry_drift"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("consensus_heading"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -17,6 +17,14 @@
 /// admissibleTransition()), and when the whole images agree with that geometry
 /// (`appearance_margin`, `same_place_*`: a repeated floor texture can fool a
 /// homography, not the global descriptor).
+/// Then the accepted candidates must agree with each other and with odometry
+/// (docs/design.md §2.7.1): each candidate between paths P and Q implies where
+/// P's odometric frame lies in Q's (the junction's pose composed with the two
+/// key images' odometric poses along their paths). True junctions between two
+/// paths imply one placement, up to the junction estimate's and the odometry's
+/// errors; aliasing (twin posters in two rooms, identical doors along a
+/// corridor) implies others. The placement most candidates agree with wins and
+/// the candidates that disagree with it are rejected.
 /// For each (A's path, B's path) pair and direction, the accepted candidate of
 /// least transitionCost() is kept: the shortest, straightest transition.
 /// Cost: about 2 × paths × key images pair verifications (about a millisecond
@@ -75,6 +83,18 @@ struct JunctionFinderOptions {
   /// Keep at most one junction per (A's path, B's path, direction) pair (the one
   /// of least transitionCost()); false: every admissible candidate.
   bool one_per_path_pair = true;
+  /// Consensus between the candidates of one pair of paths (see the file
+  /// comment): two candidates agree when the placements they imply differ by at
+  /// most `consensus_distance` + `consensus_relative` × (the two junctions'
+  /// lengths, whose scale comes from dk) + `odometry_drift` × (the path length
+  /// between their key images along both paths) in position, and by at most
+  /// `consensus_heading` + `odometry_drift` × that path length (read as rad/m)
+  /// in heading. false: no consensus test.
+  bool consensus = true;
+  double consensus_distance = 0.3;   ///< (m, >= 0)
+  double consensus_relative = 0.25;  ///< (dimensionless, >= 0)
+  double consensus_heading = 0.2;    ///< (rad, >= 0)
+  double odometry_drift = 0.05;      ///< (m/m and rad/m, >= 0)
   /// Descriptor matching (see FeatureMatchOptions::memoryDefaults()).
   FeatureMatchOptions matching = FeatureMatchOptions::memoryDefaults();
   RayHomographyOptions homography;  ///< RANSAC and inlier threshold
@@ -89,6 +109,9 @@ struct JunctionCandidate {
   std::string reason;       ///< why rejected (empty when accepted)
   double similarity = -1.0;            ///< global descriptor similarity of A and B (-1: not computed)
   double reference_similarity = -1.0;  ///< of B and its path neighbour (-1: not computed)
+  /// Other accepted candidates between the same two paths whose placement agrees
+  /// with this one (-1: not computed; 0: nothing corroborates it).
+  int support = -1;
 };
 
 /// Result of findJunctions().
@@ -96,6 +119,12 @@ struct JunctionSearchReport {
   std::vector<Junction> added;      ///< junctions added to the memory
   std::vector<JunctionCandidate> examined;  ///< every pair tested with enough matches to try a homography
   int pairs_tested = 0;             ///< image pairs matched
+  /// Candidates that passed every image test but disagreed with the consensus
+  /// of their pair of paths (aliasing), with the reason.
+  std::vector<JunctionCandidate> outvoted;
+  /// Junctions added that no other candidate corroborated (support 0): the only
+  /// evidence for them is one image pair.
+  std::vector<Junction> uncorroborated;
 };
 
 /// Hypothesis 1 for a candidate edge A → B, from the pose (s, y, theta) of A in
@@ -117,6 +146,17 @@ double transitionCost(double s, double y, double theta, const JunctionFinderOpti
 /// Evaluates the single candidate edge `from → to` (any two key images).
 JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to,
                                    const JunctionFinderOptions& options = {});
+
+/// The consensus test of findJunctions() (see the file comment) on candidates
+/// that passed the image tests (`accepted`, each with its junction's from, to, s,
+/// y, theta): returns those that agree with the placement most candidates of
+/// their pair of paths agree on, in their order, with JunctionCandidate::support
+/// set; the others go to `report->outvoted` (when not null) with the reason.
+/// Uses the memory's paths and odometry only (no image). Throws
+/// std::out_of_range for a key image id the memory does not hold.
+std::vector<JunctionCandidate> filterByConsensus(const VisualMemory& memory, std::vector<JunctionCandidate> accepted,
+                                                 const JunctionFinderOptions& options = {},
+                                                 JunctionSearchReport* report = nullptr);
 
 /// Finds junctions between the memory's paths and adds them (existing junctions
 /// are kept; duplicates are not added twice). Returns the junctions added; with

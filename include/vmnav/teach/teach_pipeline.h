@@ -105,6 +105,11 @@ struct TeachReport {
   };
   std::vector<PathInfo> paths;      ///< one per path, in order
   int junctions = 0;                ///< junctions found between paths
+  /// Candidates that passed the image tests but disagreed with the other
+  /// candidates between the same paths (aliasing, see findJunctions()).
+  int junctions_outvoted = 0;
+  /// Junctions added that no other candidate corroborated ("from -> to" as path[index]).
+  std::vector<std::string> junctions_uncorroborated;
   ConnectivityReport connectivity;  ///< reachability over the memory's graph
   /// Human-readable summary (several lines).
   std::string text() const;
