@@ -78,52 +78,58 @@ int cellOf(const cv::KeyPoint& k, cv::Size image, const FeatureDetectorOptions& 
   return cy * options.grid_cols + std::max(0, cx);
 }
 
-// The contrast fallback (FeatureDetectorOptions::min_fast_threshold): the cells of
-// `kps` (detected at fast_threshold, `requested` corners at most) holding fewer
-// than min_cell_share of their even share are detected again at the lower
-// threshold, and their corners replace those of the first pass. Returns false
-// (and leaves `kps` alone) when no cell is poor or the fallback is off.
-bool contrastFallback(const cv::Mat& gray, const cv::Mat& mask, int requested, int edge,
-                      const FeatureDetectorOptions& options, std::vector<cv::KeyPoint>* kps) {
-  if (options.min_fast_threshold >= options.fast_threshold || options.min_cell_share <= 0.0) return false;
+// The contrast fallback (FeatureDetectorOptions::min_fast_threshold): in the
+// cells where the first pass (`strong`, at fast_threshold, `requested` corners at
+// most) found fewer than min_cell_share of their even share, the corners of a
+// second pass at min_fast_threshold, strongest first and spread round robin over
+// those cells, at most `room` of them, never one the first pass already has.
+// Weak corners only fill the room strong ones leave: they never displace one.
+std::vector<cv::KeyPoint> weakCorners(const cv::Mat& gray, const cv::Mat& mask, const std::vector<cv::KeyPoint>& strong,
+                                      int requested, int room, int edge, const FeatureDetectorOptions& options) {
+  if (room <= 0 || options.min_fast_threshold >= options.fast_threshold || options.min_cell_share <= 0.0) return {};
   const int cells = options.grid_cols * options.grid_rows;
   const double share = static_cast<double>(requested) / cells;
-  std::vector<int> count(static_cast<std::size_t>(cells), 0);
-  for (const auto& k : *kps) ++count[static_cast<std::size_t>(cellOf(k, gray.size(), options))];
+  std::vector<std::vector<const cv::KeyPoint*>> in_cell(static_cast<std::size_t>(cells));
+  for (const auto& k : strong) in_cell[static_cast<std::size_t>(cellOf(k, gray.size(), options))].push_back(&k);
   cv::Mat poor_mask(gray.size(), CV_8U, cv::Scalar(0));
-  std::vector<bool> poor(static_cast<std::size_t>(cells), false);
   int poor_cells = 0;
   for (int c = 0; c < cells; ++c) {
-    if (count[static_cast<std::size_t>(c)] >= options.min_cell_share * share) continue;
+    if (in_cell[static_cast<std::size_t>(c)].size() >= options.min_cell_share * share) continue;
     const int cx = c % options.grid_cols, cy = c / options.grid_cols;
     const int x0 = cx * gray.cols / options.grid_cols, x1 = (cx + 1) * gray.cols / options.grid_cols;
     const int y0 = cy * gray.rows / options.grid_rows, y1 = (cy + 1) * gray.rows / options.grid_rows;
     poor_mask(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(255);
-    poor[static_cast<std::size_t>(c)] = true;
     ++poor_cells;
   }
-  if (poor_cells == 0) return false;
+  if (poor_cells == 0) return {};
   if (!mask.empty()) cv::bitwise_and(poor_mask, mask, poor_mask);
-  const int wanted = static_cast<int>(std::ceil(share * poor_cells));
+  std::vector<cv::KeyPoint> found;
+  cv::ORB::create(static_cast<int>(std::ceil(share * poor_cells)), static_cast<float>(options.scale_factor),
+                  options.pyramid_levels, edge, 0, 2, cv::ORB::HARRIS_SCORE, options.patch_size,
+                  options.min_fast_threshold)
+      ->detect(gray, found, poor_mask);
   std::vector<cv::KeyPoint> weak;
-  cv::ORB::create(wanted, static_cast<float>(options.scale_factor), options.pyramid_levels, edge, 0, 2,
-                  cv::ORB::HARRIS_SCORE, options.patch_size, options.min_fast_threshold)
-      ->detect(gray, weak, poor_mask);
-  std::vector<cv::KeyPoint> merged;
-  merged.reserve(kps->size() + weak.size());
-  for (const auto& k : *kps)
-    if (!poor[static_cast<std::size_t>(cellOf(k, gray.size(), options))]) merged.push_back(k);
-  // At most a cell's share from each poor cell, strongest first.
-  std::stable_sort(weak.begin(), weak.end(),
-                   [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.response > b.response; });
-  std::fill(count.begin(), count.end(), 0);
-  for (const auto& k : weak) {
-    const int c = cellOf(k, gray.size(), options);
-    if (!poor[static_cast<std::size_t>(c)] || ++count[static_cast<std::size_t>(c)] > std::ceil(share)) continue;
-    merged.push_back(k);
+  for (const auto& k : found) {
+    bool known = false;
+    for (const cv::KeyPoint* q : in_cell[static_cast<std::size_t>(cellOf(k, gray.size(), options))])
+      known = known || (q->octave == k.octave && cv::norm(q->pt - k.pt) < 1.5);
+    if (!known) weak.push_back(k);
   }
-  *kps = std::move(merged);
-  return true;
+  FeatureDetectorOptions spread = options;
+  spread.max_features = room;
+  return bucket(weak, gray.size(), spread);
+}
+
+// Appends `weak` and their descriptors to `out` (descriptors computed by `orb`;
+// keypoints it cannot describe are dropped).
+void appendWeak(const cv::Mat& gray, cv::ORB& orb, std::vector<cv::KeyPoint> weak, KeyFeatures* out) {
+  if (weak.empty()) return;
+  cv::Mat descriptors;
+  orb.compute(gray, weak, descriptors);
+  if (weak.empty() || descriptors.empty()) return;
+  out->keypoints.insert(out->keypoints.end(), weak.begin(), weak.end());
+  if (out->descriptors.empty()) out->descriptors = descriptors;
+  else cv::vconcat(out->descriptors, descriptors, out->descriptors);
 }
 
 }  // namespace
@@ -154,10 +160,9 @@ KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask,
   if (!options.bucketing) {
     const cv::Ptr<cv::ORB> detector = orb(options.max_features);
     detector->detectAndCompute(gray, detection_mask, out.keypoints, out.descriptors);
-    if (contrastFallback(gray, detection_mask, options.max_features, edge, options, &out.keypoints)) {
-      out.descriptors.release();
-      if (!out.keypoints.empty()) detector->compute(gray, out.keypoints, out.descriptors);
-    }
+    const int room = options.max_features - static_cast<int>(out.keypoints.size());
+    appendWeak(gray, *detector,
+               weakCorners(gray, detection_mask, out.keypoints, options.max_features, room, edge, options), &out);
     if (out.descriptors.empty()) out.descriptors = cv::Mat(0, 32, CV_8U);
     return out;
   }
@@ -166,14 +171,13 @@ KeyFeatures detectFeatures(const cv::Mat& gray, const cv::Mat& mask,
   const cv::Ptr<cv::ORB> detector = orb(requested);
   std::vector<cv::KeyPoint> kps;
   detector->detect(gray, kps, detection_mask);
-  contrastFallback(gray, detection_mask, requested, edge, options, &kps);
   std::vector<cv::KeyPoint> kept = bucket(kps, gray.size(), options);
-  if (kept.empty()) {
-    out.descriptors = cv::Mat(0, 32, CV_8U);
-    return out;
-  }
-  detector->compute(gray, kept, out.descriptors);
+  std::vector<cv::KeyPoint> weak =
+      weakCorners(gray, detection_mask, kps, requested, options.max_features - static_cast<int>(kept.size()), edge,
+                  options);
+  if (!kept.empty()) detector->compute(gray, kept, out.descriptors);
   out.keypoints = std::move(kept);
+  appendWeak(gray, *detector, std::move(weak), &out);
   if (out.descriptors.empty()) out.descriptors = cv::Mat(0, 32, CV_8U);
   return out;
 }

@@ -99,6 +99,56 @@ TEST(FeatureDetector, SpreadInsideMaskAndBounded) {
   EXPECT_EQ(cv::norm(f.descriptors, g.descriptors, cv::NORM_HAMMING), 0.0);
 }
 
+// The contrast fallback (docs/design.md §2.6.2), both modes: a rich image is
+// described exactly as without it; in a low-contrast one every strong corner is
+// kept with its descriptor, weak ones are added only in the cells that were
+// poor, and the total stays within max_features.
+TEST(FeatureDetector, ContrastFallbackOnlyFillsRoomInPoorCells) {
+  const cv::Mat rich = loadCube0();
+  ASSERT_FALSE(rich.empty());
+  cv::Mat faint;  // the same scene at a tenth of its contrast, dimmed
+  rich.convertTo(faint, CV_8U, 0.1, 40.0);
+  for (const bool bucketing : {true, false}) {
+    SCOPED_TRACE(bucketing ? "tracking's bucketed detection" : "memory's plain detection");
+    FeatureDetectorOptions on = bucketing ? FeatureDetectorOptions{} : FeatureDetectorOptions::memoryDefaults();
+    on.max_features = 300;
+    FeatureDetectorOptions off = on;
+    off.min_fast_threshold = off.fast_threshold;
+    const KeyFeatures rich_on = detectFeatures(rich, cv::Mat(), on), rich_off = detectFeatures(rich, cv::Mat(), off);
+    ASSERT_EQ(rich_off.keypoints.size(), 300u);  // rich: it fills max_features at FAST 12
+    ASSERT_EQ(rich_on.keypoints.size(), rich_off.keypoints.size());
+    EXPECT_EQ(cv::norm(rich_on.descriptors, rich_off.descriptors, cv::NORM_HAMMING), 0.0);
+
+    const KeyFeatures strong = detectFeatures(faint, cv::Mat(), off), all = detectFeatures(faint, cv::Mat(), on);
+    ASSERT_TRUE(all.consistent());
+    std::printf("[figures] %s, cube image at 10%% contrast: %zu corners at FAST 12, %zu with the fallback\n",
+                bucketing ? "bucketed" : "plain", strong.keypoints.size(), all.keypoints.size());
+    ASSERT_LT(strong.keypoints.size(), 300u);
+    EXPECT_GT(all.keypoints.size(), strong.keypoints.size() + 50);
+    EXPECT_LE(all.keypoints.size(), 300u);
+    // The strong corners first, unchanged, with their descriptors.
+    for (std::size_t i = 0; i < strong.keypoints.size(); ++i) {
+      EXPECT_EQ(all.keypoints[i].pt, strong.keypoints[i].pt) << i;
+      EXPECT_EQ(cv::norm(all.descriptors.row(static_cast<int>(i)), strong.descriptors.row(static_cast<int>(i)),
+                         cv::NORM_HAMMING),
+                0.0);
+    }
+    // The weak ones only in cells the strong pass left poor.
+    const int cells = on.grid_cols * on.grid_rows;
+    std::vector<int> count(cells, 0);
+    auto cellOf = [&](const cv::KeyPoint& k) {
+      return std::min(on.grid_rows - 1, static_cast<int>(k.pt.y * on.grid_rows / faint.rows)) * on.grid_cols +
+             std::min(on.grid_cols - 1, static_cast<int>(k.pt.x * on.grid_cols / faint.cols));
+    };
+    // The strong pass before bucketing holds at least the returned strong corners.
+    for (const auto& k : strong.keypoints) ++count[cellOf(k)];
+    const double requested = bucketing ? on.max_features * on.oversampling : on.max_features;
+    for (std::size_t i = strong.keypoints.size(); i < all.keypoints.size(); ++i)
+      EXPECT_LT(count[cellOf(all.keypoints[i])], on.min_cell_share * requested / cells)
+          << "weak corner " << i << " in a cell that was not poor";
+  }
+}
+
 TEST(FeatureMatcher, MatchesUnderKnownHomography) {
   cv::Mat im = loadCube0();
   ASSERT_FALSE(im.empty());

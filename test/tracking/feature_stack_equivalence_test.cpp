@@ -597,6 +597,8 @@ TEST(FeatureStackEquivalence, DetectionIsBitIdentical) {
       oo.patch_size = no.patch_size = p.patch;
       oo.fast_threshold = no.fast_threshold = p.fast;
     }
+    // The former stacks had no contrast fallback (its own tests: feature_detector_test).
+    no.min_fast_threshold = no.fast_threshold;
     const cv::Mat old_mask = former_memory::orbDetectionMask(fov, oo);
     const cv::Mat new_mask = featureDetectionMask(fov, no);
     ASSERT_TRUE(sameMats(old_mask, new_mask));
@@ -621,6 +623,7 @@ TEST(FeatureStackEquivalence, DetectionIsBitIdentical) {
       ot.patch_size = nt.patch_size = p.patch;
       ot.oversampling = nt.oversampling = p.oversampling;
     }
+    nt.min_fast_threshold = nt.fast_threshold;
     const auto old_tr = outcomeOf([&] { return former_tracking::detectFeatures(img, fov, ot); });
     const auto new_tr = outcomeOf([&] { return detectFeatures(img, fov, nt); });
     ASSERT_FALSE(old_tr.threw || new_tr.threw);

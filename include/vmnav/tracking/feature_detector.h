@@ -29,11 +29,13 @@ struct FeatureDetectorOptions {
   /// FAST threshold of the detector (gray levels, 1..254). Low on purpose: the grid
   /// keeps only the strongest corners of each bucket, so low-contrast areas still get some.
   int fast_threshold = 12;
-  /// Contrast fallback (docs/design.md §2.11): the grid cells (`grid_cols` ×
+  /// Contrast fallback (docs/design.md §2.6.2): the grid cells (`grid_cols` ×
   /// `grid_rows`, in both modes) where `fast_threshold` finds fewer than
-  /// `min_cell_share` of a cell's even share of `max_features` are searched again
-  /// at this lower threshold, so that plain paint, carpet and dim rooms keep
-  /// corners while textured cells are left exactly as they were (gray levels,
+  /// `min_cell_share` of a cell's even share of the corners are searched again
+  /// at this lower threshold, and those corners fill the room that the strong
+  /// ones leave under `max_features` (they never displace a strong corner): plain
+  /// paint, carpet and dim rooms keep corners, and an image rich enough to fill
+  /// `max_features` is described exactly as without the fallback (gray levels,
   /// 1..fast_threshold; equal to `fast_threshold`: no fallback). The default, 5,
   /// is 2.5 times the sensor noise of a usual camera (σ ≈ 2 gray levels): FAST
   /// needs 9 contiguous pixels beyond the threshold, which noise of that level
@@ -84,8 +86,9 @@ struct FeatureDetectorOptions {
 /// descriptors). `mask` (CV_8UC1, same size; may be empty = whole image) is eroded
 /// first when `options.erode_mask` (see there). With `options.bucketing` the
 /// features are spread over the image by grid bucketing, else they are plain
-/// `cv::ORB::detectAndCompute()` output. In either mode the grid cells that are
-/// poor at `fast_threshold` get the corners of `min_fast_threshold` instead (the
+/// `cv::ORB::detectAndCompute()` output. In either mode, when fewer than
+/// `max_features` corners are found, the grid cells that are poor at
+/// `fast_threshold` add corners found at `min_fast_threshold` after them (the
 /// contrast fallback, see FeatureDetectorOptions). Deterministic: the same image gives the
 /// same features. Throws InputError for invalid options, an empty or non-8-bit
 /// image, or a mask that is not CV_8UC1 of the image's size.
