@@ -1,7 +1,7 @@
 // vmnav-memory: inspect, export and validate a visual memory directory.
 //   vmnav-memory info MEMORY                 paths, key images, junctions, connectivity
 //   vmnav-memory graph MEMORY --out G.dot    GraphViz export (and --png G.png)
-//   vmnav-memory validate MEMORY             exit 0 when valid, 2 with the reason otherwise
+//   vmnav-memory validate MEMORY             exit 0 when valid (suspect junctions listed), 2 with the reason otherwise
 
 #include <iomanip>
 #include <iostream>
@@ -11,6 +11,7 @@
 
 #include "vmnav/core/error.h"
 #include "vmnav/memory/graph_export.h"
+#include "vmnav/memory/junction_finder.h"
 #include "vmnav/memory/memory_storage.h"
 
 using namespace vmnav;
@@ -77,6 +78,18 @@ int validate(const std::string& dir) {
   std::cout << dir << ": valid, " << m.size() << " key images, " << m.paths().size() << " paths, "
             << m.junctions().size() << " junctions, "
             << (r.strongly_connected ? "strongly connected" : "not strongly connected") << "\n";
+  // Junctions that the others between the same paths contradict (aliasing).
+  int alone = 0;
+  const std::vector<SuspectJunction> suspect = suspectJunctions(m, JunctionFinderOptions{}, &alone);
+  for (const SuspectJunction& s : suspect) {
+    const KeyImage& a = m.keyImage(s.junction.from);
+    const KeyImage& b = m.keyImage(s.junction.to);
+    std::cout << "  suspect junction " << s.junction.from << " (" << m.path(a.path_id).name << ":" << a.index
+              << ") -> " << s.junction.to << " (" << m.path(b.path_id).name << ":" << b.index << "): " << s.reason
+              << "\n";
+  }
+  std::cout << "  junctions: " << suspect.size() << " suspect, " << alone
+            << " alone between their two paths (nothing to check them against)\n";
   return 0;
 }
 

@@ -419,4 +419,28 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
   return added;
 }
 
+std::vector<SuspectJunction> suspectJunctions(const VisualMemory& memory, const JunctionFinderOptions& options,
+                                              int* uncorroborated) {
+  options.validate();
+  std::vector<JunctionCandidate> stored;
+  for (const Junction& j : memory.junctions()) {
+    if (!(std::isfinite(j.s) && std::isfinite(j.y) && std::isfinite(j.theta))) continue;
+    JunctionCandidate c;
+    c.junction = j;
+    c.accepted = true;
+    stored.push_back(c);
+  }
+  JunctionFinderOptions o = options;
+  o.consensus = true;
+  JunctionSearchReport report;
+  const std::vector<JunctionCandidate> kept = filterByConsensus(memory, stored, o, &report);
+  if (uncorroborated) {
+    *uncorroborated = 0;
+    for (const auto& c : kept) *uncorroborated += c.support == 0 ? 1 : 0;
+  }
+  std::vector<SuspectJunction> out;
+  for (const auto& c : report.outvoted) out.push_back({c.junction, c.reason});
+  return out;
+}
+
 }  // namespace vmnav

@@ -322,6 +322,15 @@ TEST(JunctionConsensus, OutvotesAliasedCandidates) {
     EXPECT_NE(c.reason.find("aliasing"), std::string::npos) << c.reason;
   }
 
+  // The same audit on stored junctions: the aliased ones are suspect.
+  for (const auto& c : cands) ASSERT_TRUE(m.addJunction(c.junction));
+  int alone = -1;
+  const std::vector<SuspectJunction> suspect = suspectJunctions(m, JunctionFinderOptions{}, &alone);
+  ASSERT_EQ(suspect.size(), 2u);
+  EXPECT_EQ(suspect[0].junction.to, cands[4].junction.to);
+  EXPECT_EQ(suspect[1].junction.to, cands[5].junction.to);
+  EXPECT_EQ(alone, 1);
+
   // Without the test every candidate is kept; bad options are named.
   JunctionFinderOptions off;
   off.consensus = false;

@@ -158,6 +158,21 @@ std::vector<JunctionCandidate> filterByConsensus(const VisualMemory& memory, std
                                                  const JunctionFinderOptions& options = {},
                                                  JunctionSearchReport* report = nullptr);
 
+/// A junction of a memory that disagrees with the others (see suspectJunctions()).
+struct SuspectJunction {
+  Junction junction;   ///< as stored
+  std::string reason;  ///< with whom it disagrees, and by how much
+};
+
+/// Audits a memory's stored automatic junctions (with a known pose) by the same
+/// consensus (filterByConsensus()): those between the same two paths that place
+/// the paths differently are suspect (aliasing, or a junction added by hand that
+/// the images contradict). With only two junctions between two paths that
+/// disagree, the one of higher transitionCost() is named. `uncorroborated` (when
+/// not null) receives the number of junctions that are alone between their paths.
+std::vector<SuspectJunction> suspectJunctions(const VisualMemory& memory, const JunctionFinderOptions& options = {},
+                                              int* uncorroborated = nullptr);
+
 /// Finds junctions between the memory's paths and adds them (existing junctions
 /// are kept; duplicates are not added twice). Returns the junctions added; with
 /// `report`, also every candidate examined and why it was rejected. Throws
