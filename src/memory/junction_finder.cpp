@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "vmnav/core/planar_pose.h"
@@ -383,14 +384,24 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
     }
   }
   // Aliasing: candidates must agree with the others between the same two paths.
+  // An edge can be a candidate of two groups (P's leaving, Q's entering): the
+  // consensus sees it once.
   std::vector<JunctionCandidate> agreed;
   std::vector<int> agreed_group;
   {
-    std::map<std::pair<int, int>, int> group_by_edge;
-    for (std::size_t i = 0; i < accepted.size(); ++i)
-      group_by_edge[{accepted[i].junction.from, accepted[i].junction.to}] = group_of[i];
-    agreed = filterByConsensus(memory, accepted, o, &report);
-    for (const auto& c : agreed) agreed_group.push_back(group_by_edge.at({c.junction.from, c.junction.to}));
+    std::vector<JunctionCandidate> unique;
+    std::set<std::pair<int, int>> seen;
+    for (const auto& c : accepted)
+      if (seen.insert({c.junction.from, c.junction.to}).second) unique.push_back(c);
+    std::map<std::pair<int, int>, int> support;
+    for (const auto& c : filterByConsensus(memory, unique, o, &report)) support[{c.junction.from, c.junction.to}] = c.support;
+    for (std::size_t i = 0; i < accepted.size(); ++i) {
+      const auto it = support.find({accepted[i].junction.from, accepted[i].junction.to});
+      if (it == support.end()) continue;
+      agreed.push_back(accepted[i]);
+      agreed.back().support = it->second;
+      agreed_group.push_back(group_of[i]);
+    }
   }
   // Per group, keep the easiest transition: the shortest and straightest.
   std::vector<JunctionCandidate> chosen;
