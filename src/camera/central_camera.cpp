@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "vmnav/core/error.h"
@@ -245,5 +246,31 @@ CentralCamera CentralCamera::fromVisp(const vpCameraParameters& cam, int width, 
   }
   return CentralCamera(p, source);
 }
+
+// Each fields() names every data member through a structured binding, so a
+// member added without being compared here fails to compile.
+namespace {
+
+auto fields(const Distortion& d) {
+  const auto& [k1, k2, p1, p2] = d;
+  return std::tie(k1, k2, p1, p2);
+}
+
+auto fields(const CentralCameraParameters& p) {
+  const auto& [width, height, xi, gx, gy, s, u0, v0, distortion, has_elevation_limits, min_elevation,
+               max_elevation] = p;
+  return std::tie(width, height, xi, gx, gy, s, u0, v0, distortion, has_elevation_limits, min_elevation,
+                  max_elevation);
+}
+
+}  // namespace
+
+bool operator==(const Distortion& a, const Distortion& b) { return fields(a) == fields(b); }
+bool operator==(const CentralCameraParameters& a, const CentralCameraParameters& b) {
+  return fields(a) == fields(b);
+}
+// A CentralCamera is its parameters: a member added beside them must be compared too.
+static_assert(sizeof(CentralCamera) == sizeof(CentralCameraParameters), "compare the new CentralCamera member");
+bool operator==(const CentralCamera& a, const CentralCamera& b) { return a.parameters() == b.parameters(); }
 
 }  // namespace vmnav

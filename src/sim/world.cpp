@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <tuple>
 
 #include "sim/yaml_internal.h"
 #include "vmnav/core/data_dir.h"
@@ -327,5 +328,72 @@ World loadWorld(const std::string& path_or_name) {
   w.validate();
   return w;
 }
+
+// ---- equality ----
+//
+// Each fields() names every data member through a structured binding, so a
+// member added to the struct without being added here fails to compile: the
+// render cache (docs/design.md §7) cannot silently reuse a stale renderer.
+
+namespace {
+
+auto fields(const TextureSpec& t) {
+  const auto& [name, file, generator, width, height, seed, color_a, color_b, feature_scale, cells] = t;
+  return std::tie(name, file, generator, width, height, seed, color_a, color_b, feature_scale, cells);
+}
+
+auto fields(const Material& m) {
+  const auto& [texture, tile_width, tile_height, brightness] = m;
+  return std::tie(texture, tile_width, tile_height, brightness);
+}
+
+auto fields(const Wall& w) {
+  const auto& [a, b, height, thickness, material] = w;
+  return std::tie(a, b, height, thickness, material);
+}
+
+auto fields(const HorizontalSurface& h) {
+  const auto& [min, max, z, material] = h;
+  return std::tie(min, max, z, material);
+}
+
+auto fields(const Poster& p) {
+  const auto& [center, facing, width, height, material] = p;
+  return std::tie(center, facing, width, height, material);
+}
+
+auto fields(const Box& b) {
+  const auto& [center, size, yaw, material] = b;
+  return std::tie(center, size, yaw, material);
+}
+
+auto fields(const Light& l) {
+  const auto& [position, intensity, range] = l;
+  return std::tie(position, intensity, range);
+}
+
+auto fields(const Pose2D& p) {
+  const auto& [x, y, yaw] = p;
+  return std::tie(x, y, yaw);
+}
+
+auto fields(const World& w) {
+  const auto& [name, source, textures, walls, floor, has_ceiling, ceiling, posters, boxes, lights, ambient,
+               spawn] = w;
+  return std::tuple_cat(std::tie(name, source, textures, walls, floor, has_ceiling, ceiling, posters, boxes,
+                                 lights, ambient),
+                        fields(spawn));
+}
+
+}  // namespace
+
+bool operator==(const TextureSpec& a, const TextureSpec& b) { return fields(a) == fields(b); }
+bool operator==(const Material& a, const Material& b) { return fields(a) == fields(b); }
+bool operator==(const Wall& a, const Wall& b) { return fields(a) == fields(b); }
+bool operator==(const HorizontalSurface& a, const HorizontalSurface& b) { return fields(a) == fields(b); }
+bool operator==(const Poster& a, const Poster& b) { return fields(a) == fields(b); }
+bool operator==(const Box& a, const Box& b) { return fields(a) == fields(b); }
+bool operator==(const Light& a, const Light& b) { return fields(a) == fields(b); }
+bool operator==(const World& a, const World& b) { return fields(a) == fields(b); }
 
 }  // namespace vmnav

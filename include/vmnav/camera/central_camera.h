@@ -24,6 +24,11 @@ struct Distortion {
   bool isZero() const { return k1 == 0.0 && k2 == 0.0 && p1 == 0.0 && p2 == 0.0; }
 };
 
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const Distortion& a, const Distortion& b);
+/// Negation of operator==.
+inline bool operator!=(const Distortion& a, const Distortion& b) { return !(a == b); }
+
 /// Parameters of a CentralCamera. Angles in radians, lengths in pixels.
 struct CentralCameraParameters {
   int width = 0;       ///< image width (px)
@@ -51,6 +56,11 @@ struct CentralCameraParameters {
   /// NaN, principal point outside the image, missing size, bad elevation limits.
   void validate(const std::string& source = "") const;
 };
+
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const CentralCameraParameters& a, const CentralCameraParameters& b);
+/// Negation of operator==.
+inline bool operator!=(const CentralCameraParameters& a, const CentralCameraParameters& b) { return !(a == b); }
 
 /// A central camera in the unified model: project a 3D point of the camera frame
 /// onto the unit sphere, then perspectively from a centre at distance `xi` on the
@@ -135,5 +145,11 @@ class CentralCamera {
 
   CentralCameraParameters p_;
 };
+
+/// True when the two cameras have equal parameters (every field, exactly). The
+/// render cache keys on it (docs/design.md §7).
+bool operator==(const CentralCamera& a, const CentralCamera& b);
+/// Negation of operator==.
+inline bool operator!=(const CentralCamera& a, const CentralCamera& b) { return !(a == b); }
 
 }  // namespace vmnav

@@ -32,6 +32,11 @@ struct TextureSpec {
   int cells = 8;          ///< checker: number of squares along the width (and height)
 };
 
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const TextureSpec& a, const TextureSpec& b);
+/// Negation of operator==.
+inline bool operator!=(const TextureSpec& a, const TextureSpec& b) { return !(a == b); }
+
 /// How a surface is textured.
 struct Material {
   std::string texture;        ///< name of a TextureSpec of the world
@@ -39,6 +44,11 @@ struct Material {
   double tile_height = 2.0;   ///< one texture repeat along the surface's height (m)
   double brightness = 1.0;    ///< multiplies the lit colour (dimensionless)
 };
+
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const Material& a, const Material& b);
+/// Negation of operator==.
+inline bool operator!=(const Material& a, const Material& b) { return !(a == b); }
 
 /// A vertical wall: a box of `thickness` centred on the segment a-b, from the
 /// floor up to `height`. Both faces carry the material.
@@ -50,6 +60,11 @@ struct Wall {
   Material material;          ///< texture and colour of both faces
 };
 
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const Wall& a, const Wall& b);
+/// Negation of operator==.
+inline bool operator!=(const Wall& a, const Wall& b) { return !(a == b); }
+
 /// A horizontal surface (floor at z = 0 or ceiling) over a rectangle.
 struct HorizontalSurface {
   Eigen::Vector2d min{0, 0};  ///< lower corner (m)
@@ -57,6 +72,11 @@ struct HorizontalSurface {
   double z = 0.0;             ///< height (m)
   Material material;          ///< texture and colour
 };
+
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const HorizontalSurface& a, const HorizontalSurface& b);
+/// Negation of operator==.
+inline bool operator!=(const HorizontalSurface& a, const HorizontalSurface& b) { return !(a == b); }
 
 /// A flat rectangular picture: centre, facing direction and size. The picture's
 /// top row is at the top; seen from the front, its first column is on the left.
@@ -68,6 +88,11 @@ struct Poster {
   Material material;    ///< the texture spans the whole poster (tiles ignored)
 };
 
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const Poster& a, const Poster& b);
+/// Negation of operator==.
+inline bool operator!=(const Poster& a, const Poster& b) { return !(a == b); }
+
 /// A box standing on the floor (static obstacle, collides with the robot).
 struct Box {
   Eigen::Vector2d center{0, 0};      ///< (m)
@@ -76,12 +101,22 @@ struct Box {
   Material material;                 ///< texture and colour of every face
 };
 
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const Box& a, const Box& b);
+/// Negation of operator==.
+inline bool operator!=(const Box& a, const Box& b) { return !(a == b); }
+
 /// A point light (lighting is baked per vertex: Lambert, no shadows).
 struct Light {
   Eigen::Vector3d position{0, 0, 2.4};  ///< (m)
   double intensity = 0.5;  ///< contribution at `range` metres, facing (dimensionless)
   double range = 3.0;      ///< distance where the intensity halves (m)
 };
+
+/// True when every field of `a` and `b` is equal (exactly, for numbers).
+bool operator==(const Light& a, const Light& b);
+/// Negation of operator==.
+inline bool operator!=(const Light& a, const Light& b) { return !(a == b); }
 
 /// A complete scene.
 struct World {
@@ -104,6 +139,12 @@ struct World {
   /// non-positive sizes...). `loadWorld` calls it.
   void validate() const;
 };
+
+/// True when every field of `a` and `b` is equal (exactly, for numbers), `name`,
+/// `source` and `spawn` included. The render cache keys on it (docs/design.md §7).
+bool operator==(const World& a, const World& b);
+/// Negation of operator==.
+inline bool operator!=(const World& a, const World& b) { return !(a == b); }
 
 /// Loads a scene file. `path` is resolved by resolveDataFile(path, "worlds",
 /// ".yaml"): a bare name ("default", no `/`, no extension) is the world of
