@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <opencv2/ccalib/omnidir.hpp>
 #include <random>
 #include <visp3/core/vpMeterPixelConversion.h>
@@ -78,6 +79,44 @@ std::vector<Eigen::Vector3d> randomVisibleRays(const CentralCamera& cam, std::mt
     out.push_back(r);
   }
   return out;
+}
+
+TEST(CentralCamera, EqualityCoversEveryField) {
+  CentralCameraParameters base;
+  base.width = base.height = 640;
+  base.xi = 1.0;
+  base.gx = base.gy = 173.2;
+  base.u0 = base.v0 = 319.5;
+  base.has_elevation_limits = true;
+  base.min_elevation = -0.9;
+  base.max_elevation = 0.5;
+  EXPECT_TRUE(CentralCamera(base) == CentralCamera(base));
+  EXPECT_FALSE(CentralCamera(base) != CentralCamera(base));
+  const std::vector<std::function<void(CentralCameraParameters&)>> changes = {
+      [](CentralCameraParameters& p) { p.width += 1; },
+      [](CentralCameraParameters& p) { p.height += 1; },
+      [](CentralCameraParameters& p) { p.xi = 0.9; },
+      [](CentralCameraParameters& p) { p.gx += 1; },
+      [](CentralCameraParameters& p) { p.gy += 1; },
+      [](CentralCameraParameters& p) { p.s = 0.1; },
+      [](CentralCameraParameters& p) { p.u0 += 1; },
+      [](CentralCameraParameters& p) { p.v0 += 1; },
+      [](CentralCameraParameters& p) { p.distortion.k1 = 0.01; },
+      [](CentralCameraParameters& p) { p.distortion.k2 = 0.01; },
+      [](CentralCameraParameters& p) { p.distortion.p1 = 0.001; },
+      [](CentralCameraParameters& p) { p.distortion.p2 = 0.001; },
+      [](CentralCameraParameters& p) { p.has_elevation_limits = false; },
+      [](CentralCameraParameters& p) { p.min_elevation = -1.0; },
+      [](CentralCameraParameters& p) { p.max_elevation = 0.6; },
+  };
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    CentralCameraParameters p = base;
+    changes[i](p);
+    EXPECT_FALSE(p == base) << "change " << i;
+    EXPECT_TRUE(CentralCamera(p) != CentralCamera(base)) << "change " << i;
+  }
+  EXPECT_TRUE(Distortion{} == Distortion{});
+  EXPECT_TRUE((Distortion{0, 0, 0, 1e-9}) != Distortion{});
 }
 
 TEST(CentralCamera, LiftingInvertsProjection) {

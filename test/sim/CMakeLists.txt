@@ -5,3 +5,6 @@ vmnav_add_test(NAME sim_physics_test SOURCES physics_test.cpp LABELS unit LIBS v
 vmnav_add_test(NAME sim_determinism_test SOURCES determinism_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_driver_test SOURCES driver_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_pipelined_test SOURCES pipelined_sim_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+# The cube-map table is private to the simulator (src/sim/cube_map_internal.h).
+vmnav_add_test(NAME sim_cube_map_test SOURCES cube_map_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
+target_include_directories(sim_cube_map_test PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -172,6 +172,12 @@ TEST(Render, RenderViewCachesItsRenderer) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
   EXPECT_LT(ms, 500.0);  // no new OSMesa context (creation takes far longer than a frame)
+  // The cache keys on the whole world: a changed field gets its own renderer.
+  World darker = w;
+  darker.ambient = 0.25;
+  const cv::Mat c = renderView(darker, rig, wMc);
+  EXPECT_LT(cv::mean(c)[0], cv::mean(a)[0] - 5.0);
+  EXPECT_EQ(cv::norm(renderView(w, rig, wMc), a, cv::NORM_INF), 0.0);
 }
 
 TEST(Effects, OccluderEntersAndLeavesTheView) {

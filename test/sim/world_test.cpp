@@ -2,6 +2,9 @@
 // give InputError naming the file, the line and the field.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "sim_test_util.h"
@@ -30,6 +33,104 @@ TEST(World, DefaultWorldIsTwoRoomsAndACorridor) {
   ASSERT_NE(w.findTexture("klimt"), nullptr);
   EXPECT_NE(w.findTexture("klimt")->file.find("klimt.png"), std::string::npos);
   ASSERT_NE(w.findTexture("solvay"), nullptr);
+}
+
+/// A world with one of each element, every field away from its default.
+World everyElement() {
+  World w = test::plainRoom();
+  w.source = "room.yaml";
+  w.textures[0].file = "wall.png";
+  Poster p;
+  p.material.texture = "wall";
+  w.posters.push_back(p);
+  Box b;
+  b.material.texture = "floor";
+  w.boxes.push_back(b);
+  w.lights.push_back(Light{});
+  return w;
+}
+
+TEST(World, EqualityCoversEveryField) {
+  const World base = everyElement();
+  EXPECT_TRUE(base == everyElement());
+  EXPECT_FALSE(base != everyElement());
+  using Change = std::function<void(World&)>;
+  const auto material = [](std::function<Material&(World&)> of) {
+    return std::vector<Change>{[of](World& w) { of(w).texture = "ceiling"; },
+                               [of](World& w) { of(w).tile_width += 0.5; },
+                               [of](World& w) { of(w).tile_height += 0.5; },
+                               [of](World& w) { of(w).brightness *= 0.9; }};
+  };
+  std::vector<Change> changes = {
+      [](World& w) { w.name += "x"; },
+      [](World& w) { w.source += "x"; },
+      [](World& w) { w.textures.push_back(w.textures[0]); },
+      [](World& w) { w.textures[0].name += "x"; },
+      [](World& w) { w.textures[0].file += "x"; },
+      [](World& w) { w.textures[0].generator = "noise"; },
+      [](World& w) { w.textures[0].width += 1; },
+      [](World& w) { w.textures[0].height += 1; },
+      [](World& w) { w.textures[0].seed += 1; },
+      [](World& w) { w.textures[0].color_a[0] += 1; },
+      [](World& w) { w.textures[0].color_a[1] += 1; },
+      [](World& w) { w.textures[0].color_a[2] += 1; },
+      [](World& w) { w.textures[0].color_b[0] += 1; },
+      [](World& w) { w.textures[0].color_b[1] += 1; },
+      [](World& w) { w.textures[0].color_b[2] += 1; },
+      [](World& w) { w.textures[0].feature_scale *= 2; },
+      [](World& w) { w.textures[0].cells += 1; },
+      [](World& w) { w.walls.pop_back(); },
+      [](World& w) { w.walls[0].a.x() += 0.1; },
+      [](World& w) { w.walls[0].a.y() += 0.1; },
+      [](World& w) { w.walls[0].b.x() += 0.1; },
+      [](World& w) { w.walls[0].b.y() += 0.1; },
+      [](World& w) { w.walls[0].height += 0.1; },
+      [](World& w) { w.walls[0].thickness += 0.1; },
+      [](World& w) { w.floor.min.x() -= 0.1; },
+      [](World& w) { w.floor.min.y() -= 0.1; },
+      [](World& w) { w.floor.max.x() += 0.1; },
+      [](World& w) { w.floor.max.y() += 0.1; },
+      [](World& w) { w.floor.z += 0.1; },
+      [](World& w) { w.has_ceiling = false; },
+      [](World& w) { w.ceiling.z += 0.1; },
+      [](World& w) { w.posters.clear(); },
+      [](World& w) { w.posters[0].center.x() += 0.1; },
+      [](World& w) { w.posters[0].center.y() += 0.1; },
+      [](World& w) { w.posters[0].center.z() += 0.1; },
+      [](World& w) { w.posters[0].facing += 0.1; },
+      [](World& w) { w.posters[0].width += 0.1; },
+      [](World& w) { w.posters[0].height += 0.1; },
+      [](World& w) { w.boxes.clear(); },
+      [](World& w) { w.boxes[0].center.x() += 0.1; },
+      [](World& w) { w.boxes[0].center.y() += 0.1; },
+      [](World& w) { w.boxes[0].size.x() += 0.1; },
+      [](World& w) { w.boxes[0].size.y() += 0.1; },
+      [](World& w) { w.boxes[0].size.z() += 0.1; },
+      [](World& w) { w.boxes[0].yaw += 0.1; },
+      [](World& w) { w.lights.clear(); },
+      [](World& w) { w.lights[0].position.x() += 0.1; },
+      [](World& w) { w.lights[0].position.y() += 0.1; },
+      [](World& w) { w.lights[0].position.z() += 0.1; },
+      [](World& w) { w.lights[0].intensity += 0.1; },
+      [](World& w) { w.lights[0].range += 0.1; },
+      [](World& w) { w.ambient += 0.1; },
+      [](World& w) { w.spawn.x += 0.1; },
+      [](World& w) { w.spawn.y += 0.1; },
+      [](World& w) { w.spawn.yaw += 0.1; },
+  };
+  for (auto of : std::vector<std::function<Material&(World&)>>{
+           [](World& w) -> Material& { return w.walls[0].material; },
+           [](World& w) -> Material& { return w.floor.material; },
+           [](World& w) -> Material& { return w.ceiling.material; },
+           [](World& w) -> Material& { return w.posters[0].material; },
+           [](World& w) -> Material& { return w.boxes[0].material; }})
+    for (const Change& c : material(of)) changes.push_back(c);
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    World w = base;
+    changes[i](w);
+    EXPECT_FALSE(w == base) << "change " << i;
+    EXPECT_TRUE(w != base) << "change " << i;
+  }
 }
 
 TEST(World, ProceduralTexturesAreDeterministicAndSeeded) {
