@@ -76,46 +76,45 @@ int imageSide(double v, const std::string& file, const std::string& field) {
   return static_cast<int>(v);
 }
 
-CentralCameraParameters parseInlineIntrinsics(const std::string& file, const YAML::Node& n) {
-  using namespace yamlio;
+CentralCameraParameters parseInlineIntrinsics(const yamlio::YamlFile& f, const YAML::Node& n) {
+  f.checkKeys(n, {"image_width", "image_height", "xi", "gx", "gy", "s", "u0", "v0", "distortion",
+                  "min_elevation_deg", "max_elevation_deg"}, "intrinsics");
+  const std::string& file = f.path();
   CentralCameraParameters p;
-  if (!n.IsMap()) fail(file, n, "intrinsics", "expected a map");
-  p.width = imageSide(static_cast<double>(getInt(file, require(file, n, "image_width", "intrinsics.image_width"),
-                                                 "intrinsics.image_width")),
+  p.width = imageSide(static_cast<double>(f.integer(f.require(n, "image_width", "intrinsics"), "intrinsics.image_width")),
                       file, "intrinsics.image_width");
-  p.height = imageSide(static_cast<double>(getInt(file, require(file, n, "image_height", "intrinsics.image_height"),
-                                                  "intrinsics.image_height")),
+  p.height = imageSide(static_cast<double>(f.integer(f.require(n, "image_height", "intrinsics"), "intrinsics.image_height")),
                        file, "intrinsics.image_height");
-  p.xi = optDouble(file, n, "xi", "intrinsics.xi", 0.0);
-  p.gx = getDouble(file, require(file, n, "gx", "intrinsics.gx"), "intrinsics.gx");
-  p.gy = getDouble(file, require(file, n, "gy", "intrinsics.gy"), "intrinsics.gy");
-  p.s = optDouble(file, n, "s", "intrinsics.s", 0.0);
-  p.u0 = getDouble(file, require(file, n, "u0", "intrinsics.u0"), "intrinsics.u0");
-  p.v0 = getDouble(file, require(file, n, "v0", "intrinsics.v0"), "intrinsics.v0");
+  p.xi = f.number(n, "xi", "intrinsics.xi", 0.0);
+  p.gx = f.number(f.require(n, "gx", "intrinsics"), "intrinsics.gx");
+  p.gy = f.number(f.require(n, "gy", "intrinsics"), "intrinsics.gy");
+  p.s = f.number(n, "s", "intrinsics.s", 0.0);
+  p.u0 = f.number(f.require(n, "u0", "intrinsics"), "intrinsics.u0");
+  p.v0 = f.number(f.require(n, "v0", "intrinsics"), "intrinsics.v0");
   if (n["distortion"]) {
-    auto d = getDoubles(file, n["distortion"], "intrinsics.distortion", 4);
+    auto d = f.numbers(n["distortion"], "intrinsics.distortion", 4);
     p.distortion = {d[0], d[1], d[2], d[3]};
   }
   if (n["min_elevation_deg"] || n["max_elevation_deg"]) {
     p.has_elevation_limits = true;
-    p.min_elevation = optDouble(file, n, "min_elevation_deg", "intrinsics.min_elevation_deg", -90) * kDeg;
-    p.max_elevation = optDouble(file, n, "max_elevation_deg", "intrinsics.max_elevation_deg", 90) * kDeg;
+    p.min_elevation = f.number(n, "min_elevation_deg", "intrinsics.min_elevation_deg", -90) * kDeg;
+    p.max_elevation = f.number(n, "max_elevation_deg", "intrinsics.max_elevation_deg", 90) * kDeg;
   }
   return p;
 }
 
-vpHomogeneousMatrix parseHandEye(const std::string& file, const YAML::Node& n) {
-  using namespace yamlio;
-  if (!n.IsMap()) fail(file, n, "rMc", "expected a map with 'translation' and 'rotation'");
-  auto t = getDoubles(file, require(file, n, "translation", "rMc.translation"), "rMc.translation", 3);
-  auto r = getDoubles(file, require(file, n, "rotation", "rMc.rotation"), "rMc.rotation", 9);
+vpHomogeneousMatrix parseHandEye(const yamlio::YamlFile& f, const YAML::Node& n) {
+  if (!n.IsMap()) f.fail(n, "rMc", "expected a map with 'translation' and 'rotation'");
+  f.checkKeys(n, {"translation", "rotation"}, "rMc");
+  auto t = f.numbers(f.require(n, "translation", "rMc"), "rMc.translation", 3);
+  auto r = f.numbers(f.require(n, "rotation", "rMc"), "rMc.rotation", 9);
   Eigen::Matrix3d R;
   R << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
   const double ortho = (R * R.transpose() - Eigen::Matrix3d::Identity()).norm();
   if (ortho > 1e-4 || std::abs(R.determinant() - 1.0) > 1e-4)
-    fail(file, n["rotation"], "rMc.rotation",
-         "must be a rotation matrix (orthonormal, det +1), got |R R^T - I| = " + formatValue(ortho) +
-             ", det = " + formatValue(R.determinant()));
+    f.fail(n["rotation"], "rMc.rotation",
+           "must be a rotation matrix (orthonormal, det +1), got |R R^T - I| = " + formatValue(ortho) +
+               ", det = " + formatValue(R.determinant()));
   // Re-orthonormalize (SVD) so small rounding in the file does not propagate.
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   R = svd.matrixU() * svd.matrixV().transpose();
@@ -127,21 +126,44 @@ vpHomogeneousMatrix parseHandEye(const std::string& file, const YAML::Node& n) {
   return M;
 }
 
-CentralCamera loadReferencedIntrinsics(const std::string& file, const YAML::Node& n) {
-  const std::string ref = yamlio::getString(file, n, "intrinsics_file");
+CentralCamera loadReferencedIntrinsics(const yamlio::YamlFile& f, const YAML::Node& n) {
+  const std::string ref = f.string(n, "intrinsics_file");
   fs::path p(ref);
-  if (p.is_relative()) p = fs::path(file).parent_path() / p;
+  if (p.is_relative()) p = fs::path(f.path()).parent_path() / p;
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec))
-    yamlio::fail(file, n, "intrinsics_file", "referenced file not found: '" + p.string() + "'");
+  if (!fs::is_regular_file(p, ec)) f.fail(n, "intrinsics_file", "referenced file not found: '" + p.string() + "'");
   const std::string text = readText(p.string());
   switch (detectFormat(p.string(), text)) {
     case Format::kVispXml: return loadVispXmlCamera(p.string());
     case Format::kOmnidir: return loadOmnidirCamera(p.string());
     default:
-      yamlio::fail(file, n, "intrinsics_file",
-                   "must be a ViSP XML or cv::omnidir YAML calibration: '" + p.string() + "'");
+      f.fail(n, "intrinsics_file", "must be a ViSP XML or cv::omnidir YAML calibration: '" + p.string() + "'");
   }
+}
+
+/// A vmnav camera YAML (docs/design.md §5): intrinsics inline or referenced, rMc.
+void readVmnavCamera(const std::string& path, CameraRig& rig) {
+  const yamlio::YamlFile f(path);
+  const YAML::Node& root = f.topLevelMap();
+  YAML::Node version = root["vmnav_camera"];
+  if (!version)
+    throw InputError(path, "vmnav_camera",
+                     "not a camera file: expected a vmnav camera YAML (key 'vmnav_camera'), a ViSP XML or "
+                     "a cv::omnidir YAML calibration");
+  f.checkKeys(root, {"vmnav_camera", "name", "intrinsics", "intrinsics_file", "rMc"}, "");
+  if (f.integer(version, "vmnav_camera") != 1)
+    f.fail(version, "vmnav_camera", "unsupported version '" + version.Scalar() + "' (expected 1)");
+  if (root["name"]) rig.name = f.string(root["name"], "name");
+  if (root["intrinsics"] && root["intrinsics_file"])
+    f.fail(root, "intrinsics", "give either 'intrinsics' or 'intrinsics_file', not both");
+  if (root["intrinsics"]) {
+    rig.camera = CentralCamera(parseInlineIntrinsics(f, root["intrinsics"]), path);
+  } else if (root["intrinsics_file"]) {
+    rig.camera = loadReferencedIntrinsics(f, root["intrinsics_file"]);
+  } else {
+    f.fail(root, "intrinsics", "missing required field (or 'intrinsics_file')");
+  }
+  rig.rMc = root["rMc"] ? parseHandEye(f, root["rMc"]) : defaultHandEye(!rig.camera.isPerspective());
 }
 
 double readFsScalar(const cv::FileNode& n, const std::string& file, const std::string& field) {
@@ -326,25 +348,7 @@ CameraRig loadCameraRig(const std::string& name_or_path) {
     case Format::kVmnav:
       break;
   }
-  YAML::Node root = yamlio::loadFile(path);
-  YAML::Node version = root["vmnav_camera"];
-  if (!version)
-    throw InputError(path, "vmnav_camera",
-                     "not a camera file: expected a vmnav camera YAML (key 'vmnav_camera'), a ViSP XML or "
-                     "a cv::omnidir YAML calibration");
-  if (yamlio::getInt(path, version, "vmnav_camera") != 1)
-    yamlio::fail(path, version, "vmnav_camera", "unsupported version '" + version.Scalar() + "' (expected 1)");
-  if (root["name"]) rig.name = yamlio::getString(path, root["name"], "name");
-  if (root["intrinsics"] && root["intrinsics_file"])
-    yamlio::fail(path, root, "intrinsics", "give either 'intrinsics' or 'intrinsics_file', not both");
-  if (root["intrinsics"]) {
-    rig.camera = CentralCamera(parseInlineIntrinsics(path, root["intrinsics"]), path);
-  } else if (root["intrinsics_file"]) {
-    rig.camera = loadReferencedIntrinsics(path, root["intrinsics_file"]);
-  } else {
-    yamlio::fail(path, root, "intrinsics", "missing required field (or 'intrinsics_file')");
-  }
-  rig.rMc = root["rMc"] ? parseHandEye(path, root["rMc"]) : defaultHandEye(!rig.camera.isPerspective());
+  readVmnavCamera(path, rig);
   return rig;
 }
 

@@ -1,9 +1,10 @@
 #include "core/yaml_reader_internal.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <system_error>
 #include <sstream>
+#include <system_error>
 
 namespace vmnav {
 namespace yamlio {
@@ -27,96 +28,121 @@ std::string readTextFile(const std::string& path) {
   return ss.str();
 }
 
-YAML::Node loadFile(const std::string& path) {
+std::string fieldName(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+YamlFile::YamlFile(const std::string& path) : path_(path) {
   const std::string text = readTextFile(path);
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, "", "file is empty");
   try {
-    YAML::Node n = YAML::Load(text);
-    if (!n.IsMap()) throw InputError(path, "", "top level must be a YAML map");
-    return n;
+    root_ = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, "", "invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1), "", "invalid YAML: " + e.msg);
+    throw InputError(path, "", std::string("cannot read: ") + e.what());
   }
 }
 
-std::string where(const std::string& file, const YAML::Node& node) {
-  if (node && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
-  return file;
+const YAML::Node& YamlFile::topLevelMap() const {
+  if (!root_.IsMap()) throw InputError(path_, "", "the top level must be a YAML map");
+  return root_;
 }
 
-void fail(const std::string& file, const YAML::Node& node, const std::string& field, const std::string& what) {
-  throw InputError(where(file, node), field, what);
+void YamlFile::fail(const YAML::Node& node, const std::string& field, const std::string& what) const {
+  std::string where = what;
+  if (node.IsDefined() && node.Mark().line >= 0) where += " (line " + std::to_string(node.Mark().line + 1) + ")";
+  throw InputError(path_, field, where);
 }
 
-YAML::Node require(const std::string& file, const YAML::Node& parent, const std::string& key,
-                   const std::string& field) {
-  if (!parent.IsMap()) fail(file, parent, field, "expected a map");
-  YAML::Node n = parent[key];
-  if (!n) fail(file, parent, field, "missing required field");
-  return n;
+YAML::Node YamlFile::require(const YAML::Node& map, const std::string& key, const std::string& parent) const {
+  expectMap(map, parent);
+  const YAML::Node c = map[key];
+  if (!c.IsDefined() || c.IsNull()) fail(map, fieldName(parent, key), "missing");
+  return c;
 }
 
-double getDouble(const std::string& file, const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) fail(file, node, field, "expected a number");
-  const std::string s = node.Scalar();
-  double v = 0;
-  try {
-    std::size_t used = 0;
-    v = std::stod(s, &used);
-    if (used != s.size()) throw std::invalid_argument(s);
-  } catch (const std::out_of_range&) {
-    fail(file, node, field, "number out of range: '" + s + "'");
-  } catch (const std::exception&) {
-    fail(file, node, field, "expected a number, got '" + s + "'");
+void YamlFile::expectMap(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsMap()) fail(node, field, "expected a map");
+}
+
+void YamlFile::expectSequence(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsSequence()) fail(node, field, "expected a list");
+}
+
+void YamlFile::checkKeys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+                         const std::string& field) const {
+  expectMap(map, field);
+  for (const auto& kv : map) {
+    const std::string key = kv.first.Scalar();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(kv.first, fieldName(field, key), "unknown field '" + key + "' (expected one of: " + list + ")");
+    }
   }
-  if (!std::isfinite(v)) fail(file, node, field, "must be finite, got " + formatValue(v));
+}
+
+double YamlFile::number(const YAML::Node& node, const std::string& field, bool allow_nan) const {
+  const double v = scalar<double>(node, field, "a number");
+  if (!std::isfinite(v) && !(allow_nan && std::isnan(v))) fail(node, field, "must be finite, got " + formatValue(v));
   return v;
 }
 
-long long getInt(const std::string& file, const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) fail(file, node, field, "expected an integer");
-  const std::string s = node.Scalar();
-  try {
-    std::size_t used = 0;
-    long long v = std::stoll(s, &used);
-    if (used != s.size()) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    fail(file, node, field, "expected an integer, got '" + s + "'");
-  }
+double YamlFile::number(const YAML::Node& map, const std::string& key, const std::string& field,
+                        double fallback) const {
+  const YAML::Node n = map[key];
+  if (!n) return fallback;
+  return number(n, field);
 }
 
-std::string getString(const std::string& file, const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) fail(file, node, field, "expected a string");
-  return node.Scalar();
+double YamlFile::positive(const YAML::Node& node, const std::string& field) const {
+  const double v = number(node, field);
+  if (!(v > 0.0)) fail(node, field, "must be > 0, got " + formatValue(v));
+  return v;
 }
 
-bool getBool(const std::string& file, const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) fail(file, node, field, "expected true or false");
-  const std::string s = node.Scalar();
-  if (s == "true" || s == "True" || s == "yes" || s == "1") return true;
-  if (s == "false" || s == "False" || s == "no" || s == "0") return false;
-  fail(file, node, field, "expected true or false, got '" + s + "'");
+long long YamlFile::integer(const YAML::Node& map, const std::string& key, const std::string& field,
+                            long long fallback) const {
+  const YAML::Node n = map[key];
+  if (!n) return fallback;
+  return integer(n, field);
 }
 
-std::vector<double> getDoubles(const std::string& file, const YAML::Node& node, const std::string& field,
-                               int n) {
-  if (!node.IsSequence()) fail(file, node, field, "expected a list of numbers");
+std::string YamlFile::string(const YAML::Node& node, const std::string& field) const {
+  return scalar<std::string>(node, field, "a string");
+}
+
+std::string YamlFile::string(const YAML::Node& map, const std::string& key, const std::string& field,
+                             const std::string& fallback) const {
+  const YAML::Node n = map[key];
+  if (!n) return fallback;
+  return string(n, field);
+}
+
+bool YamlFile::boolean(const YAML::Node& node, const std::string& field) const {
+  return scalar<bool>(node, field, "true or false");
+}
+
+std::vector<double> YamlFile::numbers(const YAML::Node& node, const std::string& field, int n) const {
+  if (!node.IsSequence()) fail(node, field, "expected a list of numbers");
   if (n >= 0 && static_cast<int>(node.size()) != n)
-    fail(file, node, field,
-         "expected " + std::to_string(n) + " numbers, got " + std::to_string(node.size()));
+    fail(node, field, "expected " + std::to_string(n) + " numbers, got " + std::to_string(node.size()));
   std::vector<double> out;
   out.reserve(node.size());
-  for (std::size_t i = 0; i < node.size(); ++i)
-    out.push_back(getDouble(file, node[i], field + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
   return out;
 }
 
-double optDouble(const std::string& file, const YAML::Node& parent, const std::string& key,
-                 const std::string& field, double fallback) {
-  YAML::Node n = parent[key];
-  if (!n) return fallback;
-  return getDouble(file, n, field);
+Eigen::Vector2d YamlFile::vec2(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsSequence() || node.size() != 2) fail(node, field, "expected a list of 2 numbers [x, y]");
+  return {number(node[0], field + "[0]"), number(node[1], field + "[1]")};
+}
+
+Eigen::Vector3d YamlFile::vec3(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsSequence() || node.size() != 3) fail(node, field, "expected a list of 3 numbers [x, y, z]");
+  return {number(node[0], field + "[0]"), number(node[1], field + "[1]"), number(node[2], field + "[2]")};
 }
 
 }  // namespace yamlio

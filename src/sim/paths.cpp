@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "sim/yaml_internal.h"
+#include "core/yaml_reader_internal.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/error.h"
 
@@ -129,10 +129,10 @@ Pose2D pathEndPose(const TaughtPath& path) {
 }
 
 std::vector<TaughtPath> loadPaths(const std::string& file) {
-  using sim_internal::YamlFile;
+  using yamlio::YamlFile;
   const std::string path = resolveDataFile(file, "paths", ".yaml");
   const YamlFile f(path);
-  f.checkKeys(f.root(), {"paths", "description"}, "");
+  f.checkKeys(f.topLevelMap(), {"paths", "description"}, "");
   const YAML::Node list = f.require(f.root(), "paths", "");
   f.expectSequence(list, "paths");
   if (list.size() == 0) f.fail(list, "paths", "at least one path is required");

@@ -5,7 +5,7 @@
 #include <set>
 #include <tuple>
 
-#include "sim/yaml_internal.h"
+#include "core/yaml_reader_internal.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/error.h"
 #include "vmnav/sim/texture.h"
@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 namespace vmnav {
 namespace {
 
-using sim_internal::YamlFile;
+using yamlio::YamlFile;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -206,7 +206,7 @@ void World::validate() const {
 World loadWorld(const std::string& path_or_name) {
   const std::string path = resolveDataFile(path_or_name, "worlds", ".yaml");
   const YamlFile f(path);
-  const YAML::Node& root = f.root();
+  const YAML::Node& root = f.topLevelMap();
   f.checkKeys(root, {"name", "ambient", "spawn", "textures", "defaults", "walls", "floor", "ceiling",
                      "posters", "boxes", "lights"}, "");
   World w;
