@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "geometry/ray_homography_fit_internal.h"
 #include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
 
@@ -25,62 +26,18 @@ constexpr double kMinSampleVolume = 1e-4;
 constexpr int kMaxDegenerateFactor = 10;
 /// Inlier re-selection rounds of the refinement.
 constexpr int kRefineRounds = 4;
-/// Damped least-squares iterations per refinement round.
-constexpr int kLmIterations = 6;
 /// Smallest eigenvalue gap (second smallest / largest eigenvalue of the
 /// conditioned DLT normal matrix) for a well-conditioned estimate.
 constexpr double kMinNullGap = 1e-7;
 
-using Mat9 = Eigen::Matrix<double, 9, 9>;
-using Vec9 = Eigen::Matrix<double, 9, 1>;
+using geometry_internal::Conditioner;
+using geometry_internal::dltOnSet;
+using geometry_internal::makeConditioner;
+using geometry_internal::orientSign;
+using geometry_internal::raySpread;
+using geometry_internal::refineLm;
 
 bool finiteRay(const Eigen::Vector3d& v) { return v.allFinite() && v.squaredNorm() > 1e-24; }
-
-/// Linear conditioning of a ray set: T = M^{-1/2}, M the second moment of the
-/// rays, so that the conditioned rays have an isotropic second moment (the
-/// sphere counterpart of the usual image-point normalization; valid for any sign of z).
-struct Conditioner {
-  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d T_inv = Eigen::Matrix3d::Identity();
-  double min_eigen = 0.0;  ///< smallest eigenvalue of M (rad^2 of spread)
-};
-
-Conditioner makeConditioner(const std::vector<Eigen::Vector3d>& rays, const std::vector<int>& idx) {
-  Conditioner c;
-  if (idx.empty()) return c;
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  for (int i : idx) m.noalias() += rays[i] * rays[i].transpose();
-  m /= static_cast<double>(idx.size());
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m);
-  Eigen::Vector3d ev = es.eigenvalues();
-  c.min_eigen = std::max(0.0, ev(0));
-  const double floor_ev = std::max(ev(2), 1e-12) * 1e-6;
-  Eigen::Vector3d s, s_inv;
-  for (int k = 0; k < 3; ++k) {
-    const double e = std::max(ev(k), floor_ev);
-    s(k) = 1.0 / std::sqrt(e);
-    s_inv(k) = std::sqrt(e);
-  }
-  const Eigen::Matrix3d& v = es.eigenvectors();
-  c.T = v * s.asDiagonal() * v.transpose();
-  c.T_inv = v * s_inv.asDiagonal() * v.transpose();
-  return c;
-}
-
-/// Adds `m ⊗ (k k^T)` to a 9x9 accumulator (row-major vec(H) ordering): the
-/// structure of both the DLT normal matrix, `([c]x^T [c]x) ⊗ (k k^T)`, and the
-/// Gauss–Newton matrix of the angular refinement.
-inline void addKronecker(Mat9& acc, const Eigen::Matrix3d& m, const Eigen::Vector3d& k) {
-  const Eigen::Matrix3d kk = k * k.transpose();
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) acc.block<3, 3>(3 * a, 3 * b).noalias() += m(a, b) * kk;
-}
-
-Eigen::Matrix3d fromVec(const Vec9& h) {
-  Eigen::Matrix3d m;
-  m << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
-  return m;
-}
 
 /// Minimal solver on 4 conditioned (unit) pairs by the projective-basis
 /// construction: `B_k = [k1 k2 k3] diag(lambda)` with `lambda = [k1 k2 k3]^-1 k4`
@@ -200,125 +157,6 @@ std::vector<int> selectInliers(const Eigen::Matrix3d& h, const std::vector<Eigen
   return out;
 }
 
-/// Normalized DLT on a set of pairs (all three cross-product rows). Returns H in
-/// the original ray space (sign arbitrary) and the null-space gap.
-bool dltOnSet(const std::vector<Eigen::Vector3d>& cur, const std::vector<Eigen::Vector3d>& key,
-              const std::vector<int>& idx, Eigen::Matrix3d& h_out, double& null_gap) {
-  if (idx.size() < static_cast<std::size_t>(kSampleSize)) return false;
-  const Conditioner cc = makeConditioner(cur, idx);
-  const Conditioner ck = makeConditioner(key, idx);
-  Mat9 ata = Mat9::Zero();
-  for (int i : idx) {
-    const Eigen::Vector3d c = (cc.T * cur[i]).normalized();
-    const Eigen::Vector3d k = (ck.T * key[i]).normalized();
-    // Rows of c x (H k) = ([c]x ⊗ k^T) vec(H): normal matrix (I - c c^T) ⊗ k k^T.
-    addKronecker(ata, Eigen::Matrix3d::Identity() - c * c.transpose(), k);
-  }
-  Eigen::SelfAdjointEigenSolver<Mat9> es(ata);
-  if (es.info() != Eigen::Success) return false;
-  const Vec9 h = es.eigenvectors().col(0);
-  const double top = std::max(es.eigenvalues()(8), 1e-300);
-  null_gap = es.eigenvalues()(1) / top;
-  const Eigen::Matrix3d hc = fromVec(h);
-  Eigen::Matrix3d hh = cc.T_inv * hc * ck.T;
-  const double n = hh.norm();
-  if (!(n > 0.0) || !hh.allFinite()) return false;
-  h_out = hh / n;
-  return true;
-}
-
-/// Makes most of `idx` map with a positive dot product.
-void orientSign(Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>& cur, const std::vector<Eigen::Vector3d>& key,
-                const std::vector<int>& idx) {
-  int pos = 0;
-  for (int i : idx) pos += cur[i].dot(h * key[i]) > 0.0 ? 1 : 0;
-  if (2 * pos < static_cast<int>(idx.size())) h = -h;
-}
-
-/// Sum of squared tangent-plane residuals (≈ sin^2 of the angles) of a signed H.
-double angularCost(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>& cur,
-                   const std::vector<Eigen::Vector3d>& key, const std::vector<int>& idx) {
-  double cost = 0.0;
-  for (int i : idx) {
-    const Eigen::Vector3d y = h * key[i];
-    const double n = y.norm();
-    if (!(n > 0.0)) {
-      cost += 4.0;
-      continue;
-    }
-    const Eigen::Vector3d u = y / n;
-    cost += (u - cur[i]).squaredNorm();  // chord^2 = 4 sin^2(angle/2), sign-aware
-  }
-  return cost;
-}
-
-/// Damped least squares on the chord residual `normalize(H k) - c` over a fixed
-/// inlier set; H kept at unit Frobenius norm. Returns the refined H.
-Eigen::Matrix3d refineLm(const Eigen::Matrix3d& h0, const std::vector<Eigen::Vector3d>& cur,
-                         const std::vector<Eigen::Vector3d>& key, const std::vector<int>& idx) {
-  Eigen::Matrix3d h = h0 / h0.norm();
-  double cost = angularCost(h, cur, key, idx);
-  double lambda = 1e-3;
-  for (int it = 0; it < kLmIterations; ++it) {
-    Mat9 jtj = Mat9::Zero();
-    Vec9 jtr = Vec9::Zero();
-    for (int i : idx) {
-      const Eigen::Vector3d& k = key[i];
-      const Eigen::Vector3d y = h * k;
-      const double n2 = y.squaredNorm();
-      if (!(n2 > 0.0)) continue;
-      const double n = std::sqrt(n2);
-      const Eigen::Vector3d u = y / n;
-      const Eigen::Vector3d r = u - cur[i];
-      // J = P (I3 ⊗ k^T) with P = (I - u u^T) / |y| symmetric idempotent up to
-      // scale: J^T J = (P^T P) ⊗ k k^T, J^T r = (P r) ⊗ k.
-      const Eigen::Matrix3d ptp = (Eigen::Matrix3d::Identity() - u * u.transpose()) / n2;
-      addKronecker(jtj, ptp, k);
-      const Eigen::Vector3d pr = (r - u * u.dot(r)) / n;
-      for (int a = 0; a < 3; ++a) jtr.segment<3>(3 * a).noalias() += pr(a) * k;
-    }
-    // The scale direction (h itself) is a null direction of J; pin it.
-    Vec9 hv;
-    hv << h(0, 0), h(0, 1), h(0, 2), h(1, 0), h(1, 1), h(1, 2), h(2, 0), h(2, 1), h(2, 2);
-    jtj.noalias() += hv * hv.transpose();
-    bool improved = false;
-    for (int attempt = 0; attempt < 6; ++attempt) {
-      Mat9 a = jtj;
-      a.diagonal() += lambda * (jtj.diagonal().array() + 1e-12).matrix();
-      const Vec9 delta = a.ldlt().solve(-jtr);
-      if (!delta.allFinite()) {
-        lambda *= 10.0;
-        continue;
-      }
-      Eigen::Matrix3d hn = h + fromVec(delta);
-      const double nn = hn.norm();
-      if (!(nn > 0.0)) {
-        lambda *= 10.0;
-        continue;
-      }
-      hn /= nn;
-      const double cn = angularCost(hn, cur, key, idx);
-      if (cn < cost) {
-        const double rel = (cost - cn) / std::max(cost, 1e-300);
-        h = hn;
-        cost = cn;
-        lambda = std::max(lambda * 0.1, 1e-9);
-        improved = true;
-        if (rel < 1e-8) it = kLmIterations;  // converged
-        break;
-      }
-      lambda *= 10.0;
-    }
-    if (!improved) break;
-  }
-  return h;
-}
-
-/// Smallest eigenvalue of the second moment of the rays, as an angle (rad).
-double raySpread(const std::vector<Eigen::Vector3d>& rays, const std::vector<int>& idx) {
-  return std::sqrt(makeConditioner(rays, idx).min_eigen);
-}
-
 int requiredIterations(double inlier_ratio, double confidence, int max_iterations) {
   if (inlier_ratio <= 0.0) return max_iterations;
   const double w4 = std::pow(std::min(inlier_ratio, 1.0), kSampleSize);
@@ -329,6 +167,190 @@ int requiredIterations(double inlier_ratio, double confidence, int max_iteration
   const double n = std::ceil(num / den);
   if (!(n < static_cast<double>(max_iterations))) return max_iterations;
   return std::max(1, static_cast<int>(n));
+}
+
+/// Unit rays of the valid pairs (finite, non-zero; the others are zero and never
+/// take part), and the indices of those pairs.
+struct UnitPairs {
+  std::vector<Eigen::Vector3d> cur, key;
+  std::vector<int> valid;
+};
+
+UnitPairs unitPairs(const std::vector<Eigen::Vector3d>& cur_in, const std::vector<Eigen::Vector3d>& key_in) {
+  const std::size_t n = cur_in.size();
+  UnitPairs p;
+  p.cur.resize(n);
+  p.key.resize(n);
+  p.valid.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (finiteRay(cur_in[i]) && finiteRay(key_in[i])) {
+      p.cur[i] = cur_in[i].normalized();
+      p.key[i] = key_in[i].normalized();
+      p.valid.push_back(static_cast<int>(i));
+    } else {
+      p.cur[i].setZero();
+      p.key[i].setZero();
+    }
+  }
+  return p;
+}
+
+/// The angular inlier threshold as squared cosine and sine.
+struct Thresholds {
+  double cos2 = 0.0, sin2 = 0.0;
+};
+
+/// The best RANSAC hypothesis, signed, and the samples drawn.
+struct Hypothesis {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  int inliers = 0;
+  int iterations = 0;
+};
+
+/// Seeded RANSAC on 4-pair samples, MSAC scoring, adaptive iteration count.
+Hypothesis ransac(const UnitPairs& p, const PackedRays& packed, const Thresholds& thr,
+                  const RayHomographyOptions& options) {
+  const std::size_t n = p.cur.size();
+  // Conditioning of the whole set, used by the minimal solver.
+  const Conditioner cc = makeConditioner(p.cur, p.valid);
+  const Conditioner ck = makeConditioner(p.key, p.valid);
+  std::vector<Eigen::Vector3d> cur_c(n, Eigen::Vector3d::Zero()), key_c(n, Eigen::Vector3d::Zero());
+  for (int i : p.valid) {
+    cur_c[i] = (cc.T * p.cur[i]).normalized();
+    key_c[i] = (ck.T * p.key[i]).normalized();
+  }
+  std::mt19937_64 rng(options.seed);
+  const std::uint64_t nv = p.valid.size();
+  Hypothesis best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  int needed = options.max_iterations;
+  int degenerate = 0;
+  const long max_degenerate = static_cast<long>(kMaxDegenerateFactor) * options.max_iterations;
+  std::array<int, 4> sample{};
+  std::array<Eigen::Vector3d, 4> sc, sk;
+  while (best.iterations < needed && degenerate < max_degenerate) {
+    // Four distinct indices.
+    for (int j = 0; j < kSampleSize; ++j) {
+      bool dup;
+      do {
+        sample[j] = p.valid[detail::uniformIndex(rng, nv)];
+        dup = false;
+        for (int q = 0; q < j; ++q) dup = dup || sample[q] == sample[j];
+      } while (dup);
+    }
+    for (int j = 0; j < kSampleSize; ++j) {
+      sc[j] = cur_c[sample[j]];
+      sk[j] = key_c[sample[j]];
+    }
+    Eigen::Matrix3d hc;
+    if (!solveMinimal(sc, sk, hc)) {
+      ++degenerate;
+      continue;
+    }
+    Eigen::Matrix3d h = cc.T_inv * hc * ck.T;
+    // Oriented constraint: the four sample rays must map with one sign.
+    int pos = 0;
+    for (int j = 0; j < kSampleSize; ++j) pos += p.cur[sample[j]].dot(h * p.key[sample[j]]) > 0.0 ? 1 : 0;
+    ++best.iterations;
+    if (pos != 0 && pos != kSampleSize) continue;
+    if (pos == 0) h = -h;
+    int sign = 1, inl = 0;
+    const double cost = scoreHypothesis(h, packed, thr.sin2, thr.cos2, sign, inl, best_cost);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best.h = sign > 0 ? h : Eigen::Matrix3d(-h);
+      best.inliers = inl;
+      needed = std::min(options.max_iterations,
+                        requiredIterations(static_cast<double>(inl) / static_cast<double>(nv), options.confidence,
+                                           options.max_iterations));
+    }
+  }
+  return best;
+}
+
+/// The estimate after refinement, its inliers, and the DLT null-space gap on
+/// `gap_set` (reused when the final inliers are that set).
+struct Refined {
+  Eigen::Matrix3d h;
+  std::vector<int> inliers;
+  double gap = 0.0;
+  bool have_gap = false;
+  std::vector<int> gap_set;
+};
+
+/// Normalized DLT on the RANSAC inliers, then rounds of angular refinement on the
+/// re-selected inliers while the score improves.
+Refined refine(const Eigen::Matrix3d& best_h, const UnitPairs& p, const PackedRays& packed, const Thresholds& thr,
+               const RayHomographyOptions& options) {
+  Refined r;
+  r.h = best_h / best_h.norm();
+  r.inliers = selectInliers(r.h, p.cur, p.key, p.valid, thr.cos2);
+  int sign_unused = 1, count_unused = 0;
+  double cost = scoreHypothesis(r.h, packed, thr.sin2, thr.cos2, sign_unused, count_unused);
+  if (!options.refine) return r;
+  for (int round = 0; round < kRefineRounds && r.inliers.size() >= static_cast<std::size_t>(kSampleSize); ++round) {
+    // First round: normalized DLT on the RANSAC inliers; later rounds continue
+    // the angular refinement from the current estimate on the re-selected set.
+    Eigen::Matrix3d hr = r.h;
+    if (round == 0) {
+      double round_gap = 0.0;
+      if (!dltOnSet(p.cur, p.key, r.inliers, hr, round_gap)) break;
+      r.gap = round_gap;
+      r.gap_set = r.inliers;
+      r.have_gap = true;
+      orientSign(hr, p.cur, p.key, r.inliers);
+    }
+    hr = refineLm(hr, p.cur, p.key, r.inliers);
+    int sign = 1, count = 0;
+    const double c = scoreHypothesis(hr, packed, thr.sin2, thr.cos2, sign, count);
+    if (sign < 0) hr = -hr;
+    if (!(c <= cost) || !hr.allFinite()) break;  // not better: keep the previous estimate
+    r.h = hr;
+    cost = c;
+    std::vector<int> next = selectInliers(r.h, p.cur, p.key, p.valid, thr.cos2);
+    const bool same = next == r.inliers;
+    r.inliers = std::move(next);
+    if (same) break;
+  }
+  return r;
+}
+
+/// Fills `res` from the refined estimate: det normalized to +1 (keeping the
+/// oriented sign), inliers, residuals, spread, conditioning and the verdict.
+void conclude(Refined& r, const UnitPairs& p, const RayHomographyOptions& options, RayHomographyResult& res) {
+  Eigen::Matrix3d h = r.h;
+  const std::vector<int>& inl = r.inliers;
+  const double det = h.determinant();
+  if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) {
+    res.reason = "singular homography";
+    return;
+  }
+  h /= std::cbrt(std::abs(det));
+  res.cHk = h;
+  res.num_inliers = static_cast<int>(inl.size());
+  double sum2 = 0.0;
+  for (int i : inl) {
+    res.inliers[i] = 1;
+    const double a = rayHomographyResidual(h, p.cur[i], p.key[i]);
+    sum2 += a * a;
+  }
+  res.rms_angle = inl.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(inl.size()));
+  res.spread = std::min(raySpread(p.cur, inl), raySpread(p.key, inl));
+  if (!r.have_gap || r.gap_set != inl) {
+    Eigen::Matrix3d unused;
+    r.have_gap = dltOnSet(p.cur, p.key, inl, unused, r.gap);
+  }
+  const bool gap_ok = r.have_gap && r.gap >= kMinNullGap;
+  res.well_conditioned = res.num_inliers >= options.min_inliers && res.spread >= options.min_spread && gap_ok;
+  if (res.num_inliers < options.min_inliers) {
+    res.reason = "too few inliers: " + std::to_string(res.num_inliers) + " < " + std::to_string(options.min_inliers);
+    return;
+  }
+  if (det < 0.0) {
+    res.reason = "non-physical homography: negative determinant (views on opposite sides of the plane)";
+    return;
+  }
+  res.ok = true;
 }
 
 }  // namespace
@@ -367,165 +389,27 @@ RayHomographyResult estimateRayHomography(const std::vector<Eigen::Vector3d>& cu
     throw InputError("", "cur/key", "ray vectors differ in size: " + std::to_string(cur_in.size()) + " vs " +
                                         std::to_string(key_in.size()));
   RayHomographyResult res;
-  const std::size_t n = cur_in.size();
-  res.inliers.assign(n, 0);
-
-  // Unit rays; invalid pairs never take part.
-  std::vector<Eigen::Vector3d> cur(n), key(n);
-  std::vector<int> valid;
-  valid.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (finiteRay(cur_in[i]) && finiteRay(key_in[i])) {
-      cur[i] = cur_in[i].normalized();
-      key[i] = key_in[i].normalized();
-      valid.push_back(static_cast<int>(i));
-    } else {
-      cur[i].setZero();
-      key[i].setZero();
-    }
-  }
-  if (valid.size() < static_cast<std::size_t>(std::max(kSampleSize, options.min_inliers))) {
-    res.reason = "too few valid correspondences: " + std::to_string(valid.size()) + " < " +
+  res.inliers.assign(cur_in.size(), 0);
+  const UnitPairs p = unitPairs(cur_in, key_in);
+  if (p.valid.size() < static_cast<std::size_t>(std::max(kSampleSize, options.min_inliers))) {
+    res.reason = "too few valid correspondences: " + std::to_string(p.valid.size()) + " < " +
                  std::to_string(std::max(kSampleSize, options.min_inliers));
     return res;
   }
-
   const double cos_thr = std::cos(options.inlier_angle);
-  const double cos2_thr = cos_thr * cos_thr;
-  const double sin2_thr = 1.0 - cos2_thr;
-
-  // Conditioning of the whole set, used by the minimal solver.
-  const Conditioner cc = makeConditioner(cur, valid);
-  const Conditioner ck = makeConditioner(key, valid);
-  std::vector<Eigen::Vector3d> cur_c(n, Eigen::Vector3d::Zero()), key_c(n, Eigen::Vector3d::Zero());
-  for (int i : valid) {
-    cur_c[i] = (cc.T * cur[i]).normalized();
-    key_c[i] = (ck.T * key[i]).normalized();
-  }
-
-  const PackedRays packed(cur, key, valid);
-  std::mt19937_64 rng(options.seed);
-  const std::uint64_t nv = valid.size();
-  Eigen::Matrix3d best_h = Eigen::Matrix3d::Zero();
-  double best_cost = std::numeric_limits<double>::infinity();
-  int best_inliers = 0;
-  int needed = options.max_iterations;
-  int iterations = 0;
-  int degenerate = 0;
-  const long max_degenerate = static_cast<long>(kMaxDegenerateFactor) * options.max_iterations;
-  std::array<int, 4> sample{};
-  std::array<Eigen::Vector3d, 4> sc, sk;
-  while (iterations < needed && degenerate < max_degenerate) {
-    // Four distinct indices.
-    for (int j = 0; j < kSampleSize; ++j) {
-      bool dup;
-      do {
-        sample[j] = valid[detail::uniformIndex(rng, nv)];
-        dup = false;
-        for (int q = 0; q < j; ++q) dup = dup || sample[q] == sample[j];
-      } while (dup);
-    }
-    for (int j = 0; j < kSampleSize; ++j) {
-      sc[j] = cur_c[sample[j]];
-      sk[j] = key_c[sample[j]];
-    }
-    Eigen::Matrix3d hc;
-    if (!solveMinimal(sc, sk, hc)) {
-      ++degenerate;
-      continue;
-    }
-    Eigen::Matrix3d h = cc.T_inv * hc * ck.T;
-    // Oriented constraint: the four sample rays must map with one sign.
-    int pos = 0;
-    for (int j = 0; j < kSampleSize; ++j) pos += cur[sample[j]].dot(h * key[sample[j]]) > 0.0 ? 1 : 0;
-    ++iterations;
-    if (pos != 0 && pos != kSampleSize) continue;
-    if (pos == 0) h = -h;
-    int sign = 1, inl = 0;
-    const double cost = scoreHypothesis(h, packed, sin2_thr, cos2_thr, sign, inl, best_cost);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best_h = sign > 0 ? h : Eigen::Matrix3d(-h);
-      best_inliers = inl;
-      needed = std::min(options.max_iterations,
-                        requiredIterations(static_cast<double>(inl) / static_cast<double>(nv), options.confidence,
-                                           options.max_iterations));
-    }
-  }
-  res.iterations = iterations;
-  if (best_inliers < kSampleSize) {
-    res.reason = iterations == 0 ? "every sample was degenerate (rays nearly on one great circle)"
-                                 : "no consistent homography found";
+  Thresholds thr;
+  thr.cos2 = cos_thr * cos_thr;
+  thr.sin2 = 1.0 - thr.cos2;
+  const PackedRays packed(p.cur, p.key, p.valid);
+  const Hypothesis best = ransac(p, packed, thr, options);
+  res.iterations = best.iterations;
+  if (best.inliers < kSampleSize) {
+    res.reason = best.iterations == 0 ? "every sample was degenerate (rays nearly on one great circle)"
+                                      : "no consistent homography found";
     return res;
   }
-
-  Eigen::Matrix3d h = best_h / best_h.norm();
-  std::vector<int> inl = selectInliers(h, cur, key, valid, cos2_thr);
-  int sign_unused = 1, count_unused = 0;
-  double cost = scoreHypothesis(h, packed, sin2_thr, cos2_thr, sign_unused, count_unused);
-  // Null-space gap of the DLT on `gap_set` (reused when the final inliers are that set).
-  double gap = 0.0;
-  bool have_gap = false;
-  std::vector<int> gap_set;
-  if (options.refine) {
-    for (int round = 0; round < kRefineRounds && inl.size() >= static_cast<std::size_t>(kSampleSize); ++round) {
-      // First round: normalized DLT on the RANSAC inliers; later rounds continue
-      // the angular refinement from the current estimate on the re-selected set.
-      Eigen::Matrix3d hr = h;
-      if (round == 0) {
-        double round_gap = 0.0;
-        if (!dltOnSet(cur, key, inl, hr, round_gap)) break;
-        gap = round_gap;
-        gap_set = inl;
-        have_gap = true;
-        orientSign(hr, cur, key, inl);
-      }
-      hr = refineLm(hr, cur, key, inl);
-      int sign = 1, count = 0;
-      const double c = scoreHypothesis(hr, packed, sin2_thr, cos2_thr, sign, count);
-      if (sign < 0) hr = -hr;
-      if (!(c <= cost) || !hr.allFinite()) break;  // not better: keep the previous estimate
-      h = hr;
-      cost = c;
-      std::vector<int> next = selectInliers(h, cur, key, valid, cos2_thr);
-      const bool same = next == inl;
-      inl = std::move(next);
-      if (same) break;
-    }
-  }
-
-  // Normalize det to +1 (keeping the oriented sign).
-  const double det = h.determinant();
-  if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) {
-    res.reason = "singular homography";
-    return res;
-  }
-  h /= std::cbrt(std::abs(det));
-  res.cHk = h;
-  res.num_inliers = static_cast<int>(inl.size());
-  double sum2 = 0.0;
-  for (int i : inl) {
-    res.inliers[i] = 1;
-    const double a = rayHomographyResidual(h, cur[i], key[i]);
-    sum2 += a * a;
-  }
-  res.rms_angle = inl.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(inl.size()));
-  res.spread = std::min(raySpread(cur, inl), raySpread(key, inl));
-  if (!have_gap || gap_set != inl) {
-    Eigen::Matrix3d unused;
-    have_gap = dltOnSet(cur, key, inl, unused, gap);
-  }
-  const bool gap_ok = have_gap && gap >= kMinNullGap;
-  res.well_conditioned = res.num_inliers >= options.min_inliers && res.spread >= options.min_spread && gap_ok;
-  if (res.num_inliers < options.min_inliers) {
-    res.reason = "too few inliers: " + std::to_string(res.num_inliers) + " < " + std::to_string(options.min_inliers);
-    return res;
-  }
-  if (det < 0.0) {
-    res.reason = "non-physical homography: negative determinant (views on opposite sides of the plane)";
-    return res;
-  }
-  res.ok = true;
+  Refined r = refine(best.h, p, packed, thr, options);
+  conclude(r, p, options, res);
   return res;
 }
 
