@@ -352,14 +352,14 @@ auto fields(const Wall& w) {
   return std::tie(a, b, height, thickness, material);
 }
 
+auto fields(const Light& l) {
+  const auto& [position, intensity, range] = l;
+  return std::tie(position, intensity, range);
+}
+
 auto fields(const HorizontalSurface& h) {
   const auto& [min, max, z, material] = h;
   return std::tie(min, max, z, material);
-}
-
-auto fields(const Poster& p) {
-  const auto& [center, facing, width, height, material] = p;
-  return std::tie(center, facing, width, height, material);
 }
 
 auto fields(const Box& b) {
@@ -367,14 +367,14 @@ auto fields(const Box& b) {
   return std::tie(center, size, yaw, material);
 }
 
-auto fields(const Light& l) {
-  const auto& [position, intensity, range] = l;
-  return std::tie(position, intensity, range);
-}
-
 auto fields(const Pose2D& p) {
   const auto& [x, y, yaw] = p;
   return std::tie(x, y, yaw);
+}
+
+auto fields(const Poster& p) {
+  const auto& [center, facing, width, height, material] = p;
+  return std::tie(center, facing, width, height, material);
 }
 
 auto fields(const World& w) {
