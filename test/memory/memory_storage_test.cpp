@@ -268,6 +268,21 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
   expectCorruption("wrong_type", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["key_images"][0]["id"] = "seven"; });
   }, {"memory.yaml", "key_images[0].id", "seven"});
+  expectCorruption("unknown_top_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["schema"] = 1; });
+  }, {"memory.yaml", "schema", "unknown field"});
+  expectCorruption("unknown_key_image_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["key_images"][1]["dk_estimate"] = true; });
+  }, {"memory.yaml", "key_images[1].dk_estimate", "unknown field"});
+  expectCorruption("unknown_descriptor_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["blur"] = 1.0; });
+  }, {"memory.yaml", "global_descriptor.blur", "unknown field"});
+  expectCorruption("unknown_junction_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["junctions"][0]["cost"] = 1; });
+  }, {"memory.yaml", "junctions[0].cost", "unknown field"});
+  expectCorruption("unknown_path_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["paths"][0]["keys"] = 1; });
+  }, {"memory.yaml", "paths[0].keys", "unknown field"});
   expectCorruption("missing_camera", [](const fs::path& d) { fs::remove(d / "camera.yaml"); }, {"camera.yaml"});
   expectCorruption("descriptor_shape", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["image_width"] = 16; });

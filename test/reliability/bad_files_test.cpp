@@ -220,6 +220,10 @@ TEST(BadFiles, VmnavCameraYaml) {
   expectBad(dir, "short_rotation.yaml", replaced(t, "[0, 0, 1,  -1, 0, 0,  0, -1, 0]", "[0, 0, 1]"), "rotation",
             loadCamera);
   expectBad(dir, "version.yaml", replaced(t, "vmnav_camera: 1", "vmnav_camera: 7"), "vmnav_camera", loadCamera);
+  // Unknown fields, at every level, are typos, not ignored.
+  expectBad(dir, "unknown_top.yaml", t + "focus: 3\n", "focus", loadCamera);
+  expectBad(dir, "unknown_intrinsics.yaml", replaced(t, "  gy: 421.5", "  fy: 421.5"), "intrinsics.fy", loadCamera);
+  expectBad(dir, "unknown_rmc.yaml", replaced(t, "  translation:", "  translatoin:"), "rMc.translatoin", loadCamera);
   expectBad(dir, "missing_ref.yaml", "vmnav_camera: 1\nintrinsics_file: no_such_calibration.xml\n", "", loadCamera);
   {
     // The message names the missing referenced file.
@@ -295,6 +299,31 @@ TEST(BadFiles, Paths) {
   expectBad(dir, "huge.yaml", replaced(t, "turn_radius: 0.8", "turn_radius: 1e308"), "", loadPathsFile);
   expectBad(dir, "one_waypoint.yaml", "paths:\n  - name: P\n    waypoints: [[0, 0]]\n", "waypoints", loadPathsFile);
   expectBad(dir, "no_paths.yaml", "something: else\n", "paths", loadPathsFile);
+}
+
+// ============================================================ shipped files
+
+TEST(BadFiles, EveryShippedFileLoads) {
+  // Unknown fields are errors: every file the project ships must still load.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(kShare / "cameras")) {
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(loadCameraRig(e.path().string()));
+    ++files;
+  }
+  for (const auto& e : fs::directory_iterator(kShare / "worlds")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(loadWorld(e.path().string()));
+    ++files;
+  }
+  for (const auto& e : fs::directory_iterator(kShare / "paths")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(loadPaths(e.path().string()));
+    ++files;
+  }
+  EXPECT_GE(files, 12);
 }
 
 // ==================================================================== memories
