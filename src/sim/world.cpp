@@ -203,18 +203,11 @@ void World::validate() const {
   if (!bad.empty()) throw InputError(source, "", "invalid world: " + bad);
 }
 
-World loadWorld(const std::string& path_or_name) {
-  const std::string path = resolveDataFile(path_or_name, "worlds", ".yaml");
-  const YamlFile f(path);
-  const YAML::Node& root = f.topLevelMap();
-  f.checkKeys(root, {"name", "ambient", "spawn", "textures", "defaults", "walls", "floor", "ceiling",
-                     "posters", "boxes", "lights"}, "");
-  World w;
-  w.source = path;
-  w.name = f.string(root, "name", "name", fs::path(path).stem().string());
-  const fs::path world_dir = fs::path(path).parent_path();
+namespace {
 
-  // Textures first: surfaces refer to them by name.
+/// The `textures` map (surfaces refer to them by name): appended to `w`, their
+/// names returned.
+std::set<std::string> readTextures(const YamlFile& f, const YAML::Node& root, const fs::path& world_dir, World& w) {
   const YAML::Node textures = f.require(root, "textures", "");
   f.expectMap(textures, "textures");
   std::set<std::string> names;
@@ -223,14 +216,19 @@ World loadWorld(const std::string& path_or_name) {
     if (!names.insert(name).second) f.fail(kv.first, "textures." + name, "declared twice");
     w.textures.push_back(readTexture(f, name, kv.second, world_dir));
   }
+  return names;
+}
 
+/// The `walls` list; returns their bounding box grown by 0.5 m (the default
+/// extent of the floor and ceiling), as (min, max).
+std::pair<Eigen::Vector2d, Eigen::Vector2d> readWalls(const YamlFile& f, const YAML::Node& root,
+                                                      const std::set<std::string>& names, World& w) {
   double wall_height = 2.5, wall_thickness = 0.1;
   if (const YAML::Node d = root["defaults"]) {
     f.checkKeys(d, {"wall_height", "wall_thickness"}, "defaults");
     if (d["wall_height"]) wall_height = f.positive(d["wall_height"], "defaults.wall_height");
     if (d["wall_thickness"]) wall_thickness = f.positive(d["wall_thickness"], "defaults.wall_thickness");
   }
-
   const YAML::Node walls = f.require(root, "walls", "");
   f.expectSequence(walls, "walls");
   Eigen::Vector2d bb_min(1e300, 1e300), bb_max(-1e300, -1e300);
@@ -251,23 +249,29 @@ World loadWorld(const std::string& path_or_name) {
   }
   if (w.walls.empty()) f.fail(walls, "walls", "at least one wall is required");
   const Eigen::Vector2d margin(0.5, 0.5);
-  bb_min -= margin;
-  bb_max += margin;
+  return {bb_min - margin, bb_max + margin};
+}
 
+/// The floor and the ceiling (`ceiling: none` for an open scene).
+void readFloorAndCeiling(const YamlFile& f, const YAML::Node& root, const std::set<std::string>& names,
+                         const std::pair<Eigen::Vector2d, Eigen::Vector2d>& bb, World& w) {
   double max_height = 0.0;
   for (const auto& wall : w.walls) max_height = std::max(max_height, wall.height);
-  w.floor = readHorizontal(f, f.require(root, "floor", ""), "floor", names, 0.0, bb_min, bb_max);
+  w.floor = readHorizontal(f, f.require(root, "floor", ""), "floor", names, 0.0, bb.first, bb.second);
   w.floor.z = 0.0;
   if (const YAML::Node c = root["ceiling"]) {
     if (c.IsScalar() && c.Scalar() == "none") {
       w.has_ceiling = false;
     } else {
-      w.ceiling = readHorizontal(f, c, "ceiling", names, max_height, bb_min, bb_max);
+      w.ceiling = readHorizontal(f, c, "ceiling", names, max_height, bb.first, bb.second);
     }
   } else {
     f.fail(root, "ceiling", "missing required field (use 'ceiling: none' for an open scene)");
   }
+}
 
+/// The optional `posters` and `boxes` lists.
+void readPostersAndBoxes(const YamlFile& f, const YAML::Node& root, const std::set<std::string>& names, World& w) {
   if (const YAML::Node posters = root["posters"]) {
     f.expectSequence(posters, "posters");
     for (std::size_t i = 0; i < posters.size(); ++i) {
@@ -302,6 +306,10 @@ World loadWorld(const std::string& path_or_name) {
       w.boxes.push_back(b);
     }
   }
+}
+
+/// The optional `lights` and `ambient`, then the required `spawn`.
+void readLightsAndSpawn(const YamlFile& f, const YAML::Node& root, World& w) {
   if (const YAML::Node lights = root["lights"]) {
     f.expectSequence(lights, "lights");
     for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -325,6 +333,24 @@ World loadWorld(const std::string& path_or_name) {
   w.spawn.x = f.number(f.require(spawn, "x", "spawn"), "spawn.x");
   w.spawn.y = f.number(f.require(spawn, "y", "spawn"), "spawn.y");
   w.spawn.yaw = f.number(spawn, "yaw_deg", "spawn.yaw_deg", 0.0) * kDeg;
+}
+
+}  // namespace
+
+World loadWorld(const std::string& path_or_name) {
+  const std::string path = resolveDataFile(path_or_name, "worlds", ".yaml");
+  const YamlFile f(path);
+  const YAML::Node& root = f.topLevelMap();
+  f.checkKeys(root, {"name", "ambient", "spawn", "textures", "defaults", "walls", "floor", "ceiling",
+                     "posters", "boxes", "lights"}, "");
+  World w;
+  w.source = path;
+  w.name = f.string(root, "name", "name", fs::path(path).stem().string());
+  const std::set<std::string> names = readTextures(f, root, fs::path(path).parent_path(), w);
+  const auto bb = readWalls(f, root, names, w);
+  readFloorAndCeiling(f, root, names, bb, w);
+  readPostersAndBoxes(f, root, names, w);
+  readLightsAndSpawn(f, root, w);
   w.validate();
   return w;
 }
