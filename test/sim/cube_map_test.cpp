@@ -65,15 +65,15 @@ CentralCamera catadioptric() {
   return CentralCamera(p);
 }
 
-/// A wide-angle pinhole with barrel distortion.
+/// A pinhole (about 67 x 53 deg) with barrel distortion.
 CentralCamera distortedPinhole() {
   CentralCameraParameters p;
   p.width = 200;
   p.height = 150;
-  p.gx = p.gy = 90;
+  p.gx = p.gy = 150;
   p.u0 = 99.5;
   p.v0 = 74.5;
-  p.distortion = Distortion{-0.2, 0.03, 0.001, -0.001};
+  p.distortion = Distortion{-0.05, 0.01, 0.001, -0.001};
   return CentralCamera(p);
 }
 

@@ -56,7 +56,7 @@ TEST(World, EqualityCoversEveryField) {
   EXPECT_FALSE(base != everyElement());
   using Change = std::function<void(World&)>;
   const auto material = [](std::function<Material&(World&)> of) {
-    return std::vector<Change>{[of](World& w) { of(w).texture = "ceiling"; },
+    return std::vector<Change>{[of](World& w) { of(w).texture += "x"; },
                                [of](World& w) { of(w).tile_width += 0.5; },
                                [of](World& w) { of(w).tile_height += 0.5; },
                                [of](World& w) { of(w).brightness *= 0.9; }};
