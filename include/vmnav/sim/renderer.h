@@ -96,8 +96,9 @@ class Renderer {
 };
 
 /// Renders one gray view of `world` from `wMc` with the rig's camera, without
-/// physics or image effects. Keeps a small per-thread cache of Renderers keyed by
-/// world content and camera, so repeated calls are fast.
+/// physics or image effects. Keeps a small per-thread cache of Renderers keyed on
+/// the world and the camera (their operator==, every field), so repeated calls are
+/// fast and a changed world or camera gets a renderer of its own.
 cv::Mat renderView(const World& world, const CameraRig& rig, const vpHomogeneousMatrix& wMc);
 /// Same, with the camera given directly.
 cv::Mat renderView(const World& world, const CentralCamera& camera, const vpHomogeneousMatrix& wMc);
