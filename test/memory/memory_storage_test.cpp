@@ -218,6 +218,9 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
     writeText(d / feat2, s);
   }, {"000002.bin", "checksum"});
   expectCorruption("missing_features", [&](const fs::path& d) { fs::remove(d / feat2); }, {"000002.bin", "missing"});
+}
+
+TEST_F(MemoryStorage, EachBadIndexValueGivesAClearError) {
   expectCorruption("duplicate_id", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["key_images"][2]["id"] = 1; });
   }, {"memory.yaml", "key_images[2].id", "duplicate", "1"});
@@ -268,6 +271,17 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
   expectCorruption("wrong_type", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["key_images"][0]["id"] = "seven"; });
   }, {"memory.yaml", "key_images[0].id", "seven"});
+  expectCorruption("missing_camera", [](const fs::path& d) { fs::remove(d / "camera.yaml"); }, {"camera.yaml"});
+  expectCorruption("descriptor_shape", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["image_width"] = 16; });
+  }, {"000000.bin", "global_descriptor", "768", "384"});
+  expectCorruption("bad_descriptor_option", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["blur_sigma"] = -1; });
+  }, {"memory.yaml", "blur_sigma"});
+  EXPECT_THROW(loadMemory((root_ / "does_not_exist").string()), InputError);
+}
+
+TEST_F(MemoryStorage, UnknownIndexFieldsAreErrors) {
   expectCorruption("unknown_top_field", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["schema"] = 1; });
   }, {"memory.yaml", "schema", "unknown field"});
@@ -283,14 +297,9 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
   expectCorruption("unknown_path_field", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["paths"][0]["keys"] = 1; });
   }, {"memory.yaml", "paths[0].keys", "unknown field"});
-  expectCorruption("missing_camera", [](const fs::path& d) { fs::remove(d / "camera.yaml"); }, {"camera.yaml"});
-  expectCorruption("descriptor_shape", [](const fs::path& d) {
-    editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["image_width"] = 16; });
-  }, {"000000.bin", "global_descriptor", "768", "384"});
-  expectCorruption("bad_descriptor_option", [](const fs::path& d) {
-    editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["blur_sigma"] = -1; });
-  }, {"memory.yaml", "blur_sigma"});
-  EXPECT_THROW(loadMemory((root_ / "does_not_exist").string()), InputError);
+  expectCorruption("unknown_document_field", [](const fs::path& d) {
+    writeText(d / "memory.yaml", readText(d / "memory.yaml") + "vmnav_extra: 1\n");
+  }, {"memory.yaml", "vmnav_extra", "unknown field"});
 }
 
 // Random byte damage of the index and of feature files: a clear error or a

@@ -50,18 +50,9 @@ World everyElement() {
   return w;
 }
 
-TEST(World, EqualityCoversEveryField) {
-  const World base = everyElement();
-  EXPECT_TRUE(base == everyElement());
-  EXPECT_FALSE(base != everyElement());
-  using Change = std::function<void(World&)>;
-  const auto material = [](std::function<Material&(World&)> of) {
-    return std::vector<Change>{[of](World& w) { of(w).texture += "x"; },
-                               [of](World& w) { of(w).tile_width += 0.5; },
-                               [of](World& w) { of(w).tile_height += 0.5; },
-                               [of](World& w) { of(w).brightness *= 0.9; }};
-  };
-  std::vector<Change> changes = {
+/// Changes of the world's own fields and of its first texture's, one field each.
+std::vector<std::function<void(World&)>> worldAndTextureChanges() {
+  return {
       [](World& w) { w.name += "x"; },
       [](World& w) { w.source += "x"; },
       [](World& w) { w.textures.push_back(w.textures[0]); },
@@ -79,6 +70,22 @@ TEST(World, EqualityCoversEveryField) {
       [](World& w) { w.textures[0].color_b[2] += 1; },
       [](World& w) { w.textures[0].feature_scale *= 2; },
       [](World& w) { w.textures[0].cells += 1; },
+  };
+}
+
+TEST(World, EqualityCoversEveryField) {
+  const World base = everyElement();
+  EXPECT_TRUE(base == everyElement());
+  EXPECT_FALSE(base != everyElement());
+  using Change = std::function<void(World&)>;
+  const auto material = [](std::function<Material&(World&)> of) {
+    return std::vector<Change>{[of](World& w) { of(w).texture += "x"; },
+                               [of](World& w) { of(w).tile_width += 0.5; },
+                               [of](World& w) { of(w).tile_height += 0.5; },
+                               [of](World& w) { of(w).brightness *= 0.9; }};
+  };
+  std::vector<Change> changes = worldAndTextureChanges();
+  const std::vector<Change> more = {
       [](World& w) { w.walls.pop_back(); },
       [](World& w) { w.walls[0].a.x() += 0.1; },
       [](World& w) { w.walls[0].a.y() += 0.1; },
@@ -118,6 +125,7 @@ TEST(World, EqualityCoversEveryField) {
       [](World& w) { w.spawn.y += 0.1; },
       [](World& w) { w.spawn.yaw += 0.1; },
   };
+  changes.insert(changes.end(), more.begin(), more.end());
   for (auto of : std::vector<std::function<Material&(World&)>>{
            [](World& w) -> Material& { return w.walls[0].material; },
            [](World& w) -> Material& { return w.floor.material; },
