@@ -218,6 +218,9 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
     writeText(d / feat2, s);
   }, {"000002.bin", "checksum"});
   expectCorruption("missing_features", [&](const fs::path& d) { fs::remove(d / feat2); }, {"000002.bin", "missing"});
+}
+
+TEST_F(MemoryStorage, EachBadIndexValueGivesAClearError) {
   expectCorruption("duplicate_id", [](const fs::path& d) {
     editIndex(d, [](YAML::Node& r) { r["key_images"][2]["id"] = 1; });
   }, {"memory.yaml", "key_images[2].id", "duplicate", "1"});
@@ -276,6 +279,27 @@ TEST_F(MemoryStorage, EachCorruptionGivesAClearError) {
     editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["blur_sigma"] = -1; });
   }, {"memory.yaml", "blur_sigma"});
   EXPECT_THROW(loadMemory((root_ / "does_not_exist").string()), InputError);
+}
+
+TEST_F(MemoryStorage, UnknownIndexFieldsAreErrors) {
+  expectCorruption("unknown_top_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["schema"] = 1; });
+  }, {"memory.yaml", "schema", "unknown field"});
+  expectCorruption("unknown_key_image_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["key_images"][1]["dk_estimate"] = true; });
+  }, {"memory.yaml", "key_images[1].dk_estimate", "unknown field"});
+  expectCorruption("unknown_descriptor_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["global_descriptor"]["blur"] = 1.0; });
+  }, {"memory.yaml", "global_descriptor.blur", "unknown field"});
+  expectCorruption("unknown_junction_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["junctions"][0]["cost"] = 1; });
+  }, {"memory.yaml", "junctions[0].cost", "unknown field"});
+  expectCorruption("unknown_path_field", [](const fs::path& d) {
+    editIndex(d, [](YAML::Node& r) { r["paths"][0]["keys"] = 1; });
+  }, {"memory.yaml", "paths[0].keys", "unknown field"});
+  expectCorruption("unknown_document_field", [](const fs::path& d) {
+    writeText(d / "memory.yaml", readText(d / "memory.yaml") + "vmnav_extra: 1\n");
+  }, {"memory.yaml", "vmnav_extra", "unknown field"});
 }
 
 // Random byte damage of the index and of feature files: a clear error or a
