@@ -10,14 +10,17 @@ MissionLogWriter::MissionLogWriter(const std::string& path) : path_(path), out_(
   if (!out_) throw InputError(path, "", "cannot write log file");
   out_ << "time_s,frame,phase,target_key,route_pos,correspondences,inliers,estimate_ok,s_est_m,y_est_m,"
           "theta_est_rad,v_mps,omega_radps,switched,dropped,event,frame_ms,s_true_m,y_true_m,theta_true_rad,"
-          "x_true_m,y_world_true_m,yaw_true_rad,lateral_error_true_m\n";
+          "x_true_m,y_world_true_m,yaw_true_rad,lateral_error_true_m,decided_by\n";
   out_ << std::setprecision(9);
 }
 
 void MissionLogWriter::write(const NavigationStepReport& r, const LogTruth& truth) {
-  std::string event = r.event;
-  for (char& c : event)
-    if (c == ',' || c == '\n' || c == '"') c = ';';
+  auto cell = [](std::string text) {
+    for (char& c : text)
+      if (c == ',' || c == '\n' || c == '"') c = ';';
+    return text;
+  };
+  const std::string event = cell(r.event);
   out_ << r.timestamp << ',' << r.frame_index << ',' << toString(r.phase) << ',' << r.target_key << ','
        << r.route_position << ',' << r.correspondences << ',' << r.inliers << ',' << (r.estimate_ok ? 1 : 0) << ',';
   if (r.estimate_ok)
@@ -35,7 +38,7 @@ void MissionLogWriter::write(const NavigationStepReport& r, const LogTruth& trut
   else
     out_ << ",,,";
   if (truth.lateral) out_ << *truth.lateral;
-  out_ << '\n';
+  out_ << ',' << cell(r.decided_by) << '\n';
 }
 
 void MissionLogWriter::close() {

@@ -183,6 +183,34 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
   out.num_inliers = countInliers(best, &out.inliers, &sum);
   out.rms_angle = out.num_inliers > 0 ? std::sqrt(sum / out.num_inliers) : 0.0;
   out.state = {best.x(), best.y(), best.z()};
+  // The covariance of the fit: (J^T J)^-1 scaled by the residual variance per
+  // component (each residual, pred x meas, has two degrees of freedom).
+  if (out.num_inliers >= 4) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    double rr = 0;
+    for (std::size_t i : idx) {
+      if (!out.inliers[i]) continue;
+      const Eigen::Vector3d r0 = predictedRay(pk[i], best, f).cross(cur_unit[i]);
+      Eigen::Matrix3d J;
+      for (int k = 0; k < 3; ++k) {
+        Eigen::Vector3d xe = best;
+        xe(k) += 1e-6;
+        J.col(k) = (predictedRay(pk[i], xe, f).cross(cur_unit[i]) - r0) / 1e-6;
+      }
+      JtJ += J.transpose() * J;
+      rr += r0.squaredNorm();
+    }
+    const double variance = rr / (2.0 * out.num_inliers - 3.0);
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(JtJ);
+    if (lu.isInvertible()) {
+      const Eigen::Matrix3d cov = variance * lu.inverse();
+      if (cov.allFinite() && cov.diagonal().minCoeff() >= 0) {
+        out.std_s = std::sqrt(cov(0, 0));
+        out.std_y = std::sqrt(cov(1, 1));
+        out.std_theta = std::sqrt(cov(2, 2));
+      }
+    }
+  }
   if (out.num_inliers < needed) {
     out.reason = std::to_string(out.num_inliers) + " floor inliers of " + std::to_string(idx.size()) +
                  " (need " + std::to_string(needed) + ")";

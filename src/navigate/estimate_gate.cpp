@@ -35,13 +35,18 @@ double EstimateGate::jumpTolerance(const GateContext& context) const {
 GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext& context) {
   GateDecision d;
   if (options_.enabled) {
+    d.decided_by = "gate";
     const double jump = jumpTolerance(context);
     // A rejected estimate counts towards overriding the gates only with the
     // others of its family, those whose offset from the reference agrees with
     // its own: a wrong plane or decomposition is rarely consistent from frame
     // to frame, a genuine change of the state (or a drifted prediction) is.
     auto rejects = [&](const PlanarState& reference, const char* why) {
-      if (rejected_.add(estimate, reference, jump, options_.max_heading_jump, context.may_override)) return false;
+      if (rejected_.add(estimate, reference, jump, options_.max_heading_jump, context.may_override)) {
+        d.overridden = true;
+        d.decided_by = "gate_override";
+        return false;
+      }
       d.accepted = false;
       d.reason = why;
       return true;
@@ -64,6 +69,14 @@ GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext&
                        std::abs(std::remainder(estimate.theta - p.theta, 2 * M_PI)) >
                            options_.max_prediction_heading_gap;
       if (off && rejects(p, "disagrees with the odometric prediction")) return d;
+    }
+    // Nothing to compare with (docs/design.md §2.10.3, measure or defer): the
+    // gates cannot tell a wrong estimate from a right one and defer to it.
+    if (!has_last_ && !(context.prediction && context.prediction_gate)) {
+      d.deferred = true;
+      d.decided_by = "gate_deferred";
+      d.reason = context.prediction ? "no prior: the prediction gate is off for this law"
+                                    : "no prior: the first estimate on the target, without an odometric prediction";
     }
   }
   accept(estimate);

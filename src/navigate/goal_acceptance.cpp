@@ -72,6 +72,8 @@ void GoalAcceptanceOptions::validate() const {
   e.require(std::isfinite(max_floor_shift) && max_floor_shift >= 0, "max_floor_shift", max_floor_shift,
             ">= 0 m, 0: off");
   e.require(min_floor_patches >= 1, "min_floor_patches", min_floor_patches, ">= 1");
+  e.require(std::isfinite(max_floor_uncertainty) && max_floor_uncertainty > 0 && max_floor_uncertainty <= 1,
+            "max_floor_uncertainty", max_floor_uncertainty, "in (0, 1]");
   e.require(retries >= 0, "retries", retries, ">= 0");
   e.require(std::isfinite(retreat_distance) && retreat_distance > 0 && retreat_distance <= 2, "retreat_distance",
             retreat_distance, "in (0, 2] m");
@@ -112,40 +114,87 @@ void GoalAcceptance::observe(const Correspondences& pairs, const cv::Mat& view) 
   }
 }
 
+std::string toString(CheckOutcome outcome) {
+  switch (outcome) {
+    case CheckOutcome::kOff: return "off";
+    case CheckOutcome::kAgrees: return "agrees";
+    case CheckOutcome::kDisagrees: return "disagrees";
+    case CheckOutcome::kDeferred: return "deferred";
+  }
+  return "off";
+}
+
+std::string GoalVerdict::decidedBy() const {
+  if (floor == CheckOutcome::kDisagrees) return "floor_check";
+  if (image == CheckOutcome::kDisagrees) return "image_check";
+  if (!within) return "estimate";
+  if (floor == CheckOutcome::kAgrees) return "floor_check";
+  if (floor == CheckOutcome::kDeferred) return "floor_check_deferred";
+  return "estimate";
+}
+
 GoalVerdict GoalAcceptance::check(const PlanarState& state) {
   GoalVerdict v;
   floor_found_ = -1;
   floor_shift_ = -1.0;
   if (!options_.enabled) {
     v.accepted = true;
+    v.within = true;
+    last_ = v;
     return v;
   }
-  const bool within = std::abs(state.s) <= options_.longitudinal_tolerance &&
-                      std::abs(state.y) <= options_.lateral_tolerance;
-  const bool image_agrees = options_.max_image_shift <= 0 || off_floor_pairs_ < 8 ||
-                            off_floor_shift_ <= options_.max_image_shift;
+  v.within = std::abs(state.s) <= options_.longitudinal_tolerance && std::abs(state.y) <= options_.lateral_tolerance;
+  if (options_.max_image_shift > 0) {
+    if (off_floor_pairs_ < 8) {
+      // Too few pairs off the floor to judge (docs/design.md §2.10.6): defer.
+      v.image = CheckOutcome::kDeferred;
+      v.deferred = "image check: " + std::to_string(off_floor_pairs_) + " pairs off the floor (fewer than 8)";
+    } else {
+      v.image = off_floor_shift_ <= options_.max_image_shift ? CheckOutcome::kAgrees : CheckOutcome::kDisagrees;
+    }
+  }
   // Always checked: its registration corrects an estimate locked on a wrong prediction.
-  const bool floor_agrees = floorAgrees(v);
-  v.accepted = within && image_agrees && floor_agrees;
+  v.floor = floorCheck(v);
+  v.accepted = v.within && v.image != CheckOutcome::kDisagrees && v.floor != CheckOutcome::kDisagrees;
+  last_ = v;
   return v;
 }
 
-bool GoalAcceptance::floorAgrees(GoalVerdict& verdict) {
+CheckOutcome GoalAcceptance::floorCheck(GoalVerdict& verdict) {
   floor_found_ = 0;
+  if (options_.max_floor_shift <= 0) return CheckOutcome::kOff;
+  // Measure or defer (docs/design.md §2.10.6): every condition below is the
+  // measurement's own quality, not a property of a world.
+  auto defer = [&verdict](const std::string& why) {
+    verdict.deferred += (verdict.deferred.empty() ? "" : "; ") + ("floor check: " + why);
+    return CheckOutcome::kDeferred;
+  };
   const int n = static_cast<int>(goal_floor_px_.size());
-  if (options_.max_floor_shift <= 0 || n < options_.min_floor_patches || view_.empty() || !goal_) return true;
+  const std::string min_patches = std::to_string(options_.min_floor_patches);
+  if (!goal_ || view_.empty()) return defer("no view");
+  if (n < options_.min_floor_patches)
+    return defer("the goal key image has " + std::to_string(n) + " floor features (fewer than " + min_patches + ")");
   const FloorShift shift = floorShiftFromKey(goal_->image, goal_floor_px_, view_, rig_, floor_min_depression_,
                                              options_.patches, registration_);
   floor_found_ = shift.found;
   floor_shift_ = shift.median_m;
-  const bool agrees = 2 * shift.found >= n && shift.median_m <= options_.max_floor_shift;
-  if (!agrees && shift.motion.ok) {
-    // The estimates were locked on a wrong prediction (the guided floor points
-    // follow it): the state measured without one replaces them.
-    verdict.registered = true;
-    verdict.registration = shift.motion.state;
-  }
-  return agrees;
+  const std::string found = std::to_string(shift.found) + " of " + std::to_string(n) + " floor patches found";
+  // Too few patches found (a grain-free floor, a floor out of view): no measurement.
+  if (shift.found < options_.min_floor_patches) return defer(found + " (fewer than " + min_patches + ")");
+  // The found patches do not move as one floor at the calibrated height (wrong
+  // matches, points off the floor, a floor elsewhere): no measurement either.
+  if (!shift.motion.ok) return defer(found + ", they do not register as one floor motion (" + shift.motion.reason + ")");
+  // A registration too uncertain for the tolerance cannot tell the goal pose
+  // from one off it.
+  const double sigma = std::max(shift.motion.std_s, shift.motion.std_y);
+  if (shift.motion.std_s < 0 || sigma > options_.max_floor_uncertainty * options_.max_floor_shift)
+    return defer(found + ", registration too uncertain (+-" + formatValue(sigma) + " m)");
+  if (shift.median_m <= options_.max_floor_shift) return CheckOutcome::kAgrees;
+  // Measured and disagrees: the estimates were locked on a wrong prediction (the
+  // guided floor points follow it); the state measured without one replaces them.
+  verdict.registered = true;
+  verdict.registration = shift.motion.state;
+  return CheckOutcome::kDisagrees;
 }
 
 std::string GoalAcceptance::describe(const PlanarState& state) const {
@@ -154,6 +203,7 @@ std::string GoalAcceptance::describe(const PlanarState& state) const {
   if (!goal_floor_px_.empty() && options_.max_floor_shift > 0 && floor_found_ >= 0)
     off += ", floor patches found " + std::to_string(floor_found_) + " of " + std::to_string(goal_floor_px_.size()) +
            (floor_shift_ >= 0 ? ", moved " + formatValue(floor_shift_) + " m" : std::string());
+  if (!last_.deferred.empty()) off += "; deferred to the estimate: " + last_.deferred;
   return off;
 }
 

@@ -23,6 +23,7 @@ std::string toString(NavigationPhase phase) {
     case NavigationPhase::kFollowing: return "following";
     case NavigationPhase::kAligning: return "aligning";
     case NavigationPhase::kRetreating: return "retreating";
+    case NavigationPhase::kRegaining: return "regaining";
     case NavigationPhase::kRelocalizing: return "relocalizing";
     case NavigationPhase::kGoalReached: return "goal_reached";
     case NavigationPhase::kFailed: return "failed";

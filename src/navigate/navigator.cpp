@@ -56,7 +56,8 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
       blocked(o.blocked),
       law(makeRouteLaw(o)),
       retreat(withConvergence(o.control, o.goal.retreat_convergence_distance), o.goal.retreat_distance),
-      turn(o.align) {
+      turn(o.align),
+      regain(o.regain) {
   source = s ? std::move(s) : makeSource(o, r.camera);
   localizer = std::make_unique<Localizer>(m, o.localizer);
 }
@@ -124,7 +125,8 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
 
 void Navigator::Impl::finishFrame(NavigationStepReport& report, double dt) {
   report.phase = phase;
-  if (guide_floor && reckoning.valid() && !finished()) guideOnFloor();
+  const bool predicted = reckoning.valid() || (phase == NavigationPhase::kRegaining && regain.active());
+  if (guide_floor && predicted && !finished()) guideOnFloor();
   if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) report.command = stopCommand();
   if (!finished()) {
     const auto why = blocked.update(report.timestamp, dt, report.target_key,
@@ -154,9 +156,17 @@ bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry,
     follower.startTravel(odometry);
     return true;
   }
-  if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout)
-    stopWith(phase == NavigationPhase::kLocalizing ? StopReason::kNotLocalized : StopReason::kLost, report,
-             "no key image found for " + formatValue(options.relocalize_timeout) + " s");
+  if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout) {
+    const std::string limit = "no key image found for " + formatValue(options.relocalize_timeout) + " s";
+    if (phase == NavigationPhase::kLocalizing) {
+      stopWith(StopReason::kNotLocalized, report, limit);
+    } else if (!report.dropped_frame && deferToGoalEstimate(frame.image, limit, report)) {
+      return false;
+    } else {
+      stopWith(StopReason::kLost, report, limit);
+      appendDecision(report, "relocalization_limit");
+    }
+  }
   return false;
 }
 
@@ -197,7 +207,7 @@ ControlOutput Navigator::Impl::approachCommand(const PlanarState& state, double 
   in.state = state;
   in.final_target = final_target;
   in.dt = dt;
-  in.curvature = final_target && goal_check.attempts() > 0 ? 0.0 : follower.curvature();
+  in.curvature = final_target && (goal_check.attempts() > 0 || regained) ? 0.0 : follower.curvature();
   if (final_target && phase == NavigationPhase::kRetreating) return retreat.steer(in);
   in.convergence_distance = target_convergence;
   return law->steer(in);
@@ -205,6 +215,11 @@ ControlOutput Navigator::Impl::approachCommand(const PlanarState& state, double 
 
 void Navigator::Impl::followStep(const Frame& frame, const Odometry& odometry, double dt,
                                  NavigationStepReport& report) {
+  odometry_now = odometry;
+  if (phase == NavigationPhase::kRegaining) {
+    regainStep(frame, odometry, dt, report);
+    return;
+  }
   if (report.dropped_frame) {
     const bool hold = frame.timestamp - last_estimate_time <= options.hold_time;
     report.command = hold ? last_command : stopCommand();
@@ -236,7 +251,7 @@ void Navigator::Impl::followStep(const Frame& frame, const Odometry& odometry, d
     estimateStep(odometry, dt, report);
     return;
   }
-  noEstimateStep(report);
+  noEstimateStep(frame.image, report);
 }
 
 bool Navigator::Impl::advanceTargets(bool ok, const Frame& frame, const Odometry& odometry,
@@ -349,7 +364,7 @@ void Navigator::Impl::estimateStep(const Odometry& odometry, double dt, Navigati
   last_command = report.command;
 }
 
-void Navigator::Impl::noEstimateStep(NavigationStepReport& report) {
+void Navigator::Impl::noEstimateStep(const cv::Mat& image, NavigationStepReport& report) {
   const double since = report.timestamp - last_estimate_time;
   if (since <= options.hold_time) {
     report.command = last_command;
@@ -360,8 +375,19 @@ void Navigator::Impl::noEstimateStep(NavigationStepReport& report) {
     if (report.event.empty()) report.event = "no estimate: holding still";
     return;
   }
+  // Lost on or near the goal: move to see it again rather than hold still
+  // (docs/design.md §2.10.14).
+  if (startRegain(report)) return;
+  relocalizeOrGiveUp(image, report);
+}
+
+void Navigator::Impl::relocalizeOrGiveUp(const cv::Mat& image, NavigationStepReport& report) {
+  report.command = stopCommand();
   if (relocalizations >= options.max_relocalizations) {
-    stopWith(StopReason::kLost, report, "tracking lost, relocalization budget exhausted");
+    const std::string limit = "tracking lost, relocalization budget exhausted";
+    if (!image.empty() && deferToGoalEstimate(image, limit, report)) return;
+    stopWith(StopReason::kLost, report, limit);
+    appendDecision(report, "relocalization_limit");
     return;
   }
   ++relocalizations;

@@ -16,7 +16,7 @@ void Navigator::Impl::onGoalStop(const PlanarState& state, double time, Navigati
   // estimate locked off the truth), can only run after it.
   if (options.align.tolerance <= 0) {
     PlanarState checked = state;
-    if (!goalAccepted(checked)) {
+    if (!goalAccepted(checked, report)) {
       retryOrMiss(checked, report);
       return;
     }
@@ -26,8 +26,9 @@ void Navigator::Impl::onGoalStop(const PlanarState& state, double time, Navigati
   alignStep(true, time, report);
 }
 
-bool Navigator::Impl::goalAccepted(PlanarState& state) {
+bool Navigator::Impl::goalAccepted(PlanarState& state, NavigationStepReport& report) {
   const GoalVerdict verdict = goal_check.check(state);
+  appendDecision(report, verdict.decidedBy());
   if (verdict.registered) {
     // The estimates were locked on a wrong prediction (the guided floor points
     // follow it): restart the prediction and the gates from the state the floor
@@ -35,33 +36,135 @@ bool Navigator::Impl::goalAccepted(PlanarState& state) {
     reckoning.restart(verdict.registration);
     gate.accept(verdict.registration);
     state = verdict.registration;
+    has_goal_estimate = true;
+    goal_estimate = verdict.registration;
+    goal_estimate_odometry = odometry_now;
   }
   return verdict.accepted;
+}
+
+std::string Navigator::Impl::reachedEvent(const std::string& what) const {
+  const std::string& deferred = goal_check.lastVerdict().deferred;
+  return deferred.empty() ? what : what + " (deferred to the estimate: " + deferred + ")";
+}
+
+PlanarState Navigator::Impl::carriedGoalEstimate() const {
+  DeadReckoning carry;
+  carry.measured(goal_estimate, goal_estimate_odometry, 0.0);
+  carry.propagate(odometry_now);
+  return carry.predicted();
+}
+
+bool Navigator::Impl::startRegain(NavigationStepReport& report) {
+  if (!finalTarget() || !has_goal_estimate || !visualProgress() || deferred_goal) return false;
+  const PlanarState at = carriedGoalEstimate();
+  if (!regain.mayStart(at)) return false;
+  regain.start(at, odometry_now);
+  phase = NavigationPhase::kRegaining;
+  law->reset();
+  retreat.reset();
+  report.phase = phase;
+  report.command = regain.step(odometry_now);
+  last_command = report.command;
+  report.event = "no estimate on the goal (last estimate carried by odometry: s = " + formatValue(at.s) +
+                 " m, y = " + formatValue(at.y) + " m): regaining a view, attempt " +
+                 std::to_string(regain.attempts()) + " of " + std::to_string(options.regain.max_attempts);
+  return true;
+}
+
+void Navigator::Impl::regainStep(const Frame& frame, const Odometry& odometry, double dt,
+                                 NavigationStepReport& report) {
+  report.target_key = follower.targetKey();
+  report.route_position = follower.position();
+  const bool ok = !report.dropped_frame && measure(frame.image, odometry, report);
+  if (ok) {
+    // A view of the goal again: approach it along its axis, as after a retreat.
+    const std::string how = regain.describe();
+    regain.stop();
+    regained = true;
+    phase = NavigationPhase::kFollowing;
+    law->reset();
+    updatePrediction(true, odometry, frame.timestamp, report.state);
+    last_estimate_time = frame.timestamp;
+    lost_since = -1;
+    appendEvent(report, "view of the goal regained (" + how + "): approaching it again");
+    estimateStep(odometry, dt, report);
+    return;
+  }
+  report.command = regain.step(odometry);
+  last_command = report.command;
+  if (!regain.failed()) {
+    if (report.event.empty()) report.event = "regaining a view of the goal: " + toString(regain.stage());
+    return;
+  }
+  // Every stage done, back at the start pose, and still no estimate: stop and
+  // relocalize as without the manoeuvre (the relocalization limit then decides).
+  const std::string how = regain.describe();
+  regain.stop();
+  phase = NavigationPhase::kFollowing;
+  appendDecision(report, "regain_view");
+  relocalizeOrGiveUp(report.dropped_frame ? cv::Mat() : frame.image, report);
+  report.event = "no view of the goal regained (" + how + "); " + report.event;
+}
+
+bool Navigator::Impl::deferToGoalEstimate(const cv::Mat& image, const std::string& limit,
+                                          NavigationStepReport& report) {
+  if (!options.goal.enabled || !has_goal_estimate || deferred_goal) return false;
+  const PlanarState at = carriedGoalEstimate();
+  if (std::abs(at.s) > options.goal.longitudinal_tolerance || std::abs(at.y) > options.goal.lateral_tolerance)
+    return false;
+  // The relocalization limit cannot tell a robot lost whose last estimate puts
+  // it on the goal (docs/design.md §2.10.14): the goal is decided on that
+  // estimate, carried by odometry, after the in-place turn on it; the checks
+  // that can measure on this view still veto.
+  deferred_goal = true;
+  goal_check.observe(Correspondences{}, image);
+  appendDecision(report, "relocalization_limit_deferred");
+  phase = NavigationPhase::kAligning;
+  report.phase = phase;
+  align_start = report.timestamp;
+  law->reset();
+  report.command = {0.0, 0.0};
+  last_command = report.command;
+  report.event = limit + ", but the last estimate on the goal (carried by odometry: s = " + formatValue(at.s) +
+                 " m, y = " + formatValue(at.y) + " m, theta = " + formatValue(at.theta) +
+                 " rad) is within the goal tolerances: the goal is decided on it";
+  return true;
 }
 
 void Navigator::Impl::alignStep(bool measured, double time, NavigationStepReport& report) {
   report.target_key = follower.targetKey();
   report.route_position = follower.position();
   // The heading error from this frame's estimate, else predicted with odometry
-  // (to keep turning); the goal is declared on a visual estimate only.
-  const bool known = measured || reckoning.valid();
-  const double theta = measured ? report.state.theta : reckoning.predicted().theta;
+  // (to keep turning); the goal is declared on a visual estimate only, or, when
+  // the relocalization limit deferred, on the last one carried by odometry.
+  const bool on_carried = deferred_goal && !measured;
+  const bool known = measured || on_carried || reckoning.valid();
+  const PlanarState carried = on_carried ? carriedGoalEstimate() : PlanarState{};
+  const double theta = measured ? report.state.theta : on_carried ? carried.theta : reckoning.predicted().theta;
   const double tolerance = options.align.tolerance;
-  if (measured && (tolerance <= 0 || std::abs(theta) <= tolerance)) {
+  if ((measured || on_carried) && (tolerance <= 0 || std::abs(theta) <= tolerance)) {
     // The camera is not on the rotation axis: the turn moved it a little.
-    PlanarState checked = report.state;
-    if (!goalAccepted(checked)) {
+    PlanarState checked = measured ? report.state : carried;
+    if (!goalAccepted(checked, report)) {
+      if (on_carried) {
+        stopWith(StopReason::kGoalMissed, report,
+                 "the last estimate on the goal is refused by the goal checks (" + goal_check.describe(checked) + ")");
+        return;
+      }
       retryOrMiss(checked, report);
       return;
     }
-    stopWith(StopReason::kGoalReached, report, "goal key image reached");
+    stopWith(StopReason::kGoalReached, report,
+             reachedEvent(on_carried ? "goal key image reached on the last estimate, carried by odometry"
+                                     : "goal key image reached"));
     return;
   }
   if (time - align_start > options.align.timeout) {
     PlanarState checked = report.state;
-    if (measured && goalAccepted(checked)) {
+    if (measured && goalAccepted(checked, report)) {
       stopWith(StopReason::kGoalReached, report,
-               "goal key image reached; heading alignment timed out at " + formatValue(theta) + " rad");
+               reachedEvent("goal key image reached; heading alignment timed out at " + formatValue(theta) + " rad"));
     } else {
       stopWith(StopReason::kGoalMissed, report,
                "heading alignment on the goal timed out " +
@@ -69,6 +172,8 @@ void Navigator::Impl::alignStep(bool measured, double time, NavigationStepReport
     }
     return;
   }
+  // No estimate for lost_timeout on the goal: move to see it again (docs/design.md §2.10.14).
+  if (!known && startRegain(report)) return;
   if (!known || !std::isfinite(theta) || tolerance <= 0) {
     report.command = {0.0, 0.0};  // wait for a visual estimate
     if (report.event.empty()) report.event = "on the goal: waiting for a visual estimate";

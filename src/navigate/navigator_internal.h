@@ -17,6 +17,7 @@
 #include "vmnav/navigate/goal_acceptance.h"
 #include "vmnav/navigate/key_state_estimator.h"
 #include "vmnav/navigate/navigator.h"
+#include "vmnav/navigate/regain_view.h"
 #include "vmnav/navigate/route_follower.h"
 #include "vmnav/tracking/correspondences.h"
 
@@ -25,6 +26,11 @@ namespace vmnav {
 /// Appends `what` to the report's event, "; "-separated.
 inline void appendEvent(NavigationStepReport& report, const std::string& what) {
   report.event += (report.event.empty() ? "" : "; ") + what;
+}
+
+/// Appends the check that decided, `who`, to the report's decided_by, "; "-separated.
+inline void appendDecision(NavigationStepReport& report, const std::string& who) {
+  report.decided_by += (report.decided_by.empty() ? "" : "; ") + who;
 }
 
 struct Navigator::Impl {
@@ -46,8 +52,17 @@ struct Navigator::Impl {
   void deadReckonStep(double dt, NavigationStepReport& report);
   /// Steering on this frame's estimate.
   void estimateStep(const Odometry& odometry, double dt, NavigationStepReport& report);
-  /// No estimate and no prediction to steer on: hold, stop, or relocalize.
-  void noEstimateStep(NavigationStepReport& report);
+  /// No estimate and no prediction to steer on: hold, stop, regain a view of
+  /// the goal, or relocalize; `image` is this frame's.
+  void noEstimateStep(const cv::Mat& image, NavigationStepReport& report);
+  /// Lost: stop and relocalize, or, with the relocalization budget spent, defer
+  /// to the last estimate on the goal or stop with kLost.
+  void relocalizeOrGiveUp(const cv::Mat& image, NavigationStepReport& report);
+  /// The relocalization limit is reached (`limit` says which): when the last
+  /// estimate on the goal, carried by odometry, is within the goal tolerances
+  /// the limit cannot tell the robot is lost and defers to that estimate (the
+  /// goal decision is taken on it); true when it did.
+  bool deferToGoalEstimate(const cv::Mat& image, const std::string& limit, NavigationStepReport& report);
   bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
   void setTarget(int position);
   /// Tracks the target in `image` and estimates the state; true when accepted.
@@ -63,13 +78,24 @@ struct Navigator::Impl {
   void finishFrame(NavigationStepReport& report, double dt);
 
   // --- the goal key image (navigator_goal.cpp) ---
+  /// Starts regaining a view of the goal (departure `regain_view`) when the last
+  /// estimate on the goal, carried by odometry, is near it; true when started.
+  bool startRegain(NavigationStepReport& report);
+  /// One frame of the regaining phase.
+  void regainStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
+  /// The last estimate on the goal key image carried by odometry to now
+  /// (meaningful when has_goal_estimate).
+  PlanarState carriedGoalEstimate() const;
   /// Stopped on the goal with the estimate `state`.
   void onGoalStop(const PlanarState& state, double time, NavigationStepReport& report);
   /// One frame of the in-place turn.
   void alignStep(bool measured, double time, NavigationStepReport& report);
   /// GoalAcceptance::check() on `state`, applying a floor registration to the
-  /// prediction and the gates; `state` becomes the registered one when there is one.
-  bool goalAccepted(PlanarState& state);
+  /// prediction and the gates; `state` becomes the registered one when there is
+  /// one; the deciding check goes to the report's decided_by.
+  bool goalAccepted(PlanarState& state, NavigationStepReport& report);
+  /// `what`, with why the goal checks that could not measure deferred.
+  std::string reachedEvent(const std::string& what) const;
   /// Starts a retreat (retries left) or stops with kGoalMissed.
   void retryOrMiss(const PlanarState& state, NavigationStepReport& report);
 
@@ -92,6 +118,7 @@ struct Navigator::Impl {
   std::unique_ptr<SteeringLaw> law;  // along the route and on the approach of the goal
   RetreatLaw retreat;                // backing up from the goal
   InPlaceTurn turn;                  // on the goal
+  RegainView regain;                 // lost on or near the goal
 
   // --- the mission ---
   int goal = -1;
@@ -109,6 +136,14 @@ struct Navigator::Impl {
   bool guide_floor = false;
   double median_bearing = 0.0;       // (rad) of this frame's estimate
   bool bearing_ok = false;
+  Odometry odometry_now;             // this frame's odometry
+  // The last estimate on the goal key image (or its floor registration), with
+  // the odometry of its frame; forgotten when a target other than the goal is set.
+  bool has_goal_estimate = false;
+  PlanarState goal_estimate;
+  Odometry goal_estimate_odometry;
+  bool regained = false;       // a view of the goal was regained: approach it along its axis
+  bool deferred_goal = false;  // the relocalization limit deferred: the goal decided on goal_estimate
 };
 
 }  // namespace vmnav

@@ -35,7 +35,7 @@ constexpr AdditionName kAdditionNames[] = {
     {Addition::kProgressCheck, "progress_check"}, {Addition::kGoalChecks, "goal_checks"},
     {Addition::kInPlaceTurn, "in_place_turn"},  {Addition::kGoalProfile, "goal_profile"},
     {Addition::kBlocked, "blocked"},            {Addition::kRouteStart, "route_start"},
-    {Addition::kSkipTarget, "skip_target"},
+    {Addition::kSkipTarget, "skip_target"},     {Addition::kRegainView, "regain_view"},
 };
 }  // namespace
 
@@ -89,6 +89,7 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
     case Addition::kBlocked: o.blocked.time = from.blocked.time; break;
     case Addition::kRouteStart: o.route_start.enabled = from.route_start.enabled; break;
     case Addition::kSkipTarget: o.skip_unusable_target = from.skip_unusable_target; break;
+    case Addition::kRegainView: o.regain.enabled = from.regain.enabled; break;
   }
 }
 
@@ -118,6 +119,7 @@ NavigatorOptions NavigatorOptions::paper() {
   o.blocked.time = 0.0;
   o.route_start.enabled = false;                   // the route from the localizer's answer
   o.skip_unusable_target = false;
+  o.regain.enabled = false;                        // lost on the goal: stop and relocalize
   return o;
 }
 
@@ -158,6 +160,7 @@ void NavigatorOptions::validate() const {
   e.nested("goal", goal);
   e.nested("align", align);
   e.nested("blocked", blocked);
+  e.nested("regain", regain);
   e.throwIfAny();
 }
 

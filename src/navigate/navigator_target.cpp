@@ -33,6 +33,7 @@ void Navigator::Impl::setTarget(int position) {
   guide_floor = std::find(floor_mask.begin(), floor_mask.end(), true) != floor_mask.end();
   goal_check.setGoal(final_target ? &key : nullptr, guide ? floor_mask : std::vector<bool>{});
   gate.reset();
+  if (!final_target) has_goal_estimate = false;  // it is carried by odometry on the goal only
 }
 
 bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report) {
@@ -46,8 +47,11 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   if (final_target) goal_check.observe(corr.pairs, image);
   if (corr.lost || static_cast<int>(corr.pairs.size()) < options.min_correspondences) return false;
 
-  const PlanarState prior = reckoning.predicted();
-  const PlanarState* prediction = reckoning.valid() ? &prior : nullptr;
+  // While regaining a view of the goal the prediction is the manoeuvre's own:
+  // the last estimate on the goal carried by odometry (docs/design.md §2.10.14).
+  const bool regaining = phase == NavigationPhase::kRegaining;
+  const PlanarState prior = regaining ? regain.predicted() : reckoning.predicted();
+  const PlanarState* prediction = regaining || reckoning.valid() ? &prior : nullptr;
   const KeyStateEstimate est = estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
                                                   static_cast<std::uint64_t>(report.frame_index), prediction, key.nk);
   if (!est.ok) return false;
@@ -59,6 +63,7 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   // there is a consistent wrong plane, not a genuine change: it never overrides.
   context.may_override = !(est.state.s > -follower.switchDistance() && follower.tooEarlyTravel(odometry) >= 0);
   const GateDecision decision = gate.check(est.state, context);
+  appendDecision(report, decision.decided_by);
   if (!decision.accepted) {
     appendEvent(report, "estimate rejected (" + decision.reason + ")");
     return false;
@@ -77,14 +82,20 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
 }
 
 void Navigator::Impl::updatePrediction(bool ok, const Odometry& odometry, double time, const PlanarState& state) {
-  if (ok)
+  if (ok) {
     reckoning.measured(state, odometry, time);
-  else
+    if (finalTarget()) {
+      has_goal_estimate = true;
+      goal_estimate = state;
+      goal_estimate_odometry = odometry;
+    }
+  } else {
     reckoning.propagate(odometry);
+  }
 }
 
 void Navigator::Impl::guideOnFloor() {
-  const PlanarState p = reckoning.predicted();
+  const PlanarState p = phase == NavigationPhase::kRegaining ? regain.predicted() : reckoning.predicted();
   vpHomogeneousMatrix rkMrc;
   rkMrc.buildFrom(vpTranslationVector(p.s, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.theta)));
   const vpRotationMatrix R = rig.rMc.getRotationMatrix();

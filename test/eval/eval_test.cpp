@@ -200,6 +200,7 @@ TEST(MissionLog, RowsHaveEveryColumn) {
   NavigationStepReport r;
   r.timestamp = 1.5;
   r.event = "a, b";  // commas never break the columns
+  r.decided_by = "gate; floor_check_deferred";
   r.estimate_ok = true;
   r.state = {-0.4, 0.02, 0.01};
   log.write(r, {});
@@ -213,7 +214,10 @@ TEST(MissionLog, RowsHaveEveryColumn) {
   std::string line;
   int rows = 0;
   while (std::getline(in, line)) {
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 23) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 24) << line;
+    // The last column names which check decided (appended after the truth).
+    const std::string last = line.substr(line.rfind(',') + 1);
+    EXPECT_EQ(last, rows == 0 ? "decided_by" : "gate; floor_check_deferred") << line;
     ++rows;
   }
   EXPECT_EQ(rows, 3);

@@ -130,6 +130,63 @@ TEST(EstimateGate, AcceptReplacesTheLastEstimate) {
   EXPECT_FALSE(gate.check({-1.0, 0.0, 0.0}, ctx).accepted);
 }
 
+TEST(EstimateGate, WithoutAPriorTheGatesDeferToTheEstimate) {
+  // Measure or defer (docs/design.md §2.10.3): nothing to compare with, so the
+  // gates say so and accept the estimate, however far it is.
+  EstimateGate gate;
+  GateContext ctx;
+  GateDecision d = gate.check({-4.0, 2.0, 1.0}, ctx);  // first estimate on the target, no prediction
+  EXPECT_TRUE(d.accepted);
+  EXPECT_TRUE(d.deferred);
+  EXPECT_EQ(d.decided_by, "gate_deferred");
+  EXPECT_NE(d.reason.find("no prior"), std::string::npos) << d.reason;
+  // The next estimate has the last one to compare with: measured.
+  d = gate.check({-4.0, 2.01, 1.0}, ctx);
+  EXPECT_TRUE(d.accepted);
+  EXPECT_FALSE(d.deferred);
+  EXPECT_EQ(d.decided_by, "gate");
+  // Measured and disagrees: a veto, as without deferral.
+  d = gate.check({-3.0, 2.0, 1.0}, ctx);
+  EXPECT_FALSE(d.accepted);
+  EXPECT_FALSE(d.deferred);
+  EXPECT_EQ(d.decided_by, "gate");
+  // A new target with an odometric prediction: the prediction gate measures.
+  gate.reset();
+  const PlanarState pred{-0.8, 0.0, 0.0};
+  ctx.prediction = &pred;
+  d = gate.check({-0.8, 0.01, 0.0}, ctx);
+  EXPECT_TRUE(d.accepted);
+  EXPECT_FALSE(d.deferred);
+  EXPECT_EQ(d.decided_by, "gate");
+  // ... unless the law does not use the prediction gate: nothing to compare the first estimate with.
+  gate.reset();
+  ctx.prediction_gate = false;
+  d = gate.check({-0.2, 0.3, 0.2}, ctx);
+  EXPECT_TRUE(d.accepted);
+  EXPECT_TRUE(d.deferred);
+  EXPECT_EQ(d.decided_by, "gate_deferred");
+}
+
+TEST(EstimateGate, NamesAFamilyOverrideAndTheGatesOff) {
+  EstimateGate gate;
+  GateContext ctx;
+  const PlanarState pred{-1.0, 0.0, 0.0};
+  ctx.prediction = &pred;
+  ASSERT_TRUE(gate.check(pred, ctx).accepted);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(gate.check({-1.0, 0.4, 0.0}, ctx).decided_by, "gate");
+  const GateDecision d = gate.check({-1.0, 0.4, 0.0}, ctx);
+  EXPECT_TRUE(d.accepted);
+  EXPECT_TRUE(d.overridden);
+  EXPECT_EQ(d.decided_by, "gate_override");
+  EstimateGateOptions o;
+  o.enabled = false;
+  EstimateGate off(o);
+  const GateDecision e = off.check({3.0, 0.0, 0.0}, ctx);
+  EXPECT_TRUE(e.accepted);
+  EXPECT_FALSE(e.deferred);
+  EXPECT_EQ(e.decided_by, "estimate");
+}
+
 TEST(EstimateGate, ValidationNamesEveryBadField) {
   EstimateGateOptions o;
   o.max_state_jump = 0.0;

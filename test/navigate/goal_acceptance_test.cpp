@@ -1,17 +1,24 @@
 // Goal acceptance: the tolerances, the image check and the retries on
 // synthetic inputs; the floor check on views rendered by the simulator (0 at the
 // key pose whatever the calibration error, about the translation elsewhere; a
-// failed check registers the floor).
+// failed check registers the floor); measure or defer on synthetic floor views
+// (a check that cannot measure defers to the estimate, one that measures and
+// disagrees still vetoes).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/error.h"
 #include "vmnav/eval/trials.h"
+#include "vmnav/geometry/floor_motion.h"
 #include "vmnav/navigate/goal_acceptance.h"
 #include "vmnav/navigate/key_state_estimator.h"
 #include "vmnav/sim/renderer.h"
@@ -105,8 +112,12 @@ TEST(GoalAcceptance, TolerancesImageShiftAndRetries) {
   EXPECT_FALSE(goal.check({0.0, 0.0, 0.0}).accepted);
   EXPECT_NE(goal.describe({0.0, 0.0, 0.0}).find("image shift off the floor 25 px"), std::string::npos)
       << goal.describe({0.0, 0.0, 0.0});
-  goal.observe(offFloorPairs(7, 25.0f), view);  // too few pairs to judge: skipped
-  EXPECT_TRUE(goal.check({0.0, 0.0, 0.0}).accepted);
+  goal.observe(offFloorPairs(7, 25.0f), view);  // too few pairs to judge: deferred to the estimate
+  const GoalVerdict few = goal.check({0.0, 0.0, 0.0});
+  EXPECT_TRUE(few.accepted);
+  EXPECT_EQ(few.image, CheckOutcome::kDeferred);
+  EXPECT_NE(few.deferred.find("7 pairs off the floor"), std::string::npos) << few.deferred;
+  EXPECT_NE(goal.describe({0.0, 0.0, 0.0}).find("deferred to the estimate"), std::string::npos);
   EXPECT_TRUE(goal.canRetry());
   goal.startRetry();
   goal.startRetry();
@@ -145,4 +156,180 @@ TEST(GoalAcceptance, FloorCheckAcceptsTheKeyPoseAndRegistersAnOffset) {
   EXPECT_NEAR(v.registration.y, -0.06, 0.015);
   EXPECT_NEAR(v.registration.s, 0.0, 0.015);
   EXPECT_NE(goal.describe(v.registration).find("floor patches found"), std::string::npos);
+}
+
+namespace {
+
+/// A robot pose on the floor of the synthetic views (m, m, rad).
+struct FloorPose {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+/// A floor texture: `stddev` gray levels of blurred noise about 128 (0: flat),
+/// 3 mm texels over 6 m x 6 m centred on the origin.
+cv::Mat floorTexture(double stddev, int seed = 7) {
+  cv::Mat t(2000, 2000, CV_32F);
+  cv::RNG rng(seed);
+  rng.fill(t, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::GaussianBlur(t, t, cv::Size(0, 0), 1.2);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(t, mean, sd);
+  cv::Mat out;
+  t.convertTo(out, CV_8U, sd[0] > 0 ? stddev / sd[0] : 0.0, 128.0);
+  return out;
+}
+
+/// The view of the floor (z = 0, textured by `texture`) by `rig` from `pose`,
+/// 2 x 2 samples per pixel; a uniform gray above the horizon.
+cv::Mat floorView(const CameraRig& rig, const FloorPose& pose, const cv::Mat& texture) {
+  constexpr double kTexel = 0.003;  // (m)
+  cv::Mat img(rig.camera.height(), rig.camera.width(), CV_8UC1, cv::Scalar(128));
+  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+  Eigen::Vector2d p;
+  for (int v = 0; v < img.rows; ++v)
+    for (int u = 0; u < img.cols; ++u) {
+      double sum = 0.0;
+      int n = 0;
+      for (double du : {-0.25, 0.25})
+        for (double dv : {-0.25, 0.25}) {
+          const auto ray = rig.camera.lift(Eigen::Vector2d(u + du, v + dv));
+          if (!ray || !floorPoint(*ray, rig.rMc, 0.02, p)) continue;
+          const double wx = pose.x + c * p.x() - sn * p.y(), wy = pose.y + sn * p.x() + c * p.y();
+          const double tu = wx / kTexel + texture.cols / 2.0, tv = wy / kTexel + texture.rows / 2.0;
+          const int iu = static_cast<int>(std::floor(tu)), iv = static_cast<int>(std::floor(tv));
+          if (iu < 0 || iv < 0 || iu + 1 >= texture.cols || iv + 1 >= texture.rows) continue;
+          const double fu = tu - iu, fv = tv - iv;
+          sum += (1 - fu) * (1 - fv) * texture.at<uchar>(iv, iu) + fu * (1 - fv) * texture.at<uchar>(iv, iu + 1) +
+                 (1 - fu) * fv * texture.at<uchar>(iv + 1, iu) + fu * fv * texture.at<uchar>(iv + 1, iu + 1);
+          ++n;
+        }
+      if (n > 0) img.at<uchar>(v, u) = cv::saturate_cast<uchar>(sum / n);
+    }
+  return img;
+}
+
+/// The goal key image at the origin of the synthetic floor, with its features.
+KeyImage floorKey(const CameraRig& rig, const cv::Mat& texture) {
+  KeyImage key;
+  key.image = floorView(rig, {}, texture);
+  key.features = detectFeatures(key.image, rig.camera.fieldOfViewMask());
+  return key;
+}
+
+}  // namespace
+
+TEST(GoalAcceptance, AFloorCheckThatMeasuresAndDisagreesVetoes) {
+  const CameraRig rig = loadCameraRig("perspective");
+  const cv::Mat texture = floorTexture(30.0);
+  const KeyImage key = floorKey(rig, texture);
+  GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, KeyStateEstimatorOptions{}.floor);
+  goal.setGoal(&key);
+  // At the key pose: measured, agrees.
+  goal.observe(Correspondences{}, key.image);
+  GoalVerdict v = goal.check({0.005, 0.0, 0.0});
+  EXPECT_TRUE(v.accepted) << goal.describe({});
+  EXPECT_EQ(v.floor, CheckOutcome::kAgrees) << v.deferred;
+  EXPECT_EQ(v.decidedBy(), "floor_check");
+  // 6 cm to the right while the estimate claims the key pose: measured, disagrees, registered.
+  goal.observe(Correspondences{}, floorView(rig, {0.0, -0.06, 0.0}, texture));
+  v = goal.check({0.0, 0.0, 0.0});
+  std::printf("[figures] synthetic floor, 6 cm off: %s\n", goal.describe({}).c_str());
+  EXPECT_FALSE(v.accepted);
+  EXPECT_EQ(v.floor, CheckOutcome::kDisagrees) << v.deferred;
+  EXPECT_EQ(v.decidedBy(), "floor_check");
+  ASSERT_TRUE(v.registered);
+  EXPECT_NEAR(v.registration.y, -0.06, 0.01);
+  EXPECT_NEAR(v.registration.s, 0.0, 0.01);
+}
+
+TEST(GoalAcceptance, AFloorCheckThatCannotMeasureDefersToTheEstimate) {
+  const CameraRig rig = loadCameraRig("perspective");
+  const FloorMotionOptions registration = KeyStateEstimatorOptions{}.floor;
+  const cv::Mat texture = floorTexture(30.0);
+  const KeyImage key = floorKey(rig, texture);
+  {
+    SCOPED_TRACE("a grain-free floor: the goal key image has no floor features");
+    const KeyImage plain = floorKey(rig, floorTexture(1.0));
+    GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, registration);
+    goal.setGoal(&plain);
+    goal.observe(Correspondences{}, plain.image);
+    GoalVerdict v = goal.check({0.004, -0.003, 0.0});
+    EXPECT_TRUE(v.accepted);
+    EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
+    EXPECT_EQ(v.decidedBy(), "floor_check_deferred");
+    EXPECT_NE(v.deferred.find("floor features"), std::string::npos) << v.deferred;
+    // Deferring is not accepting: the estimate still decides.
+    v = goal.check({0.03, 0.0, 0.0});
+    EXPECT_FALSE(v.accepted);
+    EXPECT_EQ(v.decidedBy(), "estimate");
+  }
+  GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, registration);
+  goal.setGoal(&key);
+  {
+    SCOPED_TRACE("the view's floor is grain-free (washed out): too few patches found");
+    goal.observe(Correspondences{}, floorView(rig, {}, floorTexture(1.0)));
+    const GoalVerdict v = goal.check({0.004, -0.003, 0.0});
+    EXPECT_TRUE(v.accepted) << goal.describe({});
+    EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
+    EXPECT_EQ(v.decidedBy(), "floor_check_deferred");
+    EXPECT_NE(v.deferred.find("floor patches found"), std::string::npos) << v.deferred;
+    EXPECT_FALSE(v.registered);
+  }
+  {
+    SCOPED_TRACE("the found patches do not move as one floor");
+    // Blocks of the key image moved by different amounts: each patch is found,
+    // displaced, but no planar motion of the floor explains them together.
+    cv::Mat shuffled(key.image.size(), CV_8UC1, cv::Scalar(128));
+    cv::RNG rng(3);
+    const int b = 48;
+    for (int y0 = 0; y0 < key.image.rows; y0 += b)
+      for (int x0 = 0; x0 < key.image.cols; x0 += b) {
+        const int dx = rng.uniform(-12, 13), dy = rng.uniform(-12, 13);
+        for (int y = y0; y < std::min(y0 + b, key.image.rows); ++y)
+          for (int x = x0; x < std::min(x0 + b, key.image.cols); ++x) {
+            const int sx = std::clamp(x - dx, 0, key.image.cols - 1), sy = std::clamp(y - dy, 0, key.image.rows - 1);
+            shuffled.at<uchar>(y, x) = key.image.at<uchar>(sy, sx);
+          }
+      }
+    goal.observe(Correspondences{}, shuffled);
+    const GoalVerdict v = goal.check({0.004, -0.003, 0.0});
+    std::printf("[figures] synthetic floor, shuffled blocks: %s\n", goal.describe({}).c_str());
+    EXPECT_TRUE(v.accepted);
+    EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
+    EXPECT_NE(v.deferred.find("one floor motion"), std::string::npos) << v.deferred;
+  }
+  {
+    SCOPED_TRACE("a registration too uncertain for the tolerance");
+    GoalAcceptanceOptions o;
+    o.max_floor_shift = 0.0004;  // 0.4 mm: beyond what the view can resolve
+    GoalAcceptance strict(rig, o, 0.09, registration);
+    strict.setGoal(&key);
+    strict.observe(Correspondences{}, floorView(rig, {0.01, 0.0, 0.0}, texture));
+    const GoalVerdict v = strict.check({0.004, -0.003, 0.0});
+    EXPECT_TRUE(v.accepted) << strict.describe({});
+    EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
+    EXPECT_NE(v.deferred.find("too uncertain"), std::string::npos) << v.deferred;
+  }
+}
+
+TEST(GoalAcceptance, FewerThanHalfOfThePatchesFoundStillMeasure) {
+  // The recorded-sequence failure: fewer than half of the goal's floor patches
+  // found (a floor partly washed out), the robot on the goal. The patches that
+  // are found register as one floor at the key pose: measured, and it agrees.
+  const CameraRig rig = loadCameraRig("perspective");
+  const cv::Mat texture = floorTexture(30.0);
+  const KeyImage key = floorKey(rig, texture);
+  GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, KeyStateEstimatorOptions{}.floor);
+  goal.setGoal(&key);
+  cv::Mat view = key.image.clone();
+  view.colRange(0, view.cols * 3 / 5).setTo(cv::Scalar(128));
+  goal.observe(Correspondences{}, view);
+  const GoalVerdict v = goal.check({0.0002, 0.0, 0.0});
+  const std::string text = goal.describe({});
+  std::printf("[figures] synthetic floor, 60 %% of the view flat: %s\n", text.c_str());
+  const int found = std::stoi(text.substr(text.find("found ") + 6));
+  const int of = std::stoi(text.substr(text.find(" of ", text.find("found ")) + 4));
+  EXPECT_LT(2 * found, of);
+  EXPECT_TRUE(v.accepted);
+  EXPECT_EQ(v.floor, CheckOutcome::kAgrees) << v.deferred;
 }

@@ -2,12 +2,15 @@
 // synthetic memory of one straight path, a synthetic correspondence source that
 // projects a scene of wall and floor points from the true key and robot poses,
 // and a perfect unicycle. Localizing -> following -> aligning -> goal reached,
-// retreating, relocalizing, blocked, not localized, the paper's method.
+// retreating, relocalizing, blocked, not localized, the paper's method; lost on
+// the goal: regaining a view, and the relocalization limit deferring to the
+// last estimate or deciding.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <random>
@@ -52,12 +55,13 @@ struct Scene {
 /// Pairs between the target key image and the robot's true view.
 class SyntheticSource : public CorrespondenceSource {
  public:
-  SyntheticSource(const Scene& scene, const CameraRig& rig, const UnicyclePose& robot, const bool& blind)
-      : scene_(scene), rig_(rig), robot_(robot), blind_(blind) {}
+  SyntheticSource(const Scene& scene, const CameraRig& rig, const UnicyclePose& robot, const bool& blind,
+                  const std::function<bool(const UnicyclePose&)>& blind_at)
+      : scene_(scene), rig_(rig), robot_(robot), blind_(blind), blind_at_(blind_at) {}
   void setTarget(const TrackingTarget& target) override { key_ = target.key_id; }
   CorrespondenceResult update(const cv::Mat&) override {
     CorrespondenceResult r;
-    if (blind_) {
+    if (blind_ || (blind_at_ && blind_at_(robot_))) {
       r.lost = true;
       return r;
     }
@@ -85,6 +89,7 @@ class SyntheticSource : public CorrespondenceSource {
   CameraRig rig_;
   const UnicyclePose& robot_;
   const bool& blind_;
+  const std::function<bool(const UnicyclePose&)>& blind_at_;
   int key_ = -1;
 };
 
@@ -96,6 +101,7 @@ struct Mission {
   std::map<int, cv::Mat> images;  // key images by id
   UnicyclePose robot;
   bool blind = false;    // the source sees nothing
+  std::function<bool(const UnicyclePose&)> blind_at;  // the source sees nothing from these poses
   bool wheels = true;    // the robot moves when commanded
   cv::Mat noise;         // an image that matches no key image
   std::unique_ptr<Navigator> nav;
@@ -124,7 +130,7 @@ struct Mission {
     }
     noise = cv::Mat(rig.camera.height(), rig.camera.width(), CV_8UC1, cv::Scalar(128));
     nav = std::make_unique<Navigator>(memory, rig, options,
-                                      std::make_unique<SyntheticSource>(scene, rig, robot, blind));
+                                      std::make_unique<SyntheticSource>(scene, rig, robot, blind, blind_at));
   }
   int key(int index) const { return memory.path(0).key_ids[index]; }
   /// One frame. Its image is what the localizer and the goal's floor check see:
@@ -245,6 +251,133 @@ TEST(NavigatorStates, DeadReckonsThenRelocalizesAfterALongLoss) {
   EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
 }
 
+namespace {
+
+bool isFinalPhase(NavigationPhase p) { return p == NavigationPhase::kGoalReached || p == NavigationPhase::kFailed; }
+
+/// Every decided_by of the mission, "; "-separated.
+std::string decisions(const Mission& m) {
+  std::string all;
+  for (const auto& r : m.log)
+    if (!r.decided_by.empty()) all += r.decided_by + "; ";
+  return all;
+}
+
+}  // namespace
+
+TEST(NavigatorStates, LostOnTheGoalItMovesToRegainAViewAndReachesTheGoal) {
+  Mission m(NavigatorOptions{});
+  const double goal_x = kSpacing * 4;
+  // The estimates vanish within 5 cm of the goal pose, until the robot has left
+  // that zone once after losing them.
+  bool lost_once = false, left = false;
+  m.blind_at = [&](const UnicyclePose& p) {
+    const bool near = std::hypot(p.x - goal_x, p.y) < 0.05;
+    if (lost_once && !near) left = true;
+    return near && !left;
+  };
+  m.robot = {goal_x - 0.5, 0.02, 0.0};
+  m.nav->setGoal(m.key(4));
+  double farthest_back = 0.0;
+  for (int i = 0; i < 60 / kDt && !m.nav->finished(); ++i) {
+    const NavigationStepReport& r = m.step();
+    if (r.phase == NavigationPhase::kRegaining) {
+      lost_once = true;
+      EXPECT_LE(std::abs(r.command.v), NavigatorOptions{}.regain.speed + 1e-12);
+      EXPECT_LE(std::abs(r.command.omega), NavigatorOptions{}.regain.scan_rate + 1e-12);
+      farthest_back = std::max(farthest_back, goal_x - m.robot.x);
+    }
+  }
+  ASSERT_TRUE(m.sawPhase(NavigationPhase::kRegaining));
+  bool backed = false, holding = false;
+  for (const auto& r : m.log) {
+    backed |= r.phase == NavigationPhase::kRegaining && r.command.v < 0;
+    holding |= r.event.find("holding still") != std::string::npos && r.timestamp > 3.0;
+  }
+  EXPECT_TRUE(backed);
+  EXPECT_GT(farthest_back, 0.05);  // it left the blind zone
+  EXPECT_LT(farthest_back, NavigatorOptions{}.regain.back_off_distance + 0.02);
+  EXPECT_EQ(m.nav->relocalizations(), 0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  EXPECT_LT(m.errorTo(4), 0.02);
+  bool regained = false;
+  for (const auto& r : m.log) regained |= r.event.find("view of the goal regained") != std::string::npos;
+  EXPECT_TRUE(regained);
+  EXPECT_NE(m.log.back().decided_by.find("floor_check"), std::string::npos) << m.log.back().decided_by;
+}
+
+TEST(NavigatorStates, ARegainThatFailsIsBoundedAndTheLimitDefersToTheLastEstimate) {
+  Mission m(NavigatorOptions{});
+  const double goal_x = kSpacing * 4;
+  m.robot = {goal_x - 0.4, 0.0, 0.0};
+  m.nav->setGoal(m.key(4));
+  // Estimates vanish for good within 2 cm of the goal: the robot stops there on
+  // dead reckoning, with the last estimate on the goal.
+  m.blind_at = [&](const UnicyclePose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02 || m.blind; };
+  UnicyclePose stop;
+  bool stopped = false;
+  double farthest = 0.0;
+  for (int i = 0; i < 400 / kDt && !m.nav->finished(); ++i) {
+    const NavigationStepReport& r = m.step();
+    if (!stopped && r.phase == NavigationPhase::kRegaining) {
+      stopped = true;
+      stop = m.robot;
+      m.blind = true;  // and nothing is recognized any more: the camera sees noise
+    }
+    if (stopped) farthest = std::max(farthest, std::hypot(m.robot.x - stop.x, m.robot.y - stop.y));
+    EXPECT_TRUE(std::isfinite(r.command.v) && std::isfinite(r.command.omega));
+  }
+  ASSERT_TRUE(stopped);
+  ASSERT_TRUE(m.nav->finished());
+  EXPECT_LE(farthest, NavigatorOptions{}.regain.back_off_distance + 0.01);  // bounded
+  EXPECT_LT(std::hypot(m.robot.x - stop.x, m.robot.y - stop.y), 0.01);     // back where it started
+  EXPECT_TRUE(isFinalPhase(m.log.back().phase));
+  EXPECT_EQ(m.log.back().command.v, 0.0);
+  const std::string all = decisions(m);
+  EXPECT_NE(all.find("regain_view"), std::string::npos) << all;
+  // On the goal by its last estimate: the relocalization limit defers to it, the
+  // floor check cannot measure on a view of noise, the estimate decides.
+  EXPECT_NE(all.find("relocalization_limit_deferred"), std::string::npos) << all;
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  EXPECT_NE(m.log.back().decided_by.find("floor_check_deferred"), std::string::npos) << m.log.back().decided_by;
+  EXPECT_LT(m.errorTo(4), 0.02);
+}
+
+TEST(NavigatorStates, TheRelocalizationLimitDecidesWhenTheLastEstimateIsOffTheGoal) {
+  NavigatorOptions o;
+  o.dead_reckoning.max_distance = 0.05;  // stops short on the prediction
+  Mission m(o);
+  const double goal_x = kSpacing * 4;
+  m.robot = {goal_x - 0.45, 0.0, 0.0};
+  m.nav->setGoal(m.key(4));
+  m.run(1.0);
+  m.blind = true;
+  m.run(400.0);
+  ASSERT_TRUE(m.nav->finished());
+  EXPECT_TRUE(m.sawPhase(NavigationPhase::kRegaining));  // within 0.5 m of the goal: it tries
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kLost) << m.log.back().event;
+  EXPECT_NE(m.log.back().decided_by.find("relocalization_limit"), std::string::npos) << m.log.back().decided_by;
+  EXPECT_EQ(m.log.back().decided_by.find("deferred"), std::string::npos) << m.log.back().decided_by;
+}
+
+TEST(NavigatorStates, WithoutRegainingTheRobotHoldsStillAndRelocalizes) {
+  NavigatorOptions o;
+  setAddition(o, Addition::kRegainView, false);
+  Mission m(o);
+  const double goal_x = kSpacing * 4;
+  m.blind_at = [&](const UnicyclePose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02; };
+  m.robot = {goal_x - 0.4, 0.0, 0.0};
+  m.nav->setGoal(m.key(4));
+  m.run(20.0);
+  EXPECT_FALSE(m.sawPhase(NavigationPhase::kRegaining));
+  ASSERT_TRUE(m.sawPhase(NavigationPhase::kRelocalizing));
+  bool relocalized = false;
+  for (const auto& r : m.log) {
+    relocalized |= r.phase == NavigationPhase::kRelocalizing;
+    if (relocalized) EXPECT_EQ(r.command.v, 0.0) << r.event;
+  }
+}
+
 TEST(NavigatorStates, ABlockedRobotStops) {
   Mission m(NavigatorOptions{});
   m.robot = {0.0, 0.0, 0.0};
@@ -302,4 +435,6 @@ TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
   EXPECT_EQ(p.goal.retries, v.goal.retries);
   EXPECT_EQ(p.control.decel_distance, v.control.decel_distance);
   EXPECT_EQ(p.route.switch_rule, v.route.switch_rule);
+  EXPECT_EQ(p.regain.enabled, v.regain.enabled);
+  EXPECT_FALSE(NavigatorOptions::paper().regain.enabled);
 }

@@ -19,12 +19,14 @@ struct LogTruth {
   std::optional<double> lateral;     ///< distance to the taught path (m)
 };
 
-/// Writes `log.csv`. Columns 1–16 are computed by the navigator alone (identical
-/// with or without ground truth); 17 is the step time; 18–24 the ground truth.
+/// Writes `log.csv`. Columns 1–16 and 25 are computed by the navigator alone
+/// (identical with or without ground truth); 17 is the step time; 18–24 the
+/// ground truth.
 /// time_s, frame, phase, target_key, route_pos, correspondences, inliers,
 /// estimate_ok, s_est_m, y_est_m, theta_est_rad, v_mps, omega_radps, switched,
 /// dropped, event, frame_ms, s_true_m, y_true_m, theta_true_rad, x_true_m,
-/// y_world_true_m, yaw_true_rad, lateral_error_true_m.
+/// y_world_true_m, yaw_true_rad, lateral_error_true_m, decided_by
+/// (NavigationStepReport::decided_by: which check decided, docs/design.md §6).
 class MissionLogWriter {
  public:
   /// Opens `path` for writing (throws InputError when it cannot).
@@ -53,6 +55,7 @@ constexpr int kFrameMs = 17;     ///< frame time (ms)
 constexpr int kSTrue = 18;       ///< true s (m)
 constexpr int kYTrue = 19;       ///< true y (m)
 constexpr int kThetaTrue = 20;   ///< true theta (rad)
+constexpr int kDecidedBy = 25;   ///< which check decided (text)
 }
 
 }  // namespace vmnav

@@ -48,6 +48,13 @@ struct FloorMotionResult {
   int num_inliers = 0;      ///< of those, within inlier_angle at `state`
   std::vector<bool> inliers;  ///< per input pair (false for pairs off the floor)
   double rms_angle = 0.0;   ///< RMS ray angle of the inliers (rad)
+  /// Standard deviations of `state` (m, m, rad): the Gauss-Newton covariance on
+  /// the inliers scaled by their own residual variance, i.e. how well these
+  /// pairs determine the motion (their number, spread on the floor and
+  /// scatter). -1: not computed (fewer than 4 inliers, or a singular fit).
+  double std_s = -1.0;
+  double std_y = -1.0;      ///< see std_s (m)
+  double std_theta = -1.0;  ///< see std_s (rad)
   std::string reason;       ///< why not ok
 };
 

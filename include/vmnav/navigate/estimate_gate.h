@@ -4,7 +4,8 @@
 /// an estimate that jumps from the last one (carried by odometry), or, on a new
 /// target, disagrees with the odometric prediction, is rejected, unless a
 /// consistent family of rejected estimates overrides the gates
-/// (rejected_estimates.h).
+/// (rejected_estimates.h). Measure or defer (§2.10.3): a gate with nothing to
+/// compare the estimate with says so and defers to it, it never vetoes it.
 
 #include <string>
 
@@ -51,7 +52,20 @@ struct GateContext {
 /// Result of EstimateGate::check().
 struct GateDecision {
   bool accepted = true;  ///< the estimate may be used
-  std::string reason;    ///< why rejected: "jump" or "disagrees with the odometric prediction"
+  /// The gates could not measure: there was nothing to compare the estimate with
+  /// (the first estimate on a target without an odometric prediction, or with
+  /// the prediction gate off), so they deferred to the estimate and accepted it.
+  bool deferred = false;
+  /// A consistent family of rejected estimates overrode the gates (accepted).
+  bool overridden = false;
+  /// Why rejected ("jump", "disagrees with the odometric prediction") or why
+  /// deferred ("no prior: ...").
+  std::string reason;
+  /// Which check decided, as log.csv's decided_by names it: "gate" (compared
+  /// with the reference: accepted within the tolerance, or rejected),
+  /// "gate_override" (a family overrode), "gate_deferred" (nothing to compare
+  /// with), "estimate" (the gates are off).
+  std::string decided_by = "estimate";
 };
 
 /// The gates, with the last accepted estimate on the current target.

@@ -10,6 +10,11 @@
 /// a pose claimed to be the key image's own that uses no prediction, no guided
 /// matching and no plane fit. At the key pose the displacement is 0 whatever the
 /// calibration error; elsewhere it is about the translation between the two.
+///
+/// Measure or defer (docs/design.md §2.10.6): each check says when it cannot
+/// measure (too few patches or pairs, patches that do not move as one floor,
+/// a registration too uncertain for the tolerance it tests) and then defers to
+/// the estimate; only a check that measured and disagrees vetoes the goal.
 
 #include <string>
 #include <vector>
@@ -23,6 +28,17 @@
 #include "vmnav/tracking/patch_search.h"
 
 namespace vmnav {
+
+/// How one goal check came out.
+enum class CheckOutcome {
+  kOff,        ///< switched off by its option
+  kAgrees,     ///< measured, within its tolerance
+  kDisagrees,  ///< measured, outside its tolerance: it vetoes the goal
+  kDeferred,   ///< could not measure: it defers to the estimate (the reason says why)
+};
+
+/// "off", "agrees", "disagrees", "deferred".
+std::string toString(CheckOutcome outcome);
 
 /// Result of floorShiftFromKey().
 struct FloorShift {
@@ -66,15 +82,25 @@ struct GoalAcceptanceOptions {
   double longitudinal_tolerance = 0.02;
   /// ... and the view agrees with the goal key image: the median image
   /// displacement (px) of the correspondences off the floor (key rays above the
-  /// floor depression) is below this. Skipped with fewer than 8 such pairs; 0: off.
+  /// floor depression) is below this. With fewer than 8 such pairs it cannot
+  /// measure and defers to the estimate; 0: off.
   double max_image_shift = 10.0;
   /// ... and the goal key image's floor patches, searched in the view around
   /// their own positions (no prediction, no guided matching), are found on the
   /// floor within this median distance (m) of where the key image sees them. A
-  /// state locked on a wrong prediction cannot pass it. Skipped with fewer than
-  /// `min_floor_patches` such features; fails when fewer than half are found; 0: off.
+  /// state locked on a wrong prediction cannot pass it. 0: off. The check
+  /// defers to the estimate when it cannot measure: the goal key image has fewer
+  /// than `min_floor_patches` floor features, fewer than that are found in the
+  /// view, the found ones do not register as one floor motion (the floor
+  /// registration's own inlier count and ratio), or the registration is too
+  /// uncertain for this tolerance (`max_floor_uncertainty`).
   double max_floor_shift = 0.025;
   int min_floor_patches = 12;  ///< (count, >= 1)
+  /// The floor check measures only when the floor registration's standard
+  /// deviation in s and in y (FloorMotionResult::std_s, std_y) is at most this
+  /// fraction of max_floor_shift: a measurement whose 2-sigma interval is wider
+  /// than the tolerance cannot tell the goal pose from one off it ((0, 1]).
+  double max_floor_uncertainty = 0.5;
   PatchSearchOptions patches;  ///< the search of the floor check
   /// Outside the tolerances, back up `retreat_distance` along the straight line
   /// through the goal pose and approach again, at most this many times; then
@@ -91,10 +117,22 @@ struct GoalAcceptanceOptions {
 /// The verdict of GoalAcceptance::check().
 struct GoalVerdict {
   bool accepted = false;  ///< on the goal key pose
-  /// The floor check failed and registered the floor: `registration` is the
-  /// state measured without any prediction (it replaces the estimate).
+  bool within = false;    ///< the estimate is within the tolerances
+  CheckOutcome image = CheckOutcome::kOff;  ///< the image check
+  CheckOutcome floor = CheckOutcome::kOff;  ///< the floor check
+  /// Why the checks that could not measure deferred ("" when none did).
+  std::string deferred;
+  /// The floor check measured and disagreed and registered the floor:
+  /// `registration` is the state measured without any prediction (it replaces
+  /// the estimate).
   bool registered = false;
   PlanarState registration;  ///< see `registered`
+  /// Which check decided, as log.csv's decided_by names it: a veto names the
+  /// check that vetoed ("floor_check", then "image_check", then "estimate":
+  /// outside the tolerances); an acceptance "floor_check" when the floor check
+  /// measured and agreed, "floor_check_deferred" when it could not measure and
+  /// the estimate decided, "estimate" when the checks are off.
+  std::string decidedBy() const;
 };
 
 /// Decides, once stopped on the goal key image, whether the robot is on it.
@@ -120,14 +158,18 @@ class GoalAcceptance {
   void startRetry() { ++attempts_; }
   /// New approaches started (count).
   int attempts() const { return attempts_; }
-  /// The figures of the last check for messages: s, y, the image shift, the floor patches.
+  /// The figures of the last check for messages: s, y, the image shift, the
+  /// floor patches, and why a check deferred.
   std::string describe(const PlanarState& state) const;
+  /// The verdict of the last check().
+  const GoalVerdict& lastVerdict() const { return last_; }
   /// The options in use.
   const GoalAcceptanceOptions& options() const { return options_; }
 
  private:
-  /// The floor check of the last view; registers the floor when it fails.
-  bool floorAgrees(GoalVerdict& verdict);
+  /// The floor check of the last view; registers the floor when it measured
+  /// and disagrees; the reason in `verdict.deferred` when it cannot measure.
+  CheckOutcome floorCheck(GoalVerdict& verdict);
   CameraRig rig_;
   GoalAcceptanceOptions options_;
   double floor_min_depression_;
@@ -139,6 +181,7 @@ class GoalAcceptance {
   int off_floor_pairs_ = 0;
   double floor_shift_ = -1.0;  // median (m) of the last floor check, -1: none
   int floor_found_ = -1;       // patches found by the last floor check, -1: not checked
+  GoalVerdict last_;
   int attempts_ = 0;
 };
 

@@ -30,6 +30,7 @@ enum class NavigationPhase {
   kFollowing,     ///< following the route (and approaching the goal key image)
   kAligning,      ///< stopped on the goal key image, turning in place onto its heading
   kRetreating,    ///< backing up from the goal key image for a new approach
+  kRegaining,     ///< lost on or near the goal key image: backing off and scanning to see it again
   kRelocalizing,  ///< stopped after a loss, looking for the closest key image again
   kGoalReached,   ///< done, on the goal key image
   kFailed,        ///< stopped for good; see StopReason
@@ -51,8 +52,8 @@ enum class StopReason {
 /// "goal_reached", "lost", "timeout", "unreachable_goal", "not_localized", "end_of_stream", "goal_missed",
 /// "blocked", "none".
 std::string toString(StopReason reason);
-/// "localizing", "following", "aligning", "retreating", "relocalizing",
-/// "goal_reached", "failed".
+/// "localizing", "following", "aligning", "retreating", "regaining",
+/// "relocalizing", "goal_reached", "failed".
 std::string toString(NavigationPhase phase);
 
 /// Everything the navigator computed for one frame (for logs, plots and video).
@@ -73,6 +74,12 @@ struct NavigationStepReport {
   bool dropped_frame = false;          ///< the frame had no image
   double frame_ms = 0.0;               ///< perception + estimation + control time (ms)
   std::string event;                   ///< e.g. "localized at 3", "lost", "replanned"
+  /// Which check decided each of this frame's decisions on an estimate or on
+  /// the goal, in order, "; "-separated (docs/design.md §2.10.3, §2.10.6: measure
+  /// or defer): "gate", "gate_override", "gate_deferred", "estimate",
+  /// "image_check", "floor_check", "floor_check_deferred", "regain_view",
+  /// "relocalization_limit", "relocalization_limit_deferred"; empty when none.
+  std::string decided_by;
   std::vector<cv::Point2f> cur_points; ///< inlier points in the current image (for video)
   std::vector<cv::Point2f> key_points; ///< their matches in the key image
 };

@@ -16,6 +16,7 @@
 #include "vmnav/navigate/estimate_gate.h"
 #include "vmnav/navigate/goal_acceptance.h"
 #include "vmnav/navigate/key_state_estimator.h"
+#include "vmnav/navigate/regain_view.h"
 #include "vmnav/navigate/route_follower.h"
 #include "vmnav/navigate/route_start.h"
 #include "vmnav/tracking/feature_correspondence_source.h"
@@ -62,6 +63,7 @@ enum class Addition {
   kBlocked,             ///< `blocked`: the blocked-robot detector
   kRouteStart,          ///< `route_start`: the route from the near-equal candidate with the cheapest route
   kSkipTarget,          ///< `skip_target`: the next key image when the target gives no estimate
+  kRegainView,          ///< `regain_view`: lost on or near the goal, back off and scan to see it again
 };
 
 /// Every Addition, in the order above.
@@ -89,7 +91,7 @@ struct NavigatorOptions {
   /// the whole state is small; a rough stop with V = 0 on the goal key image.
   /// No floor logic, no gates, no dead reckoning, no progress check, no goal
   /// checks or retries, no in-place turn, no blocked detector, the route from
-  /// the localizer's answer.
+  /// the localizer's answer, no regaining a view of the goal.
   static NavigatorOptions paper();
   /// The preset of `method`.
   static NavigatorOptions preset(NavigationMethod method);
@@ -123,6 +125,8 @@ struct NavigatorOptions {
   GoalAcceptanceOptions goal;     ///< goal tolerances, checks and retries (departure `goal_checks`)
   InPlaceTurnOptions align;       ///< the in-place turn on the goal (departure `in_place_turn`)
   BlockedDetectorOptions blocked; ///< (departure `blocked`)
+  /// Lost on or near the goal: back off, scan, come back (departure `regain_view`).
+  RegainViewOptions regain;
   int min_correspondences = 20;   ///< fewer pairs from the tracker: no estimate this frame
   /// On the goal key image (final approach, retreats), estimate the state from
   /// the floor correspondences first (KeyStateEstimatorOptions::floor_motion;
