@@ -40,6 +40,7 @@ FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Poi
   const std::vector<std::optional<cv::Point2f>> found = searchPatches(key_image, view, key_floor_px, search);
   std::vector<double> shifts;
   std::vector<Eigen::Vector3d> key_rays, view_rays;
+  std::vector<Eigen::Vector2d> key_points, view_points;  // on the floor, key and view robot frames (m)
   Eigen::Vector2d p_key, p_view;
   for (std::size_t i = 0; i < key_floor_px.size(); ++i) {
     if (!found[i]) continue;
@@ -50,12 +51,25 @@ FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Poi
       shifts.push_back((p_view - p_key).norm());
       key_rays.push_back(*key_ray);
       view_rays.push_back(*view_ray);
+      key_points.push_back(p_key);
+      view_points.push_back(p_view);
     }
   }
   r.found = static_cast<int>(shifts.size());
   if (shifts.empty()) return r;
   registration.min_depression = min_depression;
   r.motion = estimateFloorMotion(key_rays, view_rays, rig.rMc, registration);
+  if (r.motion.num_inliers >= 2) {
+    const double c = std::cos(r.motion.state.theta), s = std::sin(r.motion.state.theta);
+    const Eigen::Vector2d t(r.motion.state.s, r.motion.state.y);
+    std::vector<double> residuals;
+    for (std::size_t i = 0; i < key_points.size(); ++i) {
+      const Eigen::Vector2d& q = view_points[i];
+      residuals.push_back((key_points[i] - (t + Eigen::Vector2d(c * q.x() - s * q.y(), s * q.x() + c * q.y()))).norm());
+    }
+    std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+    r.residual_median_m = residuals[residuals.size() / 2];
+  }
   std::nth_element(shifts.begin(), shifts.begin() + shifts.size() / 2, shifts.end());
   r.median_m = shifts[shifts.size() / 2];
   return r;
@@ -184,11 +198,18 @@ CheckOutcome GoalAcceptance::floorCheck(GoalVerdict& verdict) {
   // The found patches do not move as one floor at the calibrated height (wrong
   // matches, points off the floor, a floor elsewhere): no measurement either.
   if (!shift.motion.ok) return defer(found + ", they do not register as one floor motion (" + shift.motion.reason + ")");
-  // A registration too uncertain for the tolerance cannot tell the goal pose
-  // from one off it.
+  // A measurement whose own noise is a good part of the tolerance cannot tell
+  // the goal pose from one off it: a registration too uncertain, or found points
+  // that scatter about the registered motion (the median shift would read that
+  // much at the registered pose itself: a grain-free floor's patches found a
+  // little off, a glossy floor's reflections).
+  const double noise = options_.max_floor_uncertainty * options_.max_floor_shift;
   const double sigma = std::max(shift.motion.std_s, shift.motion.std_y);
-  if (shift.motion.std_s < 0 || sigma > options_.max_floor_uncertainty * options_.max_floor_shift)
+  if (shift.motion.std_s < 0 || sigma > noise)
     return defer(found + ", registration too uncertain (+-" + formatValue(sigma) + " m)");
+  if (shift.residual_median_m > noise)
+    return defer(found + ", they scatter " + formatValue(shift.residual_median_m) +
+                 " m (median) about the registered floor motion");
   if (shift.median_m <= options_.max_floor_shift) return CheckOutcome::kAgrees;
   // Measured and disagrees: the estimates were locked on a wrong prediction (the
   // guided floor points follow it); the state measured without one replaces them.

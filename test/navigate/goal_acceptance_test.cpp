@@ -240,6 +240,12 @@ TEST(GoalAcceptance, AFloorCheckThatMeasuresAndDisagreesVetoes) {
   ASSERT_TRUE(v.registered);
   EXPECT_NEAR(v.registration.y, -0.06, 0.01);
   EXPECT_NEAR(v.registration.s, 0.0, 0.01);
+  // Measured: a registration far more certain than the tolerance.
+  const FloorShift shift = floorShiftFromKey(key.image, floorFeaturePoints(key, rig, 0.09),
+                                             floorView(rig, {0.0, -0.06, 0.0}, texture), rig, 0.09);
+  EXPECT_GE(shift.motion.std_s, 0.0);
+  EXPECT_LT(std::max(shift.motion.std_s, shift.motion.std_y), 0.002);
+  EXPECT_LT(shift.residual_median_m, 0.005);
 }
 
 TEST(GoalAcceptance, AFloorCheckThatCannotMeasureDefersToTheEstimate) {
@@ -267,7 +273,7 @@ TEST(GoalAcceptance, AFloorCheckThatCannotMeasureDefersToTheEstimate) {
   goal.setGoal(&key);
   {
     SCOPED_TRACE("the view's floor is grain-free (washed out): too few patches found");
-    goal.observe(Correspondences{}, floorView(rig, {}, floorTexture(1.0)));
+    goal.observe(Correspondences{}, floorView(rig, {}, floorTexture(1.0, 99)));
     const GoalVerdict v = goal.check({0.004, -0.003, 0.0});
     EXPECT_TRUE(v.accepted) << goal.describe({});
     EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
@@ -299,16 +305,43 @@ TEST(GoalAcceptance, AFloorCheckThatCannotMeasureDefersToTheEstimate) {
     EXPECT_NE(v.deferred.find("one floor motion"), std::string::npos) << v.deferred;
   }
   {
-    SCOPED_TRACE("a registration too uncertain for the tolerance");
+    SCOPED_TRACE("a measurement too noisy for the tolerance");
+    // The view of the key pose warped by a smooth random displacement of about
+    // 2 px (a floor that is not flat, not where the calibration puts it): the
+    // patches are found, they register, but they scatter about the registered
+    // motion by more than half of a 1 cm tolerance, and less than half of 2.5 cm.
+    cv::Mat dx(key.image.size(), CV_32F), dy(key.image.size(), CV_32F);
+    cv::RNG rng(5);
+    for (cv::Mat* d : {&dx, &dy}) {
+      rng.fill(*d, cv::RNG::NORMAL, 0.0, 1.0);
+      cv::GaussianBlur(*d, *d, cv::Size(0, 0), 12.0);
+      cv::Scalar mean, sd;
+      cv::meanStdDev(*d, mean, sd);
+      *d *= 2.0 / sd[0];
+    }
+    cv::Mat map_x(key.image.size(), CV_32F), map_y(key.image.size(), CV_32F);
+    for (int y = 0; y < key.image.rows; ++y)
+      for (int x = 0; x < key.image.cols; ++x) {
+        map_x.at<float>(y, x) = x + dx.at<float>(y, x);
+        map_y.at<float>(y, x) = y + dy.at<float>(y, x);
+      }
+    cv::Mat warped;
+    cv::remap(key.image, warped, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     GoalAcceptanceOptions o;
-    o.max_floor_shift = 0.0004;  // 0.4 mm: beyond what the view can resolve
+    o.max_floor_shift = 0.01;
     GoalAcceptance strict(rig, o, 0.09, registration);
     strict.setGoal(&key);
-    strict.observe(Correspondences{}, floorView(rig, {0.01, 0.0, 0.0}, texture));
+    strict.observe(Correspondences{}, warped);
+    goal.observe(Correspondences{}, warped);
+    const GoalVerdict loose = goal.check({0.004, -0.003, 0.0});
+    EXPECT_EQ(loose.floor, CheckOutcome::kAgrees) << goal.describe({});  // measures at 2.5 cm
     const GoalVerdict v = strict.check({0.004, -0.003, 0.0});
-    EXPECT_TRUE(v.accepted) << strict.describe({});
+    std::printf("[figures] synthetic floor, warped view: %s\n", strict.describe({}).c_str());
+    EXPECT_TRUE(v.accepted);
     EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
-    EXPECT_NE(v.deferred.find("too uncertain"), std::string::npos) << v.deferred;
+    EXPECT_TRUE(v.deferred.find("scatter") != std::string::npos ||
+                v.deferred.find("too uncertain") != std::string::npos)
+        << v.deferred;
   }
 }
 

@@ -48,6 +48,11 @@ struct FloorShift {
   /// The robot's pose in the key robot frame registered from the found pairs
   /// (estimateFloorMotion): the state measured without any prediction.
   FloorMotionResult motion;
+  /// The median, over the found pairs, of the distance on the floor between the
+  /// key point and the view point moved by `motion.state`: what median_m reads
+  /// at the registered pose itself, the noise floor of the measurement (m); -1:
+  /// no registration.
+  double residual_median_m = -1.0;
 };
 
 /// For each of the key image's features, whether its ray points below the
@@ -92,14 +97,17 @@ struct GoalAcceptanceOptions {
   /// defers to the estimate when it cannot measure: the goal key image has fewer
   /// than `min_floor_patches` floor features, fewer than that are found in the
   /// view, the found ones do not register as one floor motion (the floor
-  /// registration's own inlier count and ratio), or the registration is too
-  /// uncertain for this tolerance (`max_floor_uncertainty`).
+  /// registration's own inlier count and ratio), or the measurement is too
+  /// noisy for this tolerance (`max_floor_uncertainty`).
   double max_floor_shift = 0.025;
   int min_floor_patches = 12;  ///< (count, >= 1)
-  /// The floor check measures only when the floor registration's standard
-  /// deviation in s and in y (FloorMotionResult::std_s, std_y) is at most this
-  /// fraction of max_floor_shift: a measurement whose 2-sigma interval is wider
-  /// than the tolerance cannot tell the goal pose from one off it ((0, 1]).
+  /// The floor check measures only when its own noise is at most this fraction
+  /// of max_floor_shift: the floor registration's standard deviation in s and
+  /// in y (FloorMotionResult::std_s, std_y: a 2-sigma interval no wider than the
+  /// tolerance), and the median scatter of the found points about the
+  /// registered motion (FloorShift::residual_median_m: what the median shift
+  /// reads at the registered pose itself). Noisier, it cannot tell the goal
+  /// pose from one at the tolerance ((0, 1]).
   double max_floor_uncertainty = 0.5;
   PatchSearchOptions patches;  ///< the search of the floor check
   /// Outside the tolerances, back up `retreat_distance` along the straight line
