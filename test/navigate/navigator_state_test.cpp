@@ -289,11 +289,8 @@ TEST(NavigatorStates, LostOnTheGoalItMovesToRegainAViewAndReachesTheGoal) {
     }
   }
   ASSERT_TRUE(m.sawPhase(NavigationPhase::kRegaining));
-  bool backed = false, holding = false;
-  for (const auto& r : m.log) {
-    backed |= r.phase == NavigationPhase::kRegaining && r.command.v < 0;
-    holding |= r.event.find("holding still") != std::string::npos && r.timestamp > 3.0;
-  }
+  bool backed = false;
+  for (const auto& r : m.log) backed |= r.phase == NavigationPhase::kRegaining && r.command.v < 0;
   EXPECT_TRUE(backed);
   EXPECT_GT(farthest_back, 0.05);  // it left the blind zone
   EXPECT_LT(farthest_back, NavigatorOptions{}.regain.back_off_distance + 0.02);
