@@ -125,7 +125,8 @@ NavigationStepReport Navigator::step(const Frame& frame, const Odometry& odometr
 
 void Navigator::Impl::finishFrame(NavigationStepReport& report, double dt) {
   report.phase = phase;
-  const bool predicted = reckoning.valid() || (phase == NavigationPhase::kRegaining && regain.active());
+  const bool predicted =
+      reckoning.valid() || (phase == NavigationPhase::kRegaining && regain.active() && regain.hasPrior());
   if (guide_floor && predicted && !finished()) guideOnFloor();
   if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) report.command = stopCommand();
   if (!finished()) {
@@ -194,6 +195,8 @@ bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, NavigationStepReport
   report.event = os.str();
   report.route_planned = true;
   setTarget(0);
+  localized_on_goal = follower.finalTarget();
+  goal_estimate_fresh = false;
   law->reset();
   return true;
 }

@@ -37,6 +37,7 @@ bool Navigator::Impl::goalAccepted(PlanarState& state, NavigationStepReport& rep
     gate.accept(verdict.registration);
     state = verdict.registration;
     has_goal_estimate = true;
+    goal_estimate_fresh = true;
     goal_estimate = verdict.registration;
     goal_estimate_odometry = odometry_now;
   }
@@ -56,19 +57,29 @@ PlanarState Navigator::Impl::carriedGoalEstimate() const {
 }
 
 bool Navigator::Impl::startRegain(NavigationStepReport& report) {
-  if (!finalTarget() || !has_goal_estimate || !visualProgress() || deferred_goal) return false;
-  const PlanarState at = carriedGoalEstimate();
-  if (!regain.mayStart(at)) return false;
-  regain.start(at, odometry_now);
+  // Only where a relocalization found the robot on the goal key image: a first
+  // loss relocalizes (a fresh start that trusts no estimate), and the manoeuvre
+  // never runs on an estimate the localizer did not confirm (docs/design.md §2.10.14).
+  if (!finalTarget() || !localized_on_goal || !visualProgress() || deferred_goal) return false;
+  const bool prior = has_goal_estimate && goal_estimate_fresh;
+  const PlanarState at = prior ? carriedGoalEstimate() : PlanarState{};
+  if (!regain.mayStart(prior ? &at : nullptr)) return false;
+  regain.start(prior ? &at : nullptr, odometry_now);
+  // A new approach: its first estimate meets the prediction gate, or, without a
+  // prior, the gates defer to it.
+  gate.reset();
   phase = NavigationPhase::kRegaining;
   law->reset();
   retreat.reset();
   report.phase = phase;
   report.command = regain.step(odometry_now);
   last_command = report.command;
-  report.event = "no estimate on the goal (last estimate carried by odometry: s = " + formatValue(at.s) +
-                 " m, y = " + formatValue(at.y) + " m): regaining a view, attempt " +
-                 std::to_string(regain.attempts()) + " of " + std::to_string(options.regain.max_attempts);
+  report.event = "no estimate on the goal key image, where the localizer put the robot (" +
+                 (prior ? "last estimate carried by odometry: s = " + formatValue(at.s) + " m, y = " +
+                              formatValue(at.y) + " m"
+                        : std::string("no estimate since")) +
+                 "): regaining a view, attempt " + std::to_string(regain.attempts()) + " of " +
+                 std::to_string(options.regain.max_attempts);
   return true;
 }
 

@@ -78,8 +78,9 @@ struct Navigator::Impl {
   void finishFrame(NavigationStepReport& report, double dt);
 
   // --- the goal key image (navigator_goal.cpp) ---
-  /// Starts regaining a view of the goal (departure `regain_view`) when the last
-  /// estimate on the goal, carried by odometry, is near it; true when started.
+  /// Starts regaining a view of the goal (departure `regain_view`) when a
+  /// relocalization put the robot on the goal key image and the estimate since,
+  /// if any, carried by odometry, is near it; true when started.
   bool startRegain(NavigationStepReport& report);
   /// One frame of the regaining phase.
   void regainStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
@@ -142,6 +143,10 @@ struct Navigator::Impl {
   bool has_goal_estimate = false;
   PlanarState goal_estimate;
   Odometry goal_estimate_odometry;
+  // The last (re)localization put the robot on the goal key image (a route of
+  // the goal alone), and whether an estimate on the goal came since.
+  bool localized_on_goal = false;
+  bool goal_estimate_fresh = false;
   bool regained = false;       // a view of the goal was regained: approach it along its axis
   bool deferred_goal = false;  // the relocalization limit deferred: the goal decided on goal_estimate
 };

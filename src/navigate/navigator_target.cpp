@@ -33,7 +33,10 @@ void Navigator::Impl::setTarget(int position) {
   guide_floor = std::find(floor_mask.begin(), floor_mask.end(), true) != floor_mask.end();
   goal_check.setGoal(final_target ? &key : nullptr, guide ? floor_mask : std::vector<bool>{});
   gate.reset();
-  if (!final_target) has_goal_estimate = false;  // it is carried by odometry on the goal only
+  if (!final_target) {  // estimates on the goal are carried by odometry on the goal only
+    has_goal_estimate = false;
+    localized_on_goal = false;
+  }
 }
 
 bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report) {
@@ -51,7 +54,7 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   // the last estimate on the goal carried by odometry (docs/design.md §2.10.14).
   const bool regaining = phase == NavigationPhase::kRegaining;
   const PlanarState prior = regaining ? regain.predicted() : reckoning.predicted();
-  const PlanarState* prediction = regaining || reckoning.valid() ? &prior : nullptr;
+  const PlanarState* prediction = (regaining ? regain.hasPrior() : reckoning.valid()) ? &prior : nullptr;
   const KeyStateEstimate est = estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
                                                   static_cast<std::uint64_t>(report.frame_index), prediction, key.nk);
   if (!est.ok) return false;
@@ -86,6 +89,7 @@ void Navigator::Impl::updatePrediction(bool ok, const Odometry& odometry, double
     reckoning.measured(state, odometry, time);
     if (finalTarget()) {
       has_goal_estimate = true;
+      goal_estimate_fresh = true;
       goal_estimate = state;
       goal_estimate_odometry = odometry;
     }

@@ -40,15 +40,17 @@ std::string toString(RegainStage stage) {
 
 RegainView::RegainView(const RegainViewOptions& options) : options_(options) { options_.validate(); }
 
-bool RegainView::mayStart(const PlanarState& predicted) const {
-  return options_.enabled && attempts_ < options_.max_attempts && std::isfinite(predicted.s) &&
-         std::isfinite(predicted.y) && std::abs(predicted.s) <= options_.max_goal_distance &&
-         std::abs(predicted.y) <= options_.max_goal_distance;
+bool RegainView::mayStart(const PlanarState* predicted) const {
+  if (!options_.enabled || attempts_ >= options_.max_attempts) return false;
+  return !predicted || (std::isfinite(predicted->s) && std::isfinite(predicted->y) &&
+                        std::abs(predicted->s) <= options_.max_goal_distance &&
+                        std::abs(predicted->y) <= options_.max_goal_distance);
 }
 
-void RegainView::start(const PlanarState& predicted, const Odometry& odometry) {
+void RegainView::start(const PlanarState* predicted, const Odometry& odometry) {
   start_ = odometry;
-  reckoning_.measured(predicted, odometry, odometry.timestamp);
+  reckoning_.clear();
+  if (predicted) reckoning_.measured(*predicted, odometry, odometry.timestamp);
   backed_off_ = 0.0;
   scanned_ = 0.0;
   ++attempts_;

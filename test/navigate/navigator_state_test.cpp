@@ -294,7 +294,9 @@ TEST(NavigatorStates, LostOnTheGoalItMovesToRegainAViewAndReachesTheGoal) {
   EXPECT_TRUE(backed);
   EXPECT_GT(farthest_back, 0.05);  // it left the blind zone
   EXPECT_LT(farthest_back, NavigatorOptions{}.regain.back_off_distance + 0.02);
-  EXPECT_EQ(m.nav->relocalizations(), 0);
+  // The first loss relocalizes (a fresh start); the localizer finds the goal
+  // key image, the estimates are still lost: then the robot moves.
+  EXPECT_EQ(m.nav->relocalizations(), 1);
   EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
   EXPECT_LT(m.errorTo(4), 0.02);
   bool regained = false;
@@ -351,7 +353,9 @@ TEST(NavigatorStates, TheRelocalizationLimitDecidesWhenTheLastEstimateIsOffTheGo
   m.blind = true;
   m.run(400.0);
   ASSERT_TRUE(m.nav->finished());
-  EXPECT_TRUE(m.sawPhase(NavigationPhase::kRegaining));  // within 0.5 m of the goal: it tries
+  // Nothing recognized: the localizer never put the robot on the goal, so it
+  // does not move on its last estimate alone.
+  EXPECT_FALSE(m.sawPhase(NavigationPhase::kRegaining));
   EXPECT_EQ(m.nav->stopReason(), StopReason::kLost) << m.log.back().event;
   EXPECT_NE(m.log.back().decided_by.find("relocalization_limit"), std::string::npos) << m.log.back().decided_by;
   EXPECT_EQ(m.log.back().decided_by.find("deferred"), std::string::npos) << m.log.back().decided_by;

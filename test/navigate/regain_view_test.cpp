@@ -42,7 +42,9 @@ std::vector<UnicyclePose> drive(RegainView& regain, UnicyclePose start, double s
 TEST(RegainView, BacksOffScansBothWaysAndComesBack) {
   RegainView regain;  // 0.3 m back, +-0.3 rad
   const UnicyclePose start{2.0, 1.0, 0.4};
-  regain.start({-0.01, 0.002, 0.01}, Odometry{0.0, start.x, start.y, start.yaw});
+  const PlanarState last{-0.01, 0.002, 0.01};
+  regain.start(&last, Odometry{0.0, start.x, start.y, start.yaw});
+  EXPECT_TRUE(regain.hasPrior());
   EXPECT_TRUE(regain.active());
   std::vector<RegainStage> stages;
   const std::vector<UnicyclePose> poses = drive(regain, start, 60.0, &stages);
@@ -74,7 +76,8 @@ TEST(RegainView, BacksOffScansBothWaysAndComesBack) {
 
 TEST(RegainView, ThePredictionFollowsTheBackOff) {
   RegainView regain;
-  regain.start({0.0, 0.0, 0.0}, Odometry{0.0, 0.0, 0.0, 0.0});
+  const PlanarState on_goal{0.0, 0.0, 0.0};
+  regain.start(&on_goal, Odometry{0.0, 0.0, 0.0, 0.0});
   UnicyclePose p;
   double t = 0.0;
   while (regain.stage() == RegainStage::kBackOff || t == 0.0) {
@@ -91,7 +94,8 @@ TEST(RegainView, WithoutBackOffOnlyScans) {
   RegainViewOptions o;
   o.back_off_distance = 0.0;  // a robot that must not reverse
   RegainView regain(o);
-  regain.start({}, Odometry{});
+  regain.start(nullptr, Odometry{});  // no prior: the manoeuvre runs on odometry alone
+  EXPECT_FALSE(regain.hasPrior());
   std::vector<RegainStage> stages;
   const auto poses = drive(regain, {}, 60.0, &stages);
   const std::vector<RegainStage> expected{RegainStage::kScanLeft, RegainStage::kScanRight, RegainStage::kScanBack,
@@ -102,19 +106,21 @@ TEST(RegainView, WithoutBackOffOnlyScans) {
 
 TEST(RegainView, StartsOnlyNearTheGoalAndWithinItsAttempts) {
   RegainView regain;  // within 0.5 m, 2 attempts
-  EXPECT_TRUE(regain.mayStart({-0.4, 0.1, 0.0}));
-  EXPECT_FALSE(regain.mayStart({-0.6, 0.0, 0.0}));
-  EXPECT_FALSE(regain.mayStart({0.0, 0.55, 0.0}));
-  EXPECT_FALSE(regain.mayStart({std::nan(""), 0.0, 0.0}));
-  regain.start({}, Odometry{});
+  const PlanarState near{-0.4, 0.1, 0.0}, behind{-0.6, 0.0, 0.0}, aside{0.0, 0.55, 0.0}, bad{std::nan(""), 0.0, 0.0};
+  EXPECT_TRUE(regain.mayStart(&near));
+  EXPECT_FALSE(regain.mayStart(&behind));
+  EXPECT_FALSE(regain.mayStart(&aside));
+  EXPECT_FALSE(regain.mayStart(&bad));
+  EXPECT_TRUE(regain.mayStart(nullptr));  // no estimate to carry: the caller knows it is on the goal
+  regain.start(nullptr, Odometry{});
   regain.stop();
   EXPECT_FALSE(regain.active());
-  regain.start({}, Odometry{});
+  regain.start(&near, Odometry{});
   EXPECT_EQ(regain.attempts(), 2);
-  EXPECT_FALSE(regain.mayStart({0.0, 0.0, 0.0}));
+  EXPECT_FALSE(regain.mayStart(nullptr));
   RegainViewOptions off;
   off.enabled = false;
-  EXPECT_FALSE(RegainView(off).mayStart({0.0, 0.0, 0.0}));
+  EXPECT_FALSE(RegainView(off).mayStart(nullptr));
 }
 
 TEST(RegainView, ValidationNamesEveryBadField) {

@@ -65,12 +65,14 @@ class RegainView {
   /// Validates `options` (InputError).
   explicit RegainView(const RegainViewOptions& options = {});
   /// Whether a manoeuvre may start for a robot whose last estimate on the goal,
-  /// carried by odometry, is `predicted` (state relative to the goal key image):
-  /// enabled, attempts left, within max_goal_distance.
-  bool mayStart(const PlanarState& predicted) const;
+  /// carried by odometry, is `predicted` (state relative to the goal key image;
+  /// null: no estimate to carry, the caller knows otherwise that the robot is at
+  /// the goal key image): enabled, attempts left, and within max_goal_distance.
+  bool mayStart(const PlanarState* predicted) const;
   /// Starts a manoeuvre at `odometry`, the robot predicted at `predicted` in the
-  /// goal key frame (the last estimate carried by odometry); counts an attempt.
-  void start(const PlanarState& predicted, const Odometry& odometry);
+  /// goal key frame (the last estimate carried by odometry; null: no prior);
+  /// counts an attempt.
+  void start(const PlanarState* predicted, const Odometry& odometry);
   /// The command for the frame whose odometry is `odometry`: the current stage's,
   /// moving on to the next stage when this one is done; a stop once failed.
   /// Always finite, with |v| <= speed and |omega| <= scan_rate.
@@ -83,8 +85,10 @@ class RegainView {
   bool failed() const { return stage_ == RegainStage::kFailed; }
   /// The current stage.
   RegainStage stage() const { return stage_; }
+  /// The manoeuvre started with a prior (predicted() is meaningful).
+  bool hasPrior() const { return reckoning_.valid(); }
   /// The robot in the goal key frame predicted by odometry from the start
-  /// (meaningful after start()).
+  /// (meaningful when hasPrior()).
   PlanarState predicted() const { return reckoning_.predicted(); }
   /// Manoeuvres started so far (count).
   int attempts() const { return attempts_; }
