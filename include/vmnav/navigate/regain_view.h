@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Regaining a view of the goal key image (docs/design.md §2.10.14, departure
-/// `regain_view`): a robot that has lost its estimate on or near the goal does
-/// not hold still until the relocalization limit; it moves, bounded and slowly,
+/// `regain_view`): a robot that has lost its estimate on the goal key image,
+/// where a relocalization put it, does not hold still until the relocalization
+/// limit; it moves, bounded and slowly,
 /// on odometry alone, to see the goal key image's scene again: it backs off
 /// straight along its heading (the view of the last approach), scans in place to
 /// either side, and comes back to where it started. Any accepted estimate ends
@@ -24,7 +25,8 @@ struct RegainViewOptions {
   /// paper; and vmnav before this departure).
   bool enabled = true;
   /// Only when the last estimate on the goal key image, carried by odometry,
-  /// puts the robot within this distance of the goal pose in s and in y (m, > 0).
+  /// puts the robot within this distance of the goal pose in s and in y, if
+  /// there is one (m, > 0).
   double max_goal_distance = 0.5;
   /// How far to back off, straight along the heading at the start (m, >= 0; 0:
   /// no back-off, e.g. a robot that must not reverse).
