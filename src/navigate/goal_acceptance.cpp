@@ -197,7 +197,8 @@ CheckOutcome GoalAcceptance::floorCheck(GoalVerdict& verdict) {
   if (shift.found < options_.min_floor_patches) return defer(found + " (fewer than " + min_patches + ")");
   // The found patches do not move as one floor at the calibrated height (wrong
   // matches, points off the floor, a floor elsewhere): no measurement either.
-  if (!shift.motion.ok) return defer(found + ", they do not register as one floor motion (" + shift.motion.reason + ")");
+  if (!shift.motion.ok)
+    return defer(found + ", they do not register as one floor motion (" + shift.motion.reason + ")");
   // A measurement whose own noise is a good part of the tolerance cannot tell
   // the goal pose from one off it: a registration too uncertain, or found points
   // that scatter about the registered motion (the median shift would read that

@@ -30,7 +30,7 @@ enum class NavigationPhase {
   kFollowing,     ///< following the route (and approaching the goal key image)
   kAligning,      ///< stopped on the goal key image, turning in place onto its heading
   kRetreating,    ///< backing up from the goal key image for a new approach
-  kRegaining,     ///< lost on the goal key image where a relocalization put it: backing off and scanning to see it again
+  kRegaining,     ///< lost on the goal key image where a relocalization put it: backing off, scanning
   kRelocalizing,  ///< stopped after a loss, looking for the closest key image again
   kGoalReached,   ///< done, on the goal key image
   kFailed,        ///< stopped for good; see StopReason
