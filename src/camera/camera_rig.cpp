@@ -18,6 +18,7 @@
 #include "core/yaml_reader_internal.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace fs = std::filesystem;
 
@@ -119,12 +120,7 @@ vpHomogeneousMatrix parseHandEye(const std::string& file, const YAML::Node& n) {
   // Re-orthonormalize (SVD) so small rounding in the file does not propagate.
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   R = svd.matrixU() * svd.matrixV().transpose();
-  vpHomogeneousMatrix M;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) M[i][j] = R(i, j);
-    M[i][3] = t[i];
-  }
-  return M;
+  return toVisp(R, Eigen::Vector3d(t[0], t[1], t[2]));
 }
 
 CentralCamera loadReferencedIntrinsics(const std::string& file, const YAML::Node& n) {

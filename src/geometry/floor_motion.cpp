@@ -9,6 +9,7 @@
 
 #include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 namespace {
@@ -19,12 +20,7 @@ struct Frames {
 };
 
 Frames framesOf(const vpHomogeneousMatrix& rMc) {
-  Frames f;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) f.rRc(i, j) = rMc[i][j];
-    f.rtc(i) = rMc[i][3];
-  }
-  return f;
+  return {rotationOf(rMc), translationOf(rMc)};
 }
 
 Eigen::Matrix2d rot2(double a) {

@@ -12,6 +12,7 @@
 #include <visp3/vision/vpHomography.h>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 namespace {
@@ -118,9 +119,7 @@ std::vector<HomographySolution> decomposeHomographyVisp(const Eigen::Matrix3d& c
   Eigen::Vector3d sv;
   if (!normalizeForDecomposition(cHk, h, sv)) return {};
   if (sv(0) - sv(2) < kPureRotationSpread) return pureRotation(h);
-  vpHomography vh;
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) vh[i][j] = h(i, j);
+  const vpHomography vh = toVispHomography(h);
   std::list<vpRotationMatrix> vr;
   std::list<vpTranslationVector> vt;
   std::list<vpColVector> vn;
@@ -133,11 +132,9 @@ std::vector<HomographySolution> decomposeHomographyVisp(const Eigen::Matrix3d& c
   auto in = vn.begin();
   for (; ir != vr.end() && it != vt.end() && in != vn.end(); ++ir, ++it, ++in) {
     HomographySolution s;
-    for (unsigned i = 0; i < 3; ++i) {
-      for (unsigned j = 0; j < 3; ++j) s.cRk(i, j) = (*ir)[i][j];
-      s.ctk_over_d(i) = (*it)[i];
-      s.nk(i) = (*in)[i];
-    }
+    s.cRk = toEigen(*ir);
+    s.ctk_over_d = toEigen(*it);
+    s.nk = toEigen3(*in);
     if (!reproduces(s, h)) return {};  // degenerate configuration ViSP does not handle
     addUnique(out, s);
     HomographySolution m = s;

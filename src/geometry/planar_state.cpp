@@ -11,27 +11,10 @@
 #include <visp3/core/vpTranslationVector.h>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 namespace {
-
-Eigen::Matrix3d rotationOf(const vpHomogeneousMatrix& m) {
-  Eigen::Matrix3d r;
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
-
-Eigen::Vector3d translationOf(const vpHomogeneousMatrix& m) { return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]); }
-
-vpHomogeneousMatrix makePose(const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
-  vpHomogeneousMatrix m;
-  for (unsigned i = 0; i < 3; ++i) {
-    for (unsigned j = 0; j < 3; ++j) m[i][j] = r(i, j);
-    m[i][3] = t(i);
-  }
-  return m;
-}
 
 bool finitePose(const vpHomogeneousMatrix& m) {
   for (unsigned i = 0; i < 4; ++i)
@@ -250,7 +233,7 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::v
     if (key.size() >= 5) solution = refinePlanar(solution, sel.planar_axis_c.normalized(), key, cur, fixed);
   }
   out.solution = solution;
-  const vpHomogeneousMatrix cMk = makePose(solution.cRk, solution.ctk_over_d * options.dk);
+  const vpHomogeneousMatrix cMk = toVisp(solution.cRk, solution.ctk_over_d * options.dk);
   out.rkMrc = options.rMc * cMk.inverse() * options.rMc.inverse();
   if (!finitePose(out.rkMrc)) {
     out.reason = "non-finite pose";

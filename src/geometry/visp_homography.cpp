@@ -8,16 +8,10 @@
 #include <visp3/vision/vpHomography.h>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 namespace {
-
-Eigen::Matrix3d toEigen(const vpHomography& h) {
-  Eigen::Matrix3d m;
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) m(i, j) = h[i][j];
-  return m;
-}
 
 /// Transfer error on the normalized plane of `cur ≈ H key`.
 double transferError(const Eigen::Matrix3d& h, const Eigen::Vector2d& cur, const Eigen::Vector2d& key) {

@@ -7,6 +7,7 @@
 
 #include "verification_internal.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/global_descriptor.h"
 
@@ -89,9 +90,7 @@ struct Finder {
   // robot's vertical and its points below the camera.
   bool floorPlane(const Eigen::Vector3d& nk, const std::vector<Eigen::Vector3d>& key_rays) const {
     const vpHomogeneousMatrix& rMc = m.rig.rMc;
-    Eigen::Matrix3d rRc;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) rRc(i, j) = rMc[i][j];
+    const Eigen::Matrix3d rRc = rotationOf(rMc);
     const Eigen::Vector3d n_r = rRc * nk.normalized();
     if (std::abs(n_r.z()) < std::cos(0.25)) return false;
     int below = 0;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 namespace {
@@ -87,9 +88,7 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
 KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options)
     : rig_(rig), options_(options) {
   options_.validate();
-  const vpRotationMatrix R = rig_.rMc.getRotationMatrix();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) rRc_(i, j) = R[i][j];
+  rRc_ = rotationOf(rig_.rMc);
 }
 
 KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, double dk, bool dk_estimated,
