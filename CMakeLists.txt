@@ -14,8 +14,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-# Module order (core < camera < ... < sim < eval): a back edge fails the configure
-# here, and the build through the vmnav_layers target below.
+# Module order (core < camera < ... < sim < eval): an include against it fails
+# the configure here, and the build through the vmnav_layers target below; a
+# library link against it fails the configure in src/CMakeLists.txt.
 include(VmnavLayers)
 include(GNUInstallDirs)
 include(VmnavDependencies)
@@ -24,19 +25,23 @@ include(VmnavHelpers)
 # Directory holding worlds, paths, cameras and textures in the build tree.
 set(VMNAV_SOURCE_SHARE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/share)
 
-add_subdirectory(src)
-
 # The module order again at every build, so an include added after configuring
-# fails the next build before the libraries compile.
+# fails the next build before the libraries compile: every module library
+# depends on this target (src/CMakeLists.txt).
 add_custom_target(vmnav_layers ALL
   COMMAND ${CMAKE_COMMAND} -DVMNAV_LAYERS_ROOT=${CMAKE_CURRENT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/VmnavLayers.cmake
   COMMENT "Checking the module order (cmake/VmnavLayers.cmake)"
   VERBATIM)
-add_dependencies(vmnav_core vmnav_layers)
-if(TARGET vmnav_sim)
-  add_dependencies(vmnav_sim vmnav_layers)
-endif()
+
+add_subdirectory(src)
+
+# Every module of VMNAV_LAYERS is a library (sim and eval when the simulator is built).
+foreach(m IN LISTS VMNAV_MODULES)
+  if(NOT TARGET vmnav_${m} AND (VMNAV_BUILD_SIM OR NOT m MATCHES "^(sim|eval)$"))
+    message(FATAL_ERROR "module ${m} of VMNAV_LAYERS has no library vmnav_${m} (src/CMakeLists.txt)")
+  endif()
+endforeach()
 if(VMNAV_BUILD_APPS)
   add_subdirectory(apps)
 endif()

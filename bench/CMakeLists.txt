@@ -1,12 +1,12 @@
 # Every bench/<name>_bench.cpp becomes the Google Benchmark program vmnav_bench_<name>.
-# Programs whose name starts with "sim_" or that need rendering link vmnav::sim.
+# With the simulator built, every program also links vmnav::sim.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX REPLACE "_bench$" "" name ${name})
   add_executable(vmnav_bench_${name} ${src})
   target_compile_options(vmnav_bench_${name} PRIVATE ${VMNAV_WARNINGS})
-  target_link_libraries(vmnav_bench_${name} PRIVATE vmnav::core benchmark::benchmark)
+  target_link_libraries(vmnav_bench_${name} PRIVATE vmnav::vmnav benchmark::benchmark)
   if(VMNAV_BUILD_SIM)
     target_link_libraries(vmnav_bench_${name} PRIVATE vmnav::sim)
     target_compile_definitions(vmnav_bench_${name} PRIVATE VMNAV_HAVE_SIM=1)

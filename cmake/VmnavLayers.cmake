@@ -1,16 +1,19 @@
-# Module order check: fails on any include that goes against the module order.
+# Module order check: fails on any include, or any library link, that goes
+# against the module order.
 #
 # VMNAV_LAYERS is the order, lowest first. Each element is one layer; sibling
 # modules share a layer, separated by commas ("teach,navigate": neither may
 # include the other). A module may include its own headers and those of the
-# modules of earlier layers, nothing else. vmnav::core is the layers up to
-# teach,navigate (what a robot links); vmnav::sim adds sim and eval.
+# modules of earlier layers, nothing else. Each module is one library,
+# vmnav::<module> (src/CMakeLists.txt); vmnav::vmnav links the layers up to
+# teach,navigate (what a robot links); sim and eval are the simulator's.
 set(VMNAV_LAYERS
-  core              # error, data dir, YAML reader, planar pose, velocity command;
-                    # for now also the robot interface (drive, image_source, ...)
+  core              # the base: error, data and output dirs, YAML reader, planar
+                    # pose, velocity command, ViSP <-> Eigen, options, task pool
   camera
   geometry
   control
+  robot             # the robot interface: Drive, Odometry, ImageSource, ImageSequence
   tracking
   memory
   teach,navigate    # siblings
@@ -35,9 +38,56 @@ set(VMNAV_LAYERS
 #   cmake [-DVMNAV_LAYERS_ROOT=<dir>] -P cmake/VmnavLayers.cmake
 #                               by hand or at build time (target vmnav_layers);
 #                               the root defaults to the tree holding this script
+#   vmnav_check_module_link(<m> <n>)
+#                               fails the configure unless module <m> may link
+#                               module <n> (src/CMakeLists.txt, for every link)
 if(CMAKE_SCRIPT_MODE_FILE)
   cmake_minimum_required(VERSION 3.16)  # -P only: included, keep the project's policies
 endif()
+
+# VMNAV_MODULES (every module, in order), VMNAV_LAYER_OF_<m> (its layer index)
+# and VMNAV_ALLOWED_<m> (what it may include: the modules of earlier layers,
+# then itself), in the scope that includes this file.
+set(VMNAV_MODULES)
+set(_vmnav_level 0)
+foreach(_vmnav_layer IN LISTS VMNAV_LAYERS)
+  string(REPLACE "," ";" _vmnav_siblings "${_vmnav_layer}")
+  foreach(_vmnav_m IN LISTS _vmnav_siblings)
+    set(VMNAV_LAYER_OF_${_vmnav_m} ${_vmnav_level})
+    list(APPEND VMNAV_MODULES ${_vmnav_m})
+  endforeach()
+  math(EXPR _vmnav_level "${_vmnav_level} + 1")
+endforeach()
+foreach(_vmnav_m IN LISTS VMNAV_MODULES)
+  set(VMNAV_ALLOWED_${_vmnav_m})
+  foreach(_vmnav_n IN LISTS VMNAV_MODULES)
+    if(VMNAV_LAYER_OF_${_vmnav_n} LESS VMNAV_LAYER_OF_${_vmnav_m} OR _vmnav_n STREQUAL _vmnav_m)
+      list(APPEND VMNAV_ALLOWED_${_vmnav_m} ${_vmnav_n})
+    endif()
+  endforeach()
+endforeach()
+unset(_vmnav_level)
+unset(_vmnav_layer)
+unset(_vmnav_siblings)
+unset(_vmnav_m)
+unset(_vmnav_n)
+
+# Fails unless the library of module <m> may link that of module <n>: <n> is in
+# an earlier layer.
+function(vmnav_check_module_link m n)
+  foreach(x ${m} ${n})
+    if(NOT DEFINED VMNAV_LAYER_OF_${x})
+      message(FATAL_ERROR "vmnav module order: ${x} is not a module of VMNAV_LAYERS (cmake/VmnavLayers.cmake)")
+    endif()
+  endforeach()
+  if(NOT VMNAV_LAYER_OF_${n} LESS VMNAV_LAYER_OF_${m})
+    list(REMOVE_ITEM VMNAV_ALLOWED_${m} ${m})
+    string(REPLACE ";" ", " allowed "${VMNAV_ALLOWED_${m}}")
+    message(FATAL_ERROR "vmnav module order broken: vmnav_${m} links vmnav_${n}; "
+      "module ${m} may link only modules of earlier layers (${allowed}). "
+      "The order is VMNAV_LAYERS in cmake/VmnavLayers.cmake.")
+  endif()
+endfunction()
 
 # Checks the tree at <root>; FATAL_ERROR listing every back edge.
 function(vmnav_check_layers root)
@@ -46,25 +96,10 @@ function(vmnav_check_layers root)
     message(FATAL_ERROR "VmnavLayers: ${root} has no include/vmnav/ or src/")
   endif()
 
-  # Module -> layer index, and the modules of each layer.
-  set(modules)
-  set(level 0)
-  foreach(layer IN LISTS VMNAV_LAYERS)
-    string(REPLACE "," ";" siblings "${layer}")
-    foreach(m IN LISTS siblings)
-      set(level_of_${m} ${level})
-      list(APPEND modules ${m})
-    endforeach()
-    math(EXPR level "${level} + 1")
-  endforeach()
-  # What each module may include: the modules of earlier layers, then itself.
+  set(modules ${VMNAV_MODULES})
   foreach(m IN LISTS modules)
-    set(allowed_${m})
-    foreach(n IN LISTS modules)
-      if(level_of_${n} LESS level_of_${m} OR n STREQUAL m)
-        list(APPEND allowed_${m} ${n})
-      endif()
-    endforeach()
+    set(level_of_${m} ${VMNAV_LAYER_OF_${m}})
+    set(allowed_${m} ${VMNAV_ALLOWED_${m}})
   endforeach()
 
   set(errors)

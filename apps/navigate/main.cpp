@@ -12,7 +12,7 @@
 #include "common/method_options.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
-#include "vmnav/core/image_sequence.h"
+#include "vmnav/robot/image_sequence.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/eval/mission_log.h"

@@ -10,7 +10,7 @@
 #include "common/app_util.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
-#include "vmnav/core/image_sequence.h"
+#include "vmnav/robot/image_sequence.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_teach.h"
 #include "vmnav/memory/graph_export.h"
@@ -67,7 +67,7 @@ int runOffline(const Args& a, const CameraRig& rig, TeachOptions topt) {
     PathRecorder rec(rig, topt, fs::path(dirs[i]).filename().string());
     app::Progress progress(app::stderrIsTerminal());
     while (auto f = source.next()) {
-      rec.addFrame(*f, Odometry{f->timestamp, 0, 0, 0});
+      rec.addFrame(*f, Odometry{f->timestamp, {0, 0, 0}});
       progress.show(fs::path(dirs[i]).filename().string() + ": frame " + std::to_string(f->index + 1) + "/" +
                     std::to_string(source.files().size()) + ", " + std::to_string(rec.keyImageCount()) +
                     " key images");

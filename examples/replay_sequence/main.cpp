@@ -1,4 +1,4 @@
-// Navigates on a recorded image sequence with vmnav::core only and prints the
+// Navigates on a recorded image sequence with vmnav::vmnav only and prints the
 // commands it would send to the robot.
 //   replay_sequence MEMORY IMAGE_DIR [GOAL_KEY_ID]
 // MEMORY is a directory written by vmnav-teach; IMAGE_DIR holds the images in
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "vmnav/core/error.h"
-#include "vmnav/core/image_sequence.h"
+#include "vmnav/robot/image_sequence.h"
 #include "vmnav/memory/memory_storage.h"
 #include "vmnav/navigate/navigator.h"
 

@@ -18,9 +18,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "vmnav/core/drive.h"
+#include "vmnav/robot/drive.h"
 #include "vmnav/core/error.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/memory/memory_storage.h"
 #include "vmnav/navigate/navigator.h"
 

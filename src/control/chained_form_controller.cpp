@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 
 namespace vmnav {
 namespace {
@@ -110,7 +111,7 @@ ControlOutput ChainedFormController::steer(const PlanarState& state, double v, d
   const ChainedFormControllerOptions& o = options_;
   // Law (4), with |v cos^3| tan(theta) written as |v| cos^2 sin sign(cos) to stay
   // finite for every theta.
-  const double th = std::remainder(state.theta, 2.0 * 3.14159265358979323846);
+  const double th = wrapAngle(state.theta);
   double omega;
   if (std::abs(th) <= kMaxChainedHeading) {
     const double c = std::cos(th), sn = std::sin(th);

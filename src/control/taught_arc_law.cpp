@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 
 namespace vmnav {
 
@@ -16,11 +17,11 @@ PlanarState relativeToArc(const PlanarState& st, double c) {
   const double alpha = std::atan2(dy, dx);
   const double psi = alpha + sgn * M_PI / 2;  // tangent heading, travelling towards the key
   const double key_alpha = -sgn * M_PI / 2;   // the key on the circle
-  const double remaining = R * std::remainder(sgn * (key_alpha - alpha), 2 * M_PI);
+  const double remaining = R * wrapAngle(sgn * (key_alpha - alpha));
   PlanarState out;
   out.s = -remaining;
   out.y = sgn * (R - d);
-  out.theta = std::remainder(st.theta - psi, 2 * M_PI);
+  out.theta = wrapAngle(st.theta - psi);
   return out;
 }
 

@@ -4,18 +4,12 @@
 
 namespace vmnav {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 /// Below this |omega dt| (rad) the arc is integrated with a series expansion.
 constexpr double kSmallAngle = 1e-6;
-
-double wrapAngle(double a) {
-  a = std::remainder(a, 2.0 * kPi);  // in [-pi, pi]
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
 }  // namespace
 
-UnicyclePose integrateUnicycle(const UnicyclePose& pose, const VelocityCommand& cmd, double dt) {
-  UnicyclePose out;
+PlanarPose integrateUnicycle(const PlanarPose& pose, const VelocityCommand& cmd, double dt) {
+  PlanarPose out;
   const double dth = cmd.omega * dt;
   const double d = cmd.v * dt;
   if (std::abs(dth) < kSmallAngle) {

@@ -75,7 +75,7 @@ void MissionEvaluator::add(const NavigationStepReport& report, const std::option
   if (!std::isfinite(report.command.v) || !std::isfinite(report.command.omega)) finite_ = false;
   max_v_ = std::max(max_v_, std::abs(report.command.v));
   max_omega_ = std::max(max_omega_, std::abs(report.command.omega));
-  if (last_odo_) distance_odo_ += std::hypot(odometry.x - last_odo_->x, odometry.y - last_odo_->y);
+  if (last_odo_) distance_odo_ += std::hypot(odometry.oPr.x - last_odo_->oPr.x, odometry.oPr.y - last_odo_->oPr.y);
   last_odo_ = odometry;
   if (wPr) {
     if (last_pose_) distance_gt_ += std::hypot(wPr->x - last_pose_->x, wPr->y - last_pose_->y);

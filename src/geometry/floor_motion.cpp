@@ -9,6 +9,7 @@
 
 #include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 #include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
@@ -136,7 +137,7 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
     if (a == b || dk.norm() < 0.05 || dc.norm() < 0.05) continue;
     const double theta = std::atan2(dk.y(), dk.x()) - std::atan2(dc.y(), dc.x());
     const Eigen::Vector2d t = 0.5 * (pk[a] + pk[b]) - rot2(theta) * (0.5 * (pc[a] + pc[b]));
-    const Eigen::Vector3d x(t.x(), t.y(), std::remainder(theta, 2 * M_PI));
+    const Eigen::Vector3d x(t.x(), t.y(), wrapAngle(theta));
     double sum = 0;
     const int n = countInliers(x, nullptr, &sum);
     if (n > best_n || (n == best_n && sum < best_sum)) {
@@ -171,7 +172,7 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
     const Eigen::Vector3d dx = JtJ.ldlt().solve(-Jtr);
     if (!dx.allFinite()) break;
     best += dx;
-    best.z() = std::remainder(best.z(), 2 * M_PI);
+    best.z() = wrapAngle(best.z());
     countInliers(best, &mask, nullptr);
     if (dx.norm() < 1e-9) break;
   }

@@ -7,6 +7,7 @@
 
 #include "verification_internal.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 #include "vmnav/core/visp_eigen.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/global_descriptor.h"
@@ -209,7 +210,7 @@ bool admissibleTransition(double s, double y, double th, const JunctionFinderOpt
   if (d > o.max_distance) return no("too far");
   const double phi = std::atan2(-y, -s);  // direction of the segment A -> B in B's frame
   if (std::abs(phi) >= M_PI / 2) return no("target not ahead");
-  const double a1 = std::remainder(phi - th, 2.0 * M_PI), a2 = -phi;
+  const double a1 = wrapAngle(phi - th), a2 = -phi;
   if (std::abs(a1) > o.max_turn) return no("turn at the start too large (" + formatValue(a1) + " rad)");
   if (std::abs(a2) > o.max_turn) return no("turn at the target too large (" + formatValue(a2) + " rad)");
   if (o.min_turn_radius * (std::tan(std::abs(a1) / 2) + std::tan(std::abs(a2) / 2)) > d)
@@ -221,7 +222,7 @@ double transitionCost(double s, double y, double th, const JunctionFinderOptions
   const double d = std::hypot(s, y);
   if (d <= o.same_place_distance) return d + o.turn_cost * std::abs(th);
   const double phi = std::atan2(-y, -s);
-  return d + o.turn_cost * (std::abs(std::remainder(phi - th, 2.0 * M_PI)) + std::abs(phi));
+  return d + o.turn_cost * (std::abs(wrapAngle(phi - th)) + std::abs(phi));
 }
 
 JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to, const JunctionFinderOptions& options) {

@@ -24,10 +24,10 @@ void DeadReckoning::measured(const PlanarState& state, const Odometry& odometry,
 
 void DeadReckoning::propagate(const Odometry& odometry) {
   if (!valid_) return;
-  const Eigen::Vector3d d = odometryDelta(odometry_, odometry);
-  pose_ = compose(pose_, {d.x(), d.y(), d.z()});
+  const PlanarPose d = between(odometry_.oPr, odometry.oPr);
+  pose_ = compose(pose_, d);
   odometry_ = odometry;
-  travel_ += d.head<2>().norm();
+  travel_ += std::sqrt(d.x * d.x + d.y * d.y);
 }
 
 void DeadReckoning::restart(const PlanarState& state) {

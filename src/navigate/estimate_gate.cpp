@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/option_errors_internal.h"
+#include "vmnav/core/planar_pose.h"
 
 namespace vmnav {
 
@@ -61,7 +62,7 @@ GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext&
       const PlanarState& p = *context.prediction;
       const bool off = std::abs(estimate.s - p.s) > options_.max_prediction_gap ||
                        std::abs(estimate.y - p.y) > options_.max_prediction_gap ||
-                       std::abs(std::remainder(estimate.theta - p.theta, 2 * M_PI)) >
+                       std::abs(wrapAngle(estimate.theta - p.theta)) >
                            options_.max_prediction_heading_gap;
       if (off && rejects(p, "disagrees with the odometric prediction")) return d;
     }

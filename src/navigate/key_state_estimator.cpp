@@ -7,18 +7,14 @@
 #include <sstream>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 #include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 namespace {
-double wrapPi(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
 /// Distance between two states, heading counted as 1 m per rad.
 double priorDistance(const PlanarState& a, const PlanarState& b) {
-  return std::abs(wrapPi(a.theta - b.theta)) + std::hypot(a.s - b.s, a.y - b.y);
+  return std::abs(wrapAngle(a.theta - b.theta)) + std::hypot(a.s - b.s, a.y - b.y);
 }
 }  // namespace
 
@@ -74,8 +70,8 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   }
   const double phi0 = std::atan2(p0.y(), p0.x());
   const PlanarEpipolarResult r = refinePlanarEpipolar(key_level, cur_level, state.theta, phi0, options_.epipolar);
-  if (!r.ok || std::abs(wrapPi(r.theta - state.theta)) > options_.epipolar_max_theta_change ||
-      std::abs(wrapPi(r.phi - phi0)) > options_.epipolar_max_direction_change)
+  if (!r.ok || std::abs(wrapAngle(r.theta - state.theta)) > options_.epipolar_max_theta_change ||
+      std::abs(wrapAngle(r.phi - phi0)) > options_.epipolar_max_direction_change)
     return false;
   const Eigen::Vector2d p1 = baseline * Eigen::Vector2d(std::cos(r.phi), std::sin(r.phi));
   const Eigen::Vector2d P1 = r_tc + p1 - rot(r.theta, r_tc);
@@ -105,7 +101,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     bearings.reserve(in_idx.size());
     for (std::size_t i : in_idx) {
       const Eigen::Vector3d rc = rRc_ * pairs.cur_rays[i], rk = rRc_ * pairs.key_rays[i];
-      bearings.push_back(wrapPi(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
+      bearings.push_back(wrapAngle(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
     }
     if (bearings.empty()) return 0.0;
     std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
@@ -115,7 +111,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
   auto nearPrior = [&](const PlanarState& st) {
     return !prior || (std::abs(st.s - prior->s) <= options_.floor_max_prior_gap &&
                       std::abs(st.y - prior->y) <= options_.floor_max_prior_gap &&
-                      std::abs(wrapPi(st.theta - prior->theta)) <= options_.floor_max_prior_gap);
+                      std::abs(wrapAngle(st.theta - prior->theta)) <= options_.floor_max_prior_gap);
   };
   if (options_.prefer_floor_plane && options_.floor_motion && camera_height > 0.05) {
     // The floor's points registered directly: metric, and no lateral/rotation

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include "core/option_errors_internal.h"
+#include "vmnav/core/planar_pose.h"
 
 namespace vmnav {
 
 bool statesAgree(const PlanarState& a, const PlanarState& b, double position_tolerance, double heading_tolerance) {
   return std::abs(a.s - b.s) <= position_tolerance && std::abs(a.y - b.y) <= position_tolerance &&
-         std::abs(std::remainder(a.theta - b.theta, 2 * M_PI)) <= heading_tolerance;
+         std::abs(wrapAngle(a.theta - b.theta)) <= heading_tolerance;
 }
 
 void RejectedEstimatesOptions::validate() const {
@@ -26,7 +27,7 @@ RejectedEstimates::RejectedEstimates(const RejectedEstimatesOptions& options) : 
 bool RejectedEstimates::add(const PlanarState& estimate, const PlanarState& reference, double position_tolerance,
                             double heading_tolerance, bool may_override) {
   const PlanarState offset{estimate.s - reference.s, estimate.y - reference.y,
-                           std::remainder(estimate.theta - reference.theta, 2 * M_PI)};
+                           wrapAngle(estimate.theta - reference.theta)};
   auto agrees = [&](const Family& f) { return statesAgree(f.offset, offset, position_tolerance, heading_tolerance); };
   auto it = std::find_if(families_.begin(), families_.end(), agrees);
   if (it == families_.end()) {

@@ -58,7 +58,7 @@ double RouteFollower::switchDistance() const {
 }
 
 double RouteFollower::travelled(const Odometry& odometry) const {
-  return std::hypot(odometry.x - travel_start_.x, odometry.y - travel_start_.y);
+  return std::hypot(odometry.oPr.x - travel_start_.oPr.x, odometry.oPr.y - travel_start_.oPr.y);
 }
 
 double RouteFollower::tooEarlyTravel(const Odometry& odometry) const {

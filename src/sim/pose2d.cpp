@@ -17,10 +17,4 @@ Pose2D toPose2D(const vpHomogeneousMatrix& wMr) {
   return p;
 }
 
-double wrapAngle(double angle) {
-  double a = std::fmod(angle + M_PI, 2.0 * M_PI);
-  if (a <= 0.0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
-
 }  // namespace vmnav

@@ -69,10 +69,10 @@ struct Simulator::Impl {
     last_r = rr;
     const double ds = 0.5 * (dl + dr);
     const double dyaw = (dr - dl) / (r.axle_track * (1.0 + r.odometry_track_error));
-    const double mid = odo.yaw + 0.5 * dyaw;
-    odo.x += ds * std::cos(mid);
-    odo.y += ds * std::sin(mid);
-    odo.yaw = wrapAngle(odo.yaw + dyaw);
+    const double mid = odo.oPr.yaw + 0.5 * dyaw;
+    odo.oPr.x += ds * std::cos(mid);
+    odo.oPr.y += ds * std::sin(mid);
+    odo.oPr.yaw = wrapAngle(odo.oPr.yaw + dyaw);
     odo.timestamp = time();
   }
 

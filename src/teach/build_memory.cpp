@@ -124,7 +124,8 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
       k.features = r.features.keypoints.empty() ? detectFeatures(k.image, mask, options.features) : r.features;
       k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, memory.descriptor_options);
       if (i > 0) {
-        k.odo_from_previous = odometryDelta(rp.keys[i - 1].odometry, r.odometry);
+        const PlanarPose d = between(rp.keys[i - 1].odometry.oPr, r.odometry.oPr);
+        k.odo_from_previous = Eigen::Vector3d(d.x, d.y, d.yaw);
         const double dist = k.odo_from_previous.head<2>().norm();
         length += dist;
         if (options.max_curvature > 0) {

@@ -52,7 +52,7 @@ bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
   if (frame.image.empty()) return false;
   KeyImageDecision d = impl_->selector->process(frame);
   if (!d.store && impl_->max_key_rotation > 0 && !impl_->path.keys.empty()) {
-    const double turned = odometryDelta(impl_->path.keys.back().odometry, odometry).z();
+    const double turned = between(impl_->path.keys.back().odometry.oPr, odometry.oPr).yaw;
     if (std::abs(turned) >= impl_->max_key_rotation) d = impl_->selector->storeLastFrame();
   }
   impl_->keep(d);

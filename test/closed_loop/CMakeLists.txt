@@ -27,7 +27,7 @@ set_tests_properties(closed_loop_teach_pattern PROPERTIES LABELS closed_loop TIM
 
 add_executable(closed_loop_test closed_loop_test.cpp)
 target_compile_options(closed_loop_test PRIVATE ${VMNAV_WARNINGS})
-target_link_libraries(closed_loop_test PRIVATE vmnav::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(closed_loop_test PRIVATE vmnav::vmnav GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(closed_loop_test PRIVATE
   VMNAV_NAVIGATE_BIN="$<TARGET_FILE:vmnav-navigate>"
   VMNAV_TEACH_BIN="$<TARGET_FILE:vmnav-teach>"

@@ -31,7 +31,7 @@ constexpr double kFinalSpeedFactor = 1.05;
 /// Drives the kinematic robot along the x axis of the target frame (target far
 /// ahead, not final) and returns the pose after `travel` metres.
 struct FollowRun {
-  UnicyclePose pose;
+  PlanarPose pose;
   double travelled = 0.0;
   double max_abs_omega = 0.0;
   bool any_stop = false;
@@ -40,7 +40,7 @@ struct FollowRun {
 FollowRun follow(const ChainedFormControllerOptions& o, double y0, double theta0, double travel, double scale = 1.0) {
   ChainedFormController c(o);
   FollowRun r;
-  r.pose = UnicyclePose{-50.0, y0, theta0};
+  r.pose = PlanarPose{-50.0, y0, theta0};
   while (r.travelled < travel) {
     // Measured state: y and s scaled (wrong dk), theta exact.
     const PlanarState st{scale * r.pose.x, scale * r.pose.y, r.pose.yaw};
@@ -122,7 +122,7 @@ TEST(ChainedFormController, FollowsTheLinearChainedResponse) {
   const double L = o.convergence_distance;
   const double y0 = 0.2, th0 = 10 * kDeg;
   ChainedFormController c(o);
-  UnicyclePose p{-50.0, y0, th0};
+  PlanarPose p{-50.0, y0, th0};
   const double s0 = p.x;
   double max_dev = 0.0;
   for (int i = 0; i < 20000 && p.x - s0 < 5 * L; ++i) {
@@ -162,7 +162,7 @@ TEST(ChainedFormController, RecoversFromLargeHeading) {
 TEST(ChainedFormController, StopsPreciselyOnTheFinalKeyImage) {
   ChainedFormControllerOptions o;
   ChainedFormController c(o);
-  UnicyclePose p{-3.0, 0.1, 5 * kDeg};  // target at the origin
+  PlanarPose p{-3.0, 0.1, 5 * kDeg};  // target at the origin
   bool reached = false;
   double prev_v = 0.0, t = 0.0;
   double v_at_decel_start = -1.0, last_v = 0.0;
@@ -288,7 +288,7 @@ TEST(ChainedFormController, ReverseRegulatesOntoThePoseBehind) {
   for (int trial = 0; trial < 20; ++trial) {
     ChainedFormController c(o);
     // Target pose at the origin, the robot 1 m ahead of it, facing +x.
-    UnicyclePose p{1.0, ys(rng), ths(rng)};
+    PlanarPose p{1.0, ys(rng), ths(rng)};
     const double y0 = std::abs(p.y);
     bool reached = false;
     double prev_v = 0.0;
@@ -347,27 +347,27 @@ TEST(ChainedFormController, OptionsValidationNamesEveryBadField) {
 
 TEST(Unicycle, ExactArcs) {
   // A full circle returns to the start.
-  UnicyclePose p{1.0, 2.0, 0.3};
+  PlanarPose p{1.0, 2.0, 0.3};
   const VelocityCommand cmd{0.5, 0.25};
   const double period = 2 * M_PI / cmd.omega;
-  UnicyclePose q = p;
+  PlanarPose q = p;
   for (int i = 0; i < 100; ++i) q = integrateUnicycle(q, cmd, period / 100);
   EXPECT_NEAR(q.x, p.x, 1e-12);
   EXPECT_NEAR(q.y, p.y, 1e-12);
   EXPECT_NEAR(std::remainder(q.yaw - p.yaw, 2 * M_PI), 0.0, 1e-12);
   // One step equals many small steps (exact integration).
-  const UnicyclePose a = integrateUnicycle(p, cmd, 2.0);
-  UnicyclePose b = p;
+  const PlanarPose a = integrateUnicycle(p, cmd, 2.0);
+  PlanarPose b = p;
   for (int i = 0; i < 1000; ++i) b = integrateUnicycle(b, cmd, 0.002);
   EXPECT_NEAR(a.x, b.x, 1e-12);
   EXPECT_NEAR(a.y, b.y, 1e-12);
   // Half a turn on radius v/omega = 2 m: displaced by the diameter.
-  const UnicyclePose h = integrateUnicycle(UnicyclePose{0, 0, 0}, cmd, M_PI / cmd.omega);
+  const PlanarPose h = integrateUnicycle(PlanarPose{0, 0, 0}, cmd, M_PI / cmd.omega);
   EXPECT_NEAR(h.x, 0.0, 1e-12);
   EXPECT_NEAR(h.y, 4.0, 1e-12);
   EXPECT_NEAR(std::abs(h.yaw), M_PI, 1e-12);
   // Straight line.
-  const UnicyclePose s = integrateUnicycle(UnicyclePose{0, 0, M_PI / 2}, {1.0, 0.0}, 3.0);
+  const PlanarPose s = integrateUnicycle(PlanarPose{0, 0, M_PI / 2}, {1.0, 0.0}, 3.0);
   EXPECT_NEAR(s.x, 0.0, 1e-12);
   EXPECT_NEAR(s.y, 3.0, 1e-12);
 }

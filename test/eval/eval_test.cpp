@@ -134,7 +134,7 @@ LateralErrorFigures driveAlong(const StraightTaughtPath& taught, double length,
     const double x = i * step;
     report.frame_index = i;
     report.timestamp = i / 30.0;
-    ev.add(report, Pose2D{x, offset(x), 0}, Odometry{report.timestamp, x, offset(x), 0});
+    ev.add(report, Pose2D{x, offset(x), 0}, Odometry{report.timestamp, {x, offset(x), 0}});
   }
   return ev.lateralFigures();
 }

@@ -12,7 +12,7 @@ endif()
 add_library(vmnav_fuzz_loaders STATIC fuzz_loaders.cpp)
 target_compile_options(vmnav_fuzz_loaders PRIVATE ${VMNAV_WARNINGS})
 target_include_directories(vmnav_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/test)
-target_link_libraries(vmnav_fuzz_loaders PUBLIC vmnav::core vmnav::sim)
+target_link_libraries(vmnav_fuzz_loaders PUBLIC vmnav::vmnav vmnav::sim)
 target_compile_definitions(vmnav_fuzz_loaders PRIVATE VMNAV_FUZZ_SHARE_DIR="${VMNAV_SOURCE_SHARE_DIR}")
 
 vmnav_add_test(NAME fuzz_replay_test SOURCES fuzz_replay_test.cpp LABELS unit LIBS vmnav_fuzz_loaders)

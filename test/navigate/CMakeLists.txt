@@ -1,6 +1,6 @@
 if(VMNAV_BUILD_SIM)
   vmnav_add_test(NAME key_state_estimator_test SOURCES key_state_estimator_test.cpp LABELS unit LIBS vmnav::sim)
-  vmnav_add_test(NAME goal_acceptance_test SOURCES goal_acceptance_test.cpp LABELS unit LIBS vmnav::sim)
+  vmnav_add_test(NAME goal_acceptance_test SOURCES goal_acceptance_test.cpp LABELS unit LIBS vmnav::eval)
 endif()
 vmnav_add_test(NAME navigator_test SOURCES navigator_test.cpp LABELS unit)
 vmnav_add_test(NAME route_start_test SOURCES route_start_test.cpp LABELS unit)

@@ -11,7 +11,7 @@
 using namespace vmnav;
 
 namespace {
-Odometry odo(double x, double y, double yaw) { return {0.0, x, y, yaw}; }
+Odometry odo(double x, double y, double yaw) { return {0.0, {x, y, yaw}}; }
 }  // namespace
 
 TEST(DeadReckoning, FollowsTheWheelsFromTheLastEstimate) {

@@ -31,7 +31,7 @@ constexpr int kKeys = 5;           // key images 0.6 m apart along x, heading 0
 constexpr double kSpacing = 0.6;   // (m)
 constexpr double kDt = 1.0 / 30;   // (s)
 
-vpHomogeneousMatrix poseOf(const UnicyclePose& p) {
+vpHomogeneousMatrix poseOf(const PlanarPose& p) {
   vpHomogeneousMatrix M;
   M.buildFrom(vpTranslationVector(p.x, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.yaw)));
   return M;
@@ -40,7 +40,7 @@ vpHomogeneousMatrix poseOf(const UnicyclePose& p) {
 /// The world: a wall of points at x = 6 m and floor points; the key poses.
 struct Scene {
   std::vector<Eigen::Vector3d> points;
-  std::map<int, UnicyclePose> key_pose;  // by key id
+  std::map<int, PlanarPose> key_pose;  // by key id
   Scene() {
     for (double y = -3.0; y <= 3.0; y += 0.2)
       for (double z = 0.05; z <= 2.0; z += 0.15) points.emplace_back(6.0, y, z);
@@ -52,7 +52,7 @@ struct Scene {
 /// Pairs between the target key image and the robot's true view.
 class SyntheticSource : public CorrespondenceSource {
  public:
-  SyntheticSource(const Scene& scene, const CameraRig& rig, const UnicyclePose& robot, const bool& blind)
+  SyntheticSource(const Scene& scene, const CameraRig& rig, const PlanarPose& robot, const bool& blind)
       : scene_(scene), rig_(rig), robot_(robot), blind_(blind) {}
   void setTarget(const TrackingTarget& target) override { key_ = target.key_id; }
   CorrespondenceResult update(const cv::Mat&) override {
@@ -83,7 +83,7 @@ class SyntheticSource : public CorrespondenceSource {
   }
   const Scene& scene_;
   CameraRig rig_;
-  const UnicyclePose& robot_;
+  const PlanarPose& robot_;
   const bool& blind_;
   int key_ = -1;
 };
@@ -94,7 +94,7 @@ struct Mission {
   Scene scene;
   VisualMemory memory;
   std::map<int, cv::Mat> images;  // key images by id
-  UnicyclePose robot;
+  PlanarPose robot;
   bool blind = false;    // the source sees nothing
   bool wheels = true;    // the robot moves when commanded
   cv::Mat noise;         // an image that matches no key image
@@ -132,7 +132,7 @@ struct Mission {
   const NavigationStepReport& step(bool noisy = false) {
     const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
     Frame f{static_cast<int>(log.size()), t, noisy || blind ? noise : images.at(key(nearest))};
-    NavigationStepReport r = nav->step(f, Odometry{t, robot.x, robot.y, robot.yaw});
+    NavigationStepReport r = nav->step(f, Odometry{t, robot});
     if (wheels) robot = integrateUnicycle(robot, r.command, kDt);
     t += kDt;
     log.push_back(r);

@@ -29,7 +29,7 @@ struct Fixture {
   }
 };
 
-Odometry odo(double x, double y = 0.0) { return {0.0, x, y, 0.0}; }
+Odometry odo(double x, double y = 0.0) { return {0.0, {x, y, 0.0}}; }
 
 }  // namespace
 

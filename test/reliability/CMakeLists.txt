@@ -7,7 +7,7 @@ endif()
 add_executable(save_child save_child.cpp)
 target_compile_options(save_child PRIVATE ${VMNAV_WARNINGS})
 target_include_directories(save_child PRIVATE ${PROJECT_SOURCE_DIR}/test)
-target_link_libraries(save_child PRIVATE vmnav::core)
+target_link_libraries(save_child PRIVATE vmnav::vmnav)
 
 vmnav_add_test(NAME save_interrupt_test SOURCES save_interrupt_test.cpp LABELS unit TIMEOUT 300)
 target_compile_definitions(save_interrupt_test PRIVATE VMNAV_SAVE_CHILD="$<TARGET_FILE:save_child>")

@@ -69,9 +69,9 @@ void expectEquivalent(const char* camera, int frames) {
     EXPECT_EQ(piped[k].frame.timestamp, seq[k].frame.timestamp);
     EXPECT_TRUE(same(piped[k].frame.image, seq[k].frame.image));
     dropped += piped[k].frame.image.empty();
-    EXPECT_EQ(piped[k].odometry.x, seq[k].odometry.x);
-    EXPECT_EQ(piped[k].odometry.y, seq[k].odometry.y);
-    EXPECT_EQ(piped[k].odometry.yaw, seq[k].odometry.yaw);
+    EXPECT_EQ(piped[k].odometry.oPr.x, seq[k].odometry.oPr.x);
+    EXPECT_EQ(piped[k].odometry.oPr.y, seq[k].odometry.oPr.y);
+    EXPECT_EQ(piped[k].odometry.oPr.yaw, seq[k].odometry.oPr.yaw);
     EXPECT_EQ(piped[k].wPr.x, seq[k].wPr.x);
     EXPECT_EQ(piped[k].wPr.y, seq[k].wPr.y);
     EXPECT_EQ(piped[k].wPr.yaw, seq[k].wPr.yaw);

@@ -3,7 +3,7 @@
 if(NOT VMNAV_BUILD_SIM)
   return()
 endif()
-vmnav_add_test(NAME sim_threads_test SOURCES sim_threads_test.cpp LABELS trials LIBS vmnav::sim Threads::Threads
+vmnav_add_test(NAME sim_threads_test SOURCES sim_threads_test.cpp LABELS trials LIBS vmnav::eval Threads::Threads
   TIMEOUT 300)
 
 # The missions below reuse the perspective memory taught by the closed-loop
@@ -14,19 +14,19 @@ endif()
 set(trials_cl_dir ${CMAKE_BINARY_DIR}/test/closed_loop/work)
 
 # Tracking loss: view blocked for 3 s mid-route -> stop, relocalize, resume, goal.
-vmnav_add_test(NAME tracking_loss_test SOURCES tracking_loss_test.cpp LABELS trials closed_loop LIBS vmnav::sim
+vmnav_add_test(NAME tracking_loss_test SOURCES tracking_loss_test.cpp LABELS trials closed_loop LIBS vmnav::eval
   TIMEOUT 600)
 target_compile_definitions(tracking_loss_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
 set_tests_properties(tracking_loss_test PROPERTIES FIXTURES_REQUIRED teach_perspective)
 
 # Goal retry: stopped off the goal -> back up, approach again, goal within the tolerances.
-vmnav_add_test(NAME goal_retry_test SOURCES goal_retry_test.cpp LABELS trials closed_loop LIBS vmnav::sim
+vmnav_add_test(NAME goal_retry_test SOURCES goal_retry_test.cpp LABELS trials closed_loop LIBS vmnav::eval
   TIMEOUT 600)
 target_compile_definitions(goal_retry_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
 set_tests_properties(goal_retry_test PROPERTIES FIXTURES_REQUIRED teach_perspective)
 
 # Blocked: an unknown box on the path -> stop with "blocked", not a push until the timeout.
-vmnav_add_test(NAME blocked_test SOURCES blocked_test.cpp LABELS trials closed_loop LIBS vmnav::sim
+vmnav_add_test(NAME blocked_test SOURCES blocked_test.cpp LABELS trials closed_loop LIBS vmnav::eval
   TIMEOUT 600)
 target_compile_definitions(blocked_test PRIVATE VMNAV_CL_DIR="${trials_cl_dir}")
 set_tests_properties(blocked_test PROPERTIES FIXTURES_REQUIRED teach_perspective)

@@ -4,7 +4,7 @@
 /// pose in the target key frame, predicted from the last visual estimate and the
 /// wheel odometry since.
 
-#include "vmnav/core/drive.h"
+#include "vmnav/robot/drive.h"
 #include "vmnav/core/planar_pose.h"
 #include "vmnav/geometry/planar_state.h"
 

@@ -5,8 +5,8 @@
 
 #include <functional>
 
-#include "vmnav/core/drive.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/drive.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/navigate/navigator.h"
 
 namespace vmnav {

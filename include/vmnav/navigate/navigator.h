@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "vmnav/camera/camera_rig.h"
-#include "vmnav/core/drive.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/drive.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/core/velocity_command.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/visual_memory.h"

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "vmnav/core/drive.h"
+#include "vmnav/robot/drive.h"
 #include "vmnav/core/planar_pose.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/visual_memory.h"

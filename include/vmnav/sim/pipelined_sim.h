@@ -11,8 +11,8 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-#include "vmnav/core/drive.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/drive.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/sim/pose2d.h"
 #include "vmnav/sim/simulator.h"
 

@@ -2,8 +2,8 @@
 /// @file
 /// The simulator seen through the pipelines' ImageSource and Drive interfaces.
 
-#include "vmnav/core/drive.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/drive.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/sim/simulator.h"
 
 namespace vmnav {

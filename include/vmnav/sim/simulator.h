@@ -11,7 +11,7 @@
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/velocity_command.h"
-#include "vmnav/core/drive.h"
+#include "vmnav/robot/drive.h"
 #include "vmnav/sim/image_effects.h"
 #include "vmnav/sim/pose2d.h"
 #include "vmnav/sim/renderer.h"

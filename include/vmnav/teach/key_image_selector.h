@@ -14,7 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "vmnav/camera/central_camera.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/geometry/ray_homography.h"
 #include "vmnav/tracking/correspondences.h"
 #include "vmnav/tracking/feature_detector.h"

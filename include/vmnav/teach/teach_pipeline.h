@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "vmnav/camera/camera_rig.h"
-#include "vmnav/core/drive.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/drive.h"
+#include "vmnav/robot/image_source.h"
 #include "vmnav/geometry/ray_homography.h"
 #include "vmnav/memory/junction_finder.h"
 #include "vmnav/memory/visual_memory.h"

@@ -1,4 +1,4 @@
-#include "vmnav/core/image_sequence.h"
+#include "vmnav/robot/image_sequence.h"
 
 #include <algorithm>
 #include <cmath>

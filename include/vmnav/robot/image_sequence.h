@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "vmnav/core/drive.h"
-#include "vmnav/core/image_source.h"
+#include "vmnav/robot/drive.h"
+#include "vmnav/robot/image_source.h"
 
 namespace vmnav {
 

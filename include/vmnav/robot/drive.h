@@ -2,23 +2,18 @@
 /// @file
 /// The abstract robot base: a command sink and wheel odometry.
 
-#include <Eigen/Core>
-
+#include "vmnav/core/planar_pose.h"
 #include "vmnav/core/velocity_command.h"
 
 namespace vmnav {
 
-/// Wheel odometry: the pose of the robot in its odometry frame (drifts).
+/// Wheel odometry: the pose of the robot in its odometry frame `o` (where the
+/// odometry started; it drifts), and when it was read. The motion between two
+/// readings `a`, `b`, in the robot frame at `a`, is `between(a.oPr, b.oPr)`.
 struct Odometry {
   double timestamp = 0.0;  ///< (s)
-  double x = 0.0;          ///< (m)
-  double y = 0.0;          ///< (m)
-  double yaw = 0.0;        ///< (rad)
+  PlanarPose oPr;          ///< the robot in the odometry frame (m, m, rad)
 };
-
-/// The motion from odometry pose `a` to pose `b`, expressed in the robot frame at
-/// `a`: (dx, dy, dyaw) in (m, m, rad), dyaw wrapped to (-pi, pi].
-Eigen::Vector3d odometryDelta(const Odometry& a, const Odometry& b);
 
 /// A differential-drive base. The simulator and a real robot implement it.
 class Drive {
