@@ -21,7 +21,7 @@ std::optional<PlanarState> MissionEvaluator::trueState(int key_id, const Pose2D&
   PlanarState s;
   s.s = std::cos(k.yaw) * dx + std::sin(k.yaw) * dy;
   s.y = -std::sin(k.yaw) * dx + std::cos(k.yaw) * dy;
-  s.theta = wrapAngle(wPr.yaw - k.yaw);
+  s.theta = simWrapAngle(wPr.yaw - k.yaw);
   return s;
 }
 

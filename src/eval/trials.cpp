@@ -147,7 +147,7 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
   d.heading_offset_rad = symmetric(rng, ranges.max_heading_offset);
   const Pose2D a = truth.key_images.at(d.anchor_key).wPr;
   d.start = {a.x - d.lateral_offset_m * std::sin(a.yaw), a.y + d.lateral_offset_m * std::cos(a.yaw),
-             wrapAngle(a.yaw + d.heading_offset_rad)};
+             simWrapAngle(a.yaw + d.heading_offset_rad)};
 
   // Goal: a random key image with an admissible route from the anchor.
   std::vector<int> other, same;

@@ -17,4 +17,10 @@ Pose2D toPose2D(const vpHomogeneousMatrix& wMr) {
   return p;
 }
 
+double simWrapAngle(double angle) {
+  double a = std::fmod(angle + M_PI, 2.0 * M_PI);
+  if (a <= 0.0) a += 2.0 * M_PI;
+  return a - M_PI;
+}
+
 }  // namespace vmnav

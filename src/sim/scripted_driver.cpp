@@ -79,7 +79,7 @@ VelocityCommand ScriptedDriver::command(const Pose2D& wPr, double t) {
   const Eigen::Vector2d normal(-tangent.y(), tangent.x());
   s_ = r.s + (p - r.p).dot(tangent);
   const double y = (p - r.p).dot(normal);
-  const double theta = wrapAngle(wPr.yaw - r.heading);
+  const double theta = simWrapAngle(wPr.yaw - r.heading);
   const double remaining = ref_.back().s - s_;
 
   if (stopped_ || remaining <= options_.end_tolerance) {

@@ -72,7 +72,7 @@ struct Simulator::Impl {
     const double mid = odo.oPr.yaw + 0.5 * dyaw;
     odo.oPr.x += ds * std::cos(mid);
     odo.oPr.y += ds * std::sin(mid);
-    odo.oPr.yaw = wrapAngle(odo.oPr.yaw + dyaw);
+    odo.oPr.yaw = simWrapAngle(odo.oPr.yaw + dyaw);
     odo.timestamp = time();
   }
 

@@ -21,4 +21,12 @@ vpHomogeneousMatrix toHomogeneous(const Pose2D& wPr);
 /// projected on the floor (rad, in (-pi, pi]).
 Pose2D toPose2D(const vpHomogeneousMatrix& wMr);
 
+/// `angle` wrapped to (-pi, pi] (rad) as `fmod(angle + pi, 2 pi) - pi`, which
+/// rounds it to the absolute precision of pi (about 4e-16 rad): an angle already
+/// in range may come back with other last bits. The simulator's odometry and
+/// drivers and the evaluation's ground truth use it, and only they: vmnav's one
+/// wrap is wrapAngle (core/planar_pose.h), exact. Kept so that every simulated
+/// figure stays the same to the last digit (docs/design.md §4).
+double simWrapAngle(double angle);
+
 }  // namespace vmnav
