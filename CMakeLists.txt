@@ -3,7 +3,7 @@ project(vmnav VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Visual-memory navigation for wheeled robots")
 
 option(BUILD_TESTING "Build the GoogleTest suites" ON)
-option(VMNAV_BUILD_SIM "Build vmnav::sim (ODE physics, OSMesa rendering) and the simulator apps" ON)
+option(VMNAV_BUILD_SIM "Build vmnav::sim and vmnav::eval (ODE physics, OSMesa rendering) and the simulator apps" ON)
 option(VMNAV_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(VMNAV_BUILD_APPS "Build the applications in apps/" ON)
 
