@@ -80,8 +80,8 @@ VelocityCommand RegainView::step(const Odometry& odometry) {
   reckoning_.propagate(odometry);
   // The motion since the start in the start robot frame: along its heading, and
   // the heading offset (rad).
-  const Eigen::Vector3d d = odometryDelta(start_, odometry);
-  const double along = d.x(), yaw = d.z();
+  const PlanarPose d = between(start_.oPr, odometry.oPr);
+  const double along = d.x, yaw = d.yaw;
   backed_off_ = std::max(backed_off_, -along);
   scanned_ = std::max(scanned_, std::abs(yaw));
   const double rate = options_.scan_rate;

@@ -70,13 +70,16 @@ PathRecorder::~PathRecorder() = default;
 
 bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
   ++impl_->path.frames;
-  if (!impl_->odometry.empty()) impl_->length_m += odometryDelta(impl_->odometry.back().second, odometry).head<2>().norm();
+  if (!impl_->odometry.empty()) {
+    const PlanarPose d = between(impl_->odometry.back().second.oPr, odometry.oPr);
+    impl_->length_m += std::hypot(d.x, d.y);
+  }
   impl_->odometry.emplace_back(frame.index, odometry);
   impl_->length.emplace_back(frame.index, impl_->length_m);
   if (frame.image.empty()) return false;
   KeyImageDecision d = impl_->selector->process(frame, impl_->length_m);
   if (!d.store && impl_->max_key_rotation > 0 && !impl_->path.keys.empty()) {
-    const double turned = odometryDelta(impl_->path.keys.back().odometry, odometry).z();
+    const double turned = between(impl_->path.keys.back().odometry.oPr, odometry.oPr).yaw;
     if (std::abs(turned) >= impl_->max_key_rotation) d = impl_->selector->storeLastFrame();
   }
   impl_->keep(d);

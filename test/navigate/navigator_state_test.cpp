@@ -34,7 +34,7 @@ constexpr int kKeys = 5;           // key images 0.6 m apart along x, heading 0
 constexpr double kSpacing = 0.6;   // (m)
 constexpr double kDt = 1.0 / 30;   // (s)
 
-vpHomogeneousMatrix poseOf(const UnicyclePose& p) {
+vpHomogeneousMatrix poseOf(const PlanarPose& p) {
   vpHomogeneousMatrix M;
   M.buildFrom(vpTranslationVector(p.x, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.yaw)));
   return M;
@@ -43,7 +43,7 @@ vpHomogeneousMatrix poseOf(const UnicyclePose& p) {
 /// The world: a wall of points at x = 6 m and floor points; the key poses.
 struct Scene {
   std::vector<Eigen::Vector3d> points;
-  std::map<int, UnicyclePose> key_pose;  // by key id
+  std::map<int, PlanarPose> key_pose;  // by key id
   Scene() {
     for (double y = -3.0; y <= 3.0; y += 0.2)
       for (double z = 0.05; z <= 2.0; z += 0.15) points.emplace_back(6.0, y, z);
@@ -55,8 +55,8 @@ struct Scene {
 /// Pairs between the target key image and the robot's true view.
 class SyntheticSource : public CorrespondenceSource {
  public:
-  SyntheticSource(const Scene& scene, const CameraRig& rig, const UnicyclePose& robot, const bool& blind,
-                  const std::function<bool(const UnicyclePose&)>& blind_at)
+  SyntheticSource(const Scene& scene, const CameraRig& rig, const PlanarPose& robot, const bool& blind,
+                  const std::function<bool(const PlanarPose&)>& blind_at)
       : scene_(scene), rig_(rig), robot_(robot), blind_(blind), blind_at_(blind_at) {}
   void setTarget(const TrackingTarget& target) override { key_ = target.key_id; }
   CorrespondenceResult update(const cv::Mat&) override {
@@ -87,9 +87,9 @@ class SyntheticSource : public CorrespondenceSource {
   }
   const Scene& scene_;
   CameraRig rig_;
-  const UnicyclePose& robot_;
+  const PlanarPose& robot_;
   const bool& blind_;
-  const std::function<bool(const UnicyclePose&)>& blind_at_;
+  const std::function<bool(const PlanarPose&)>& blind_at_;
   int key_ = -1;
 };
 
@@ -99,9 +99,9 @@ struct Mission {
   Scene scene;
   VisualMemory memory;
   std::map<int, cv::Mat> images;  // key images by id
-  UnicyclePose robot;
+  PlanarPose robot;
   bool blind = false;    // the source sees nothing
-  std::function<bool(const UnicyclePose&)> blind_at;  // the source sees nothing from these poses
+  std::function<bool(const PlanarPose&)> blind_at;  // the source sees nothing from these poses
   bool wheels = true;    // the robot moves when commanded
   cv::Mat noise;         // an image that matches no key image
   std::unique_ptr<Navigator> nav;
@@ -138,7 +138,7 @@ struct Mission {
   const NavigationStepReport& step(bool noisy = false) {
     const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
     Frame f{static_cast<int>(log.size()), t, noisy || blind ? noise : images.at(key(nearest))};
-    NavigationStepReport r = nav->step(f, Odometry{t, robot.x, robot.y, robot.yaw});
+    NavigationStepReport r = nav->step(f, Odometry{t, robot});
     if (wheels) robot = integrateUnicycle(robot, r.command, kDt);
     t += kDt;
     log.push_back(r);
@@ -271,7 +271,7 @@ TEST(NavigatorStates, LostOnTheGoalItMovesToRegainAViewAndReachesTheGoal) {
   // The estimates vanish within 5 cm of the goal pose, until the robot has left
   // that zone once after losing them.
   bool lost_once = false, left = false;
-  m.blind_at = [&](const UnicyclePose& p) {
+  m.blind_at = [&](const PlanarPose& p) {
     const bool near = std::hypot(p.x - goal_x, p.y) < 0.05;
     if (lost_once && !near) left = true;
     return near && !left;
@@ -312,8 +312,8 @@ TEST(NavigatorStates, ARegainThatFailsIsBoundedAndTheLimitDefersToTheLastEstimat
   m.nav->setGoal(m.key(4));
   // Estimates vanish for good within 2 cm of the goal: the robot stops there on
   // dead reckoning, with the last estimate on the goal.
-  m.blind_at = [&](const UnicyclePose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02 || m.blind; };
-  UnicyclePose stop;
+  m.blind_at = [&](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02 || m.blind; };
+  PlanarPose stop;
   bool stopped = false;
   double farthest = 0.0;
   for (int i = 0; i < 400 / kDt && !m.nav->finished(); ++i) {
@@ -366,7 +366,7 @@ TEST(NavigatorStates, WithoutRegainingTheRobotHoldsStillAndRelocalizes) {
   setAddition(o, Addition::kRegainView, false);
   Mission m(o);
   const double goal_x = kSpacing * 4;
-  m.blind_at = [&](const UnicyclePose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02; };
+  m.blind_at = [&](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02; };
   m.robot = {goal_x - 0.4, 0.0, 0.0};
   m.nav->setGoal(m.key(4));
   m.run(20.0);

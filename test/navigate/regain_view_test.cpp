@@ -19,13 +19,13 @@ constexpr double kDt = 1.0 / 30;  // (s)
 
 /// Runs `regain` on a perfect unicycle from `start` until it fails (or
 /// `seconds` pass); returns the poses, one per frame.
-std::vector<UnicyclePose> drive(RegainView& regain, UnicyclePose start, double seconds,
+std::vector<PlanarPose> drive(RegainView& regain, PlanarPose start, double seconds,
                                 std::vector<RegainStage>* stages = nullptr) {
-  std::vector<UnicyclePose> poses{start};
+  std::vector<PlanarPose> poses{start};
   double t = 0.0;
-  UnicyclePose p = start;
+  PlanarPose p = start;
   for (int i = 0; i < seconds / kDt && !regain.failed(); ++i) {
-    const VelocityCommand c = regain.step(Odometry{t, p.x, p.y, p.yaw});
+    const VelocityCommand c = regain.step(Odometry{t, {p.x, p.y, p.yaw}});
     EXPECT_TRUE(std::isfinite(c.v) && std::isfinite(c.omega));
     EXPECT_LE(std::abs(c.v), regain.options().speed + 1e-12);
     EXPECT_LE(std::abs(c.omega), regain.options().scan_rate + 1e-12);
@@ -41,19 +41,19 @@ std::vector<UnicyclePose> drive(RegainView& regain, UnicyclePose start, double s
 
 TEST(RegainView, BacksOffScansBothWaysAndComesBack) {
   RegainView regain;  // 0.3 m back, +-0.3 rad
-  const UnicyclePose start{2.0, 1.0, 0.4};
+  const PlanarPose start{2.0, 1.0, 0.4};
   const PlanarState last{-0.01, 0.002, 0.01};
-  regain.start(&last, Odometry{0.0, start.x, start.y, start.yaw});
+  regain.start(&last, Odometry{0.0, {start.x, start.y, start.yaw}});
   EXPECT_TRUE(regain.hasPrior());
   EXPECT_TRUE(regain.active());
   std::vector<RegainStage> stages;
-  const std::vector<UnicyclePose> poses = drive(regain, start, 60.0, &stages);
+  const std::vector<PlanarPose> poses = drive(regain, start, 60.0, &stages);
   ASSERT_TRUE(regain.failed());
   const std::vector<RegainStage> expected{RegainStage::kBackOff,   RegainStage::kScanLeft, RegainStage::kScanRight,
                                           RegainStage::kScanBack,  RegainStage::kReturn,   RegainStage::kFailed};
   EXPECT_EQ(stages, expected);
   double farthest = 0.0, max_turn = 0.0;
-  for (const UnicyclePose& p : poses) {
+  for (const PlanarPose& p : poses) {
     farthest = std::max(farthest, std::hypot(p.x - start.x, p.y - start.y));
     max_turn = std::max(max_turn, std::abs(std::remainder(p.yaw - start.yaw, 2 * M_PI)));
     // Backwards only: along the start heading, never ahead of the start.
@@ -61,7 +61,7 @@ TEST(RegainView, BacksOffScansBothWaysAndComesBack) {
   }
   EXPECT_NEAR(farthest, 0.3, 0.005);
   EXPECT_NEAR(max_turn, 0.3, 0.01);
-  const UnicyclePose& end = poses.back();
+  const PlanarPose& end = poses.back();
   EXPECT_LT(std::hypot(end.x - start.x, end.y - start.y), 0.003);  // back at the start pose
   EXPECT_LT(std::abs(std::remainder(end.yaw - start.yaw, 2 * M_PI)), 0.01);
   // The prediction followed the odometry from the start state.
@@ -69,7 +69,7 @@ TEST(RegainView, BacksOffScansBothWaysAndComesBack) {
   EXPECT_NEAR(regain.predicted().y, 0.002, 0.004);
   EXPECT_NE(regain.describe().find("backed off 0.3"), std::string::npos) << regain.describe();
   // A failed manoeuvre commands a stop.
-  const VelocityCommand c = regain.step(Odometry{100.0, end.x, end.y, end.yaw});
+  const VelocityCommand c = regain.step(Odometry{100.0, {end.x, end.y, end.yaw}});
   EXPECT_EQ(c.v, 0.0);
   EXPECT_EQ(c.omega, 0.0);
 }
@@ -77,11 +77,11 @@ TEST(RegainView, BacksOffScansBothWaysAndComesBack) {
 TEST(RegainView, ThePredictionFollowsTheBackOff) {
   RegainView regain;
   const PlanarState on_goal{0.0, 0.0, 0.0};
-  regain.start(&on_goal, Odometry{0.0, 0.0, 0.0, 0.0});
-  UnicyclePose p;
+  regain.start(&on_goal, Odometry{0.0, {0.0, 0.0, 0.0}});
+  PlanarPose p;
   double t = 0.0;
   while (regain.stage() == RegainStage::kBackOff || t == 0.0) {
-    const VelocityCommand c = regain.step(Odometry{t, p.x, p.y, p.yaw});
+    const VelocityCommand c = regain.step(Odometry{t, {p.x, p.y, p.yaw}});
     p = integrateUnicycle(p, c, kDt);
     t += kDt;
     ASSERT_LT(t, 20.0);
@@ -101,7 +101,7 @@ TEST(RegainView, WithoutBackOffOnlyScans) {
   const std::vector<RegainStage> expected{RegainStage::kScanLeft, RegainStage::kScanRight, RegainStage::kScanBack,
                                           RegainStage::kFailed};
   EXPECT_EQ(stages, expected);
-  for (const UnicyclePose& p : poses) EXPECT_LT(std::hypot(p.x, p.y), 1e-9);
+  for (const PlanarPose& p : poses) EXPECT_LT(std::hypot(p.x, p.y), 1e-9);
 }
 
 TEST(RegainView, StartsOnlyNearTheGoalAndWithinItsAttempts) {

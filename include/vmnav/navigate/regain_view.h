@@ -12,7 +12,7 @@
 
 #include <string>
 
-#include "vmnav/core/drive.h"
+#include "vmnav/robot/drive.h"
 #include "vmnav/core/velocity_command.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/navigate/dead_reckoning.h"

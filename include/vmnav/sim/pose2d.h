@@ -1,18 +1,18 @@
 #pragma once
 /// @file
-/// A planar pose of the robot on the floor, and its conversions.
+/// The simulator's planar poses of the robot on the floor, and their conversions
+/// to and from 3D poses.
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include "vmnav/core/planar_pose.h"
+
 namespace vmnav {
 
-/// Planar pose of the robot frame `r` in the world frame `w` (z up): position of
-/// the axle midpoint on the floor and heading of the robot's x axis.
-struct Pose2D {
-  double x = 0.0;    ///< (m)
-  double y = 0.0;    ///< (m)
-  double yaw = 0.0;  ///< heading of x_r from x_w, counter-clockwise (rad)
-};
+/// Planar pose `wPr` of the robot frame `r` in the world frame `w` (z up):
+/// position of the axle midpoint on the floor and heading of the robot's x axis.
+/// The simulator's name for PlanarPose (the same type).
+using Pose2D = PlanarPose;
 
 /// The 3D pose `wMr` of a planar pose (z = 0, rotation about z_w only).
 vpHomogeneousMatrix toHomogeneous(const Pose2D& wPr);
@@ -21,7 +21,12 @@ vpHomogeneousMatrix toHomogeneous(const Pose2D& wPr);
 /// projected on the floor (rad, in (-pi, pi]).
 Pose2D toPose2D(const vpHomogeneousMatrix& wMr);
 
-/// Wraps an angle to (-pi, pi] (rad).
-double wrapAngle(double angle);
+/// `angle` wrapped to (-pi, pi] (rad) as `fmod(angle + pi, 2 pi) - pi`, which
+/// rounds it to the absolute precision of pi (about 4e-16 rad): an angle already
+/// in range may come back with other last bits. The simulator's odometry and
+/// drivers and the evaluation's ground truth use it, and only they: vmnav's one
+/// wrap is wrapAngle (core/planar_pose.h), exact. Kept so that every simulated
+/// figure stays the same to the last digit (docs/design.md §4).
+double simWrapAngle(double angle);
 
 }  // namespace vmnav
