@@ -54,9 +54,13 @@ TEST(VispEigen, HomogeneousMatrixRoundTripsBitForBit) {
       for (unsigned j = 0; j < 4; ++j) {
         ASSERT_TRUE(sameBits(m(i, j), aMb[i][j])) << i << "," << j;
         ASSERT_TRUE(sameBits(back[i][j], aMb[i][j])) << i << "," << j;
-        if (i < 3 && j < 3) ASSERT_TRUE(sameBits(aRb(i, j), aMb[i][j]));
+        if (i < 3 && j < 3) {
+          ASSERT_TRUE(sameBits(aRb(i, j), aMb[i][j]));
+        }
       }
-      if (i < 3) ASSERT_TRUE(sameBits(atb(i), aMb[i][3]));
+      if (i < 3) {
+        ASSERT_TRUE(sameBits(atb(i), aMb[i][3]));
+      }
     }
   }
 }

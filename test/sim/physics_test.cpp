@@ -96,7 +96,7 @@ TEST(Physics, OdometryDriftIsSmallByDefaultAndFollowsConfiguredErrors) {
     EXPECT_FALSE(sim.collided());
     // Odometry starts at 0 in the reset frame (here aligned with the world's axes).
     const double gx = p.x - 3.0, gy = p.y - 1.5;
-    const double err = std::hypot(o.x - gx, o.y - gy);
+    const double err = std::hypot(o.oPr.x - gx, o.oPr.y - gy);
     EXPECT_GT(err, 0.0);              // it is integrated, not copied
     EXPECT_LT(err, 0.01 * 5.0);       // but accurate without errors
     EXPECT_NEAR(o.timestamp, sim.time(), 1e-9);
@@ -111,7 +111,7 @@ TEST(Physics, OdometryDriftIsSmallByDefaultAndFollowsConfiguredErrors) {
     const Odometry o = sim.odometry();
     // Straight line, but odometry believes it turned: 5 m * 2 % / axle track.
     const double expected = 5.0 * 0.02 / opt.robot.axle_track;
-    EXPECT_NEAR(o.yaw, expected, 0.1 * expected);
+    EXPECT_NEAR(o.oPr.yaw, expected, 0.1 * expected);
     EXPECT_NEAR(sim.groundTruthPose().yaw, 0.0, 0.01);
   }
   {
@@ -120,7 +120,7 @@ TEST(Physics, OdometryDriftIsSmallByDefaultAndFollowsConfiguredErrors) {
     Simulator sim(w, rig(), opt);
     drive(sim, {0.2, 0.0}, 25.0);
     const double travelled = sim.groundTruthPose().x - 1.0;
-    EXPECT_NEAR(sim.odometry().x, 1.03 * travelled, 0.005);
+    EXPECT_NEAR(sim.odometry().oPr.x, 1.03 * travelled, 0.005);
   }
 }
 
@@ -138,7 +138,7 @@ TEST(Physics, WheelSlipMakesOdometryOverCount) {
   }
   const double travelled = sim.groundTruthPose().x - 1.0;
   EXPECT_GT(travelled, 1.0);
-  EXPECT_GT(std::abs(sim.odometry().x - travelled), 0.005);
+  EXPECT_GT(std::abs(sim.odometry().oPr.x - travelled), 0.005);
 }
 
 TEST(Physics, CommandsAreClippedAndNonFiniteIgnored) {
@@ -169,7 +169,7 @@ TEST(Physics, ImageSourceAndDriveInterfaces) {
   }
   EXPECT_EQ(n, 15);  // 0.5 s at 30 Hz
   EXPECT_NEAR(last_t, 0.5, 1e-9);
-  EXPECT_GT(drive.odometry().x, 0.05);
+  EXPECT_GT(drive.odometry().oPr.x, 0.05);
 }
 
 TEST(Physics, BadOptionsAreRejected) {

@@ -54,7 +54,7 @@ DriveDigest drive(const World& world, const CameraRig& rig, std::uint64_t seed, 
     d.poses.insert(d.poses.end(), {p.x, p.y, p.yaw});
   }
   const Odometry o = sim.odometry();
-  d.poses.insert(d.poses.end(), {o.x, o.y, o.yaw});
+  d.poses.insert(d.poses.end(), {o.oPr.x, o.oPr.y, o.oPr.yaw});
   return d;
 }
 
