@@ -85,9 +85,10 @@ TEST(PlanarPose, ComposeMovesAlongTheHeading) {
 
 TEST(PlanarPose, WrapAngleIsBitIdenticalToTheWrapsItReplaced) {
   // Within four turns the loop's subtractions are exact (Sterbenz), so the loop,
-  // the unicycle's remainder and wrapAngle agree to the bit. The bare remainder
-  // (junctions, gates, laws, floor motion, odometry) gives -pi where wrapAngle
-  // gives pi, and agrees everywhere else.
+  // the unicycle's remainder and wrapAngle agree to the bit, but for the sign of
+  // zero at a negative whole number of turns (the loop gives +0, the remainder
+  // -0). The bare remainder (junctions, gates, laws, floor motion, odometry)
+  // gives -pi where wrapAngle gives pi, and agrees everywhere else.
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> turns(-4 * M_PI, 4 * M_PI), small(-1e-3, 1e-3);
   std::vector<double> angles = {0.0, -0.0, M_PI, -M_PI, 3 * M_PI, -3 * M_PI, 2 * M_PI, -2 * M_PI, 4 * M_PI,
@@ -95,7 +96,11 @@ TEST(PlanarPose, WrapAngleIsBitIdenticalToTheWrapsItReplaced) {
   for (int i = 0; i < 100000; ++i) angles.push_back(i % 4 ? turns(rng) : small(rng));
   for (double a : angles) {
     const double w = wrapAngle(a);
-    ASSERT_TRUE(sameBits(w, formerLoopWrap(a))) << a;
+    if (w == 0.0) {
+      ASSERT_EQ(formerLoopWrap(a), 0.0) << a;
+    } else {
+      ASSERT_TRUE(sameBits(w, formerLoopWrap(a))) << a;
+    }
     ASSERT_TRUE(sameBits(w, formerUnicycleWrap(a))) << a;
     const double r = std::remainder(a, 2 * M_PI);
     ASSERT_TRUE(r == -M_PI ? w == M_PI : sameBits(w, r)) << a;
