@@ -1,5 +1,6 @@
 # Module order check (label "unit"): cmake/VmnavLayers.cmake fails on a fake tree
-# with back edges and passes on this source tree. Needs nothing built.
+# with back edges, refuses library links against the order (link_check.cmake)
+# and passes on this source tree. Needs nothing built.
 add_test(NAME layers_check
   COMMAND ${CMAKE_COMMAND}
     -DVMNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}
