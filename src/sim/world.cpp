@@ -3,8 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <tuple>
 
-#include "sim/yaml_internal.h"
+#include "core/yaml_reader_internal.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/error.h"
 #include "vmnav/sim/texture.h"
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 namespace vmnav {
 namespace {
 
-using sim_internal::YamlFile;
+using yamlio::YamlFile;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -202,18 +203,11 @@ void World::validate() const {
   if (!bad.empty()) throw InputError(source, "", "invalid world: " + bad);
 }
 
-World loadWorld(const std::string& path_or_name) {
-  const std::string path = resolveDataFile(path_or_name, "worlds", ".yaml");
-  const YamlFile f(path);
-  const YAML::Node& root = f.root();
-  f.checkKeys(root, {"name", "ambient", "spawn", "textures", "defaults", "walls", "floor", "ceiling",
-                     "posters", "boxes", "lights"}, "");
-  World w;
-  w.source = path;
-  w.name = f.string(root, "name", "name", fs::path(path).stem().string());
-  const fs::path world_dir = fs::path(path).parent_path();
+namespace {
 
-  // Textures first: surfaces refer to them by name.
+/// The `textures` map (surfaces refer to them by name): appended to `w`, their
+/// names returned.
+std::set<std::string> readTextures(const YamlFile& f, const YAML::Node& root, const fs::path& world_dir, World& w) {
   const YAML::Node textures = f.require(root, "textures", "");
   f.expectMap(textures, "textures");
   std::set<std::string> names;
@@ -222,14 +216,19 @@ World loadWorld(const std::string& path_or_name) {
     if (!names.insert(name).second) f.fail(kv.first, "textures." + name, "declared twice");
     w.textures.push_back(readTexture(f, name, kv.second, world_dir));
   }
+  return names;
+}
 
+/// The `walls` list; returns their bounding box grown by 0.5 m (the default
+/// extent of the floor and ceiling), as (min, max).
+std::pair<Eigen::Vector2d, Eigen::Vector2d> readWalls(const YamlFile& f, const YAML::Node& root,
+                                                      const std::set<std::string>& names, World& w) {
   double wall_height = 2.5, wall_thickness = 0.1;
   if (const YAML::Node d = root["defaults"]) {
     f.checkKeys(d, {"wall_height", "wall_thickness"}, "defaults");
     if (d["wall_height"]) wall_height = f.positive(d["wall_height"], "defaults.wall_height");
     if (d["wall_thickness"]) wall_thickness = f.positive(d["wall_thickness"], "defaults.wall_thickness");
   }
-
   const YAML::Node walls = f.require(root, "walls", "");
   f.expectSequence(walls, "walls");
   Eigen::Vector2d bb_min(1e300, 1e300), bb_max(-1e300, -1e300);
@@ -250,23 +249,29 @@ World loadWorld(const std::string& path_or_name) {
   }
   if (w.walls.empty()) f.fail(walls, "walls", "at least one wall is required");
   const Eigen::Vector2d margin(0.5, 0.5);
-  bb_min -= margin;
-  bb_max += margin;
+  return {bb_min - margin, bb_max + margin};
+}
 
+/// The floor and the ceiling (`ceiling: none` for an open scene).
+void readFloorAndCeiling(const YamlFile& f, const YAML::Node& root, const std::set<std::string>& names,
+                         const std::pair<Eigen::Vector2d, Eigen::Vector2d>& bb, World& w) {
   double max_height = 0.0;
   for (const auto& wall : w.walls) max_height = std::max(max_height, wall.height);
-  w.floor = readHorizontal(f, f.require(root, "floor", ""), "floor", names, 0.0, bb_min, bb_max);
+  w.floor = readHorizontal(f, f.require(root, "floor", ""), "floor", names, 0.0, bb.first, bb.second);
   w.floor.z = 0.0;
   if (const YAML::Node c = root["ceiling"]) {
     if (c.IsScalar() && c.Scalar() == "none") {
       w.has_ceiling = false;
     } else {
-      w.ceiling = readHorizontal(f, c, "ceiling", names, max_height, bb_min, bb_max);
+      w.ceiling = readHorizontal(f, c, "ceiling", names, max_height, bb.first, bb.second);
     }
   } else {
     f.fail(root, "ceiling", "missing required field (use 'ceiling: none' for an open scene)");
   }
+}
 
+/// The optional `posters` and `boxes` lists.
+void readPostersAndBoxes(const YamlFile& f, const YAML::Node& root, const std::set<std::string>& names, World& w) {
   if (const YAML::Node posters = root["posters"]) {
     f.expectSequence(posters, "posters");
     for (std::size_t i = 0; i < posters.size(); ++i) {
@@ -301,6 +306,10 @@ World loadWorld(const std::string& path_or_name) {
       w.boxes.push_back(b);
     }
   }
+}
+
+/// The optional `lights` and `ambient`, then the required `spawn`.
+void readLightsAndSpawn(const YamlFile& f, const YAML::Node& root, World& w) {
   if (const YAML::Node lights = root["lights"]) {
     f.expectSequence(lights, "lights");
     for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -324,8 +333,93 @@ World loadWorld(const std::string& path_or_name) {
   w.spawn.x = f.number(f.require(spawn, "x", "spawn"), "spawn.x");
   w.spawn.y = f.number(f.require(spawn, "y", "spawn"), "spawn.y");
   w.spawn.yaw = f.number(spawn, "yaw_deg", "spawn.yaw_deg", 0.0) * kDeg;
+}
+
+}  // namespace
+
+World loadWorld(const std::string& path_or_name) {
+  const std::string path = resolveDataFile(path_or_name, "worlds", ".yaml");
+  const YamlFile f(path);
+  const YAML::Node& root = f.topLevelMap();
+  f.checkKeys(root, {"name", "ambient", "spawn", "textures", "defaults", "walls", "floor", "ceiling",
+                     "posters", "boxes", "lights"}, "");
+  World w;
+  w.source = path;
+  w.name = f.string(root, "name", "name", fs::path(path).stem().string());
+  const std::set<std::string> names = readTextures(f, root, fs::path(path).parent_path(), w);
+  const auto bb = readWalls(f, root, names, w);
+  readFloorAndCeiling(f, root, names, bb, w);
+  readPostersAndBoxes(f, root, names, w);
+  readLightsAndSpawn(f, root, w);
   w.validate();
   return w;
 }
+
+// ---- equality ----
+//
+// Each fields() names every data member through a structured binding, so a
+// member added to the struct without being added here fails to compile: the
+// render cache (docs/design.md §7) cannot silently reuse a stale renderer.
+
+namespace {
+
+auto fields(const TextureSpec& t) {
+  const auto& [name, file, generator, width, height, seed, color_a, color_b, feature_scale, cells] = t;
+  return std::tie(name, file, generator, width, height, seed, color_a, color_b, feature_scale, cells);
+}
+
+auto fields(const Material& m) {
+  const auto& [texture, tile_width, tile_height, brightness] = m;
+  return std::tie(texture, tile_width, tile_height, brightness);
+}
+
+auto fields(const Wall& w) {
+  const auto& [a, b, height, thickness, material] = w;
+  return std::tie(a, b, height, thickness, material);
+}
+
+auto fields(const Light& l) {
+  const auto& [position, intensity, range] = l;
+  return std::tie(position, intensity, range);
+}
+
+auto fields(const HorizontalSurface& h) {
+  const auto& [min, max, z, material] = h;
+  return std::tie(min, max, z, material);
+}
+
+auto fields(const Box& b) {
+  const auto& [center, size, yaw, material] = b;
+  return std::tie(center, size, yaw, material);
+}
+
+auto fields(const Pose2D& p) {
+  const auto& [x, y, yaw] = p;
+  return std::tie(x, y, yaw);
+}
+
+auto fields(const Poster& p) {
+  const auto& [center, facing, width, height, material] = p;
+  return std::tie(center, facing, width, height, material);
+}
+
+auto fields(const World& w) {
+  const auto& [name, source, textures, walls, floor, has_ceiling, ceiling, posters, boxes, lights, ambient,
+               spawn] = w;
+  return std::tuple_cat(std::tie(name, source, textures, walls, floor, has_ceiling, ceiling, posters, boxes,
+                                 lights, ambient),
+                        fields(spawn));
+}
+
+}  // namespace
+
+bool operator==(const TextureSpec& a, const TextureSpec& b) { return fields(a) == fields(b); }
+bool operator==(const Material& a, const Material& b) { return fields(a) == fields(b); }
+bool operator==(const Wall& a, const Wall& b) { return fields(a) == fields(b); }
+bool operator==(const HorizontalSurface& a, const HorizontalSurface& b) { return fields(a) == fields(b); }
+bool operator==(const Poster& a, const Poster& b) { return fields(a) == fields(b); }
+bool operator==(const Box& a, const Box& b) { return fields(a) == fields(b); }
+bool operator==(const Light& a, const Light& b) { return fields(a) == fields(b); }
+bool operator==(const World& a, const World& b) { return fields(a) == fields(b); }
 
 }  // namespace vmnav
