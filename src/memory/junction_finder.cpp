@@ -236,7 +236,8 @@ std::vector<JunctionCandidate> filterByConsensus(const VisualMemory& m, std::vec
   for (std::size_t i = 0; i < accepted.size(); ++i) groups[pathsOf(accepted[i])].push_back(i);
   // How far apart two candidates' placements may be.
   auto disagreement = [&](const JunctionCandidate& ci, const JunctionCandidate& cj, double* dpos, double* dyaw) {
-    const PlanarPose d = between(placement(m, poses, ci.junction), placement(m, poses, cj.junction));
+    // compose(inverse()), not between(), which rounds differently: the figures were made with this.
+    const PlanarPose d = compose(inverse(placement(m, poses, ci.junction)), placement(m, poses, cj.junction));
     *dpos = std::hypot(d.x, d.y);
     *dyaw = std::abs(d.yaw);
     // The path length between the two candidates' key images, along each path.

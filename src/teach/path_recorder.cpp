@@ -72,7 +72,7 @@ bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
   ++impl_->path.frames;
   if (!impl_->odometry.empty()) {
     const PlanarPose d = between(impl_->odometry.back().second.oPr, odometry.oPr);
-    impl_->length_m += std::hypot(d.x, d.y);
+    impl_->length_m += std::sqrt(d.x * d.x + d.y * d.y);  // not hypot: the rounding it has always had
   }
   impl_->odometry.emplace_back(frame.index, odometry);
   impl_->length.emplace_back(frame.index, impl_->length_m);
