@@ -152,6 +152,16 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
   }
 
   // Gauss-Newton on the inliers: residual pred × meas (|.| = sin of the ray angle).
+  // Residual pred x meas of pair i at x, and its forward-difference Jacobian.
+  const auto residual = [&](std::size_t i, const Eigen::Vector3d& x, Eigen::Matrix3d* J) {
+    const Eigen::Vector3d r0 = predictedRay(pk[i], x, f).cross(cur_unit[i]);
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d xe = x;
+      xe(k) += 1e-6;
+      J->col(k) = (predictedRay(pk[i], xe, f).cross(cur_unit[i]) - r0) / 1e-6;
+    }
+    return r0;
+  };
   std::vector<bool> mask(key_rays.size(), false);
   countInliers(best, &mask, nullptr);
   for (int it = 0; it < options.refine_iterations; ++it) {
@@ -159,13 +169,8 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
     Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
     for (std::size_t i : idx) {
       if (!mask[i]) continue;
-      const Eigen::Vector3d r0 = predictedRay(pk[i], best, f).cross(cur_unit[i]);
       Eigen::Matrix3d J;
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Vector3d xe = best;
-        xe(k) += 1e-6;
-        J.col(k) = (predictedRay(pk[i], xe, f).cross(cur_unit[i]) - r0) / 1e-6;
-      }
+      const Eigen::Vector3d r0 = residual(i, best, &J);
       JtJ += J.transpose() * J;
       Jtr += J.transpose() * r0;
     }
@@ -187,13 +192,8 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
     double rr = 0;
     for (std::size_t i : idx) {
       if (!out.inliers[i]) continue;
-      const Eigen::Vector3d r0 = predictedRay(pk[i], best, f).cross(cur_unit[i]);
       Eigen::Matrix3d J;
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Vector3d xe = best;
-        xe(k) += 1e-6;
-        J.col(k) = (predictedRay(pk[i], xe, f).cross(cur_unit[i]) - r0) / 1e-6;
-      }
+      const Eigen::Vector3d r0 = residual(i, best, &J);
       JtJ += J.transpose() * J;
       rr += r0.squaredNorm();
     }
