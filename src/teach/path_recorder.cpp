@@ -14,8 +14,7 @@ struct PathRecorder::Impl {
   std::deque<std::pair<int, Odometry>> odometry;  // frames of the path: index -> odometry
   RecordedPath path;
   double max_key_rotation = 0.0;  // (rad)
-  std::deque<std::pair<int, double>> length;  // frames of the path: index -> path length (m)
-  double length_m = 0.0;
+  double length_m = 0.0;  // path length driven so far (m, odometry)
 
   Odometry odometryOf(int frame_index) const {
     for (auto it = odometry.rbegin(); it != odometry.rend(); ++it)
@@ -32,14 +31,9 @@ struct PathRecorder::Impl {
     k.verified_matches = d.verified_matches;
     k.hypothesis2 = d.hypothesis2;
     k.features = d.features;
-    k.path_length_m = lengthOf(d.frame_index);
+    k.path_length_m = d.path_length_m;  // the selector's, at the stored frame
     if (!d.hypothesis2) ++path.hypothesis2_violations;
     path.keys.push_back(std::move(k));
-  }
-  double lengthOf(int frame_index) const {
-    for (auto it = length.rbegin(); it != length.rend(); ++it)
-      if (it->first == frame_index) return it->second;
-    return length_m;
   }
   // Consecutive flagged key images, as stretches of path length.
   void findPoorStretches() {
@@ -75,7 +69,6 @@ bool PathRecorder::addFrame(const Frame& frame, const Odometry& odometry) {
     impl_->length_m += std::sqrt(d.x * d.x + d.y * d.y);  // not hypot: the rounding it has always had
   }
   impl_->odometry.emplace_back(frame.index, odometry);
-  impl_->length.emplace_back(frame.index, impl_->length_m);
   if (frame.image.empty()) return false;
   KeyImageDecision d = impl_->selector->process(frame, impl_->length_m);
   if (!d.store && impl_->max_key_rotation > 0 && !impl_->path.keys.empty()) {
