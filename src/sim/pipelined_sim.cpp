@@ -10,6 +10,7 @@ SimFrameState frameState(const Simulator& sim) {
   s.wMr = sim.wMr();
   s.wPr = toPose2D(s.wMr);
   s.collided = sim.collided();
+  s.exposure_gain = sim.exposureGain();
   return s;
 }
 

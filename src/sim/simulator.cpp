@@ -13,10 +13,12 @@
 namespace vmnav {
 namespace {
 
+using sim_internal::kAppearance;
+using sim_internal::kDrop;
+using sim_internal::kJitter;
+using sim_internal::kNoise;
 using sim_internal::streamKey;
 using sim_internal::uniform01;
-
-enum Purpose : std::uint64_t { kDrop = 1, kNoise = 2, kJitter = 3, kAppearance = 4 };
 
 double finiteOr0(double v) { return std::isfinite(v) ? v : 0.0; }
 
@@ -126,74 +128,57 @@ struct Simulator::Impl {
     return out;
   }
 
-  /// Gain, bias and noise for frame `k`, in place, saturating to 8 bits. The
-  /// Gaussian noise comes from a counter-based generator (seeded by the seed and
-  /// the frame number) through an inverse-CDF table: one pass, ~1 ns per value.
-  void photometric(cv::Mat& img, int k) const {
+  /// Gain, bias and noise for frame `k`, in place, saturating to 8 bits. Without
+  /// the sensor model, the Gaussian noise comes from a counter-based generator
+  /// (seeded by the seed and the frame number) through an inverse-CDF table: one
+  /// pass, ~1 ns per value. With it, exposeFrame() applies vignetting, the
+  /// auto-exposure gain (metered on this frame) and shot and read noise.
+  void photometric(cv::Mat& img, int k) {
     const ImageEffects& e = opt.effects;
     double g = e.gain;
     if (e.gain_wave_amplitude > 0) g *= 1.0 + e.gain_wave_amplitude * std::sin(2.0 * M_PI * time() / e.gain_wave_period);
     if (e.gain_jitter > 0) g *= std::max(0.0, 1.0 + e.gain_jitter * gaussian(streamKey(opt.seed, k, kJitter)));
+    if (e.hasSensorModel()) {
+      FrameExposure fx;
+      fx.illumination = g;
+      fx.bias = e.bias;
+      fx.noise_sigma = e.noise_sigma;
+      fx.noise = e.sensor_noise;
+      fx.vignetting = vignetting;
+      if (e.auto_exposure.enabled)
+        fx.exposure_gain = auto_exposure.update(time(), meteredLevel(img, vignetting, fov_mask, g));
+      exposure_gain = fx.exposure_gain;
+      exposeFrame(img, fx, opt.seed, static_cast<std::uint64_t>(k));
+      return;
+    }
     const bool photometric_change = g != 1.0 || e.bias != 0.0;
     if (e.noise_sigma <= 0) {
       if (photometric_change) img.convertTo(img, img.type(), g, e.bias);
       return;
     }
     const float gain = static_cast<float>(g), bias = static_cast<float>(e.bias) + 0.5f;  // +0.5: rounding
-    std::uint64_t state = streamKey(opt.seed, k, kNoise) | 1ULL;
-    std::uint64_t bits = 0;
-    int left = 0;
+    sim_internal::TableIndexStream stream(streamKey(opt.seed, k, kNoise));
     for (int r = 0; r < img.rows; ++r) {
       std::uint8_t* p = img.ptr<std::uint8_t>(r);
       const int m = img.cols * img.channels();
       for (int i = 0; i < m; ++i) {
-        if (left == 0) {  // xorshift64*: 5 draws of 12 bits per step
-          state ^= state >> 12;
-          state ^= state << 25;
-          state ^= state >> 27;
-          bits = state * 0x2545F4914F6CDD1DULL;
-          left = 5;
-        }
-        const float noise = noise_table[bits & 4095u];
-        bits >>= 12;
-        --left;
-        const float v = gain * p[i] + bias + noise;
+        const float v = gain * p[i] + bias + noise_table[stream.next()];
         p[i] = static_cast<std::uint8_t>(v <= 0.f ? 0.f : (v >= 255.f ? 255.f : v));
       }
     }
   }
 
   std::vector<float> noise_table;  // 4096 quantiles of N(0, noise_sigma^2)
+  cv::Mat vignetting;              // CV_32FC1 gain per pixel when vignetting is enabled
+  cv::Mat fov_mask;                // the camera's field-of-view mask, for the auto-exposure's metering
+  AutoExposure auto_exposure;      // reset with the simulator
+  double exposure_gain = 1.0;      // of the last frame rendered
 
   void buildNoiseTable() {
     noise_table.assign(4096, 0.f);
-    // Quantiles of the standard normal (Acklam's rational approximation).
-    auto inverseNormal = [](double p) {
-      static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                                 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
-      static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                                 6.680131188771972e+01, -1.328068155288572e+01};
-      static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                                 -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
-      static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                                 3.754408661907416e+00};
-      if (p < 0.02425) {
-        const double q = std::sqrt(-2 * std::log(p));
-        return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-               ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-      }
-      if (p > 1 - 0.02425) {
-        const double q = std::sqrt(-2 * std::log(1 - p));
-        return -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-               ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-      }
-      const double q = p - 0.5, r = q * q;
-      return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-             (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
-    };
     double sum2 = 0.0;
     for (int i = 0; i < 4096; ++i) {
-      const double z = inverseNormal((i + 0.5) / 4096.0);
+      const double z = sim_internal::inverseNormal((i + 0.5) / 4096.0);
       noise_table[i] = static_cast<float>(z);
       sum2 += z * z;
     }
@@ -219,6 +204,9 @@ Simulator::Simulator(const World& world, const CameraRig& rig, const Options& op
   m.renderer = std::make_unique<Renderer>(world, rig.camera, ro);
   m.physics = std::make_unique<sim_internal::RobotPhysics>(world, options.robot, options.physics_step);
   m.buildNoiseTable();
+  if (options.effects.vignetting.enabled) m.vignetting = vignettingGain(rig.camera, options.effects.vignetting);
+  if (options.effects.auto_exposure.enabled) m.fov_mask = rig.camera.fieldOfViewMask();
+  m.auto_exposure = AutoExposure(options.effects.auto_exposure);
   reset(world.spawn);
 }
 
@@ -234,6 +222,8 @@ void Simulator::reset(const Pose2D& wPr) {
   m.last_l = m.last_r = 0.0;
   m.collided = false;
   m.frames = 0;
+  m.auto_exposure.reset();
+  m.exposure_gain = 1.0;
   m.history.clear();
   m.physics->setWheelSpeeds(0, 0);
 }
@@ -291,6 +281,7 @@ cv::Mat Simulator::renderRgb() {
 }
 
 int Simulator::frameCount() const { return impl_->frames; }
+double Simulator::exposureGain() const { return impl_->exposure_gain; }
 vpHomogeneousMatrix Simulator::wMr() const { return impl_->physics->wMr(); }
 vpHomogeneousMatrix Simulator::wMc() const { return impl_->physics->wMr() * impl_->rig.rMc; }
 Pose2D Simulator::groundTruthPose() const { return toPose2D(impl_->physics->wMr()); }

@@ -8,3 +8,4 @@ vmnav_add_test(NAME sim_pipelined_test SOURCES pipelined_sim_test.cpp LABELS uni
 # The cube-map table is private to the simulator (src/sim/cube_map_internal.h).
 vmnav_add_test(NAME sim_cube_map_test SOURCES cube_map_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
 target_include_directories(sim_cube_map_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+vmnav_add_test(NAME sim_sensor_model_test SOURCES sensor_model_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)

@@ -25,6 +25,7 @@ struct SimFrameState {
   Pose2D wPr;               ///< true robot pose in the world (m, m, rad)
   vpHomogeneousMatrix wMr;  ///< the same, as a homogeneous matrix
   bool collided = false;    ///< the robot touched a wall or box at or before the frame
+  double exposure_gain = 1.0;  ///< the camera's exposure gain of the frame (Simulator::exposureGain())
 };
 
 /// The state of `sim` now.

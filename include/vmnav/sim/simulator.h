@@ -33,7 +33,7 @@ class Simulator {
     double physics_step = 0.001;  ///< fixed ODE step (s)
     double camera_rate = 30.0;    ///< frame rate used by SimImageSource (Hz)
     std::uint64_t seed = 1;       ///< seeds every random effect
-    ImageEffects effects;         ///< noise, exposure, blur, drops, occluders
+    ImageEffects effects;         ///< noise, exposure, blur, drops, occluders, sensor model
     RobotOptions robot;           ///< robot geometry, motors, friction, odometry errors
     /// Rendering options; its `surface_gain_sigma` is replaced by
     /// `effects.surface_gain_sigma` and its `appearance_seed` is derived from `seed`.
@@ -52,7 +52,8 @@ class Simulator {
   Simulator& operator=(const Simulator&) = delete;
 
   /// Puts the robot at rest at `wPr`, time and odometry to zero, command to
-  /// zero, collision flag and frame counter cleared.
+  /// zero, collision flag and frame counter cleared, auto-exposure restarted
+  /// (its next frame is a converged start).
   void reset(const Pose2D& wPr);
   /// Sets the command held until the next call (clipped to the robot's limits;
   /// non-finite values are treated as 0).
@@ -74,6 +75,9 @@ class Simulator {
   cv::Mat renderRgb();
   /// Number of frames rendered since reset.
   int frameCount() const;
+  /// The exposure gain of the last frame rendered (dimensionless): the
+  /// auto-exposure's when it is enabled, else 1 (also before the first frame).
+  double exposureGain() const;
 
   /// Ground truth: robot frame in the world (m, rad).
   vpHomogeneousMatrix wMr() const;
