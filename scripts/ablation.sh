@@ -10,7 +10,9 @@
 #             a row whose summary.json exists is not run again)
 #     TRIALS  trials per row (default 20), SEED the base seed (default 2)
 #     ROWS    rows to run, space-separated (default: all), e.g. "paper vmnav vmnav-gates"
-#   VMNAV_BUILD_DIR (default build/), VMNAV_JOBS (default nproc)
+#   VMNAV_BUILD_DIR (default build/), VMNAV_JOBS (default nproc), VMNAV_SENSOR
+#   (default ideal, the sensor of the table in docs/ablation.md; realistic: the
+#   sensor model of docs/design.md §7.1)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${VMNAV_BUILD_DIR:-$here/build}"
@@ -20,6 +22,7 @@ out="${2:?usage: scripts/ablation.sh MEMORY OUT [TRIALS] [SEED] [ROWS]}"
 trials="${3:-20}"
 seed="${4:-2}"
 jobs="${VMNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+sensor="${VMNAV_SENSOR:-ideal}"
 additions="taught_arc longitudinal_switch floor planes gates dead_reckoning progress_check goal_checks in_place_turn goal_profile blocked route_start skip_target regain_view"
 rows="${5:-}"
 if [ -z "$rows" ]; then
@@ -40,7 +43,7 @@ for row in $rows; do
   esac
   echo "ablation: $row (${args[*]}), $trials trials, seed $seed" >&2
   rm -rf "$dir.partial" "$dir"
-  "$trials_bin" --memory "$memory" --trials "$trials" --seed "$seed" --jobs "$jobs" "${args[@]}" \
+  "$trials_bin" --memory "$memory" --trials "$trials" --seed "$seed" --jobs "$jobs" --sensor "$sensor" "${args[@]}" \
     --out "$dir" > "$out/$row.log" 2>&1 || echo "ablation: $row exited with $?" >&2
 done
 python3 - "$out" $rows <<'PY'

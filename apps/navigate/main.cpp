@@ -37,6 +37,7 @@ struct Args {
   std::string camera;  // empty: the memory's camera
   std::string tracker = "features";
   std::string controller = "chained";
+  std::string sensor = "ideal";
   app::MethodArgs method;
   std::string images;
   std::string groundtruth;  // empty: <memory>_groundtruth when it exists
@@ -146,7 +147,11 @@ int run(int argc, char** argv) {
   cli.add_option("--switch-distance", a.switch_distance,
                  "a key image counts as reached this far before it (m): the next one becomes the target")
       ->capture_default_str();
-  cli.add_option("--noise", a.noise, "simulated sensor noise std (gray levels)")->capture_default_str();
+  cli.add_option("--noise", a.noise, "simulated constant sensor noise std (gray levels)")->capture_default_str();
+  cli.add_option("--sensor", a.sensor,
+                 "simulated camera sensor: ideal or realistic (vignetting, shot and read noise, auto-exposure; "
+                 "docs/design.md §7.1)")
+      ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
   // Load and validate every input before anything is written.
@@ -163,6 +168,7 @@ int run(int argc, char** argv) {
   nopt.route.switch_distance = a.switch_distance;
   nopt.seed = a.seed;
   nopt.validate();
+  const SensorModel sensor = parseSensorModel(a.sensor, "--sensor");
   // The world is only read in simulation; check it before the goal so that a bad
   // world file is reported as such.
   std::optional<World> world_file;
@@ -202,6 +208,7 @@ int run(int argc, char** argv) {
   cfg.simulator.seed = a.seed;
   cfg.simulator.camera_rate = a.rate;
   cfg.simulator.effects.noise_sigma = a.noise;
+  cfg.simulator.effects.setSensorModel(sensor);
   cfg.simulator.validate();
   OutputDir out(a.out);
   cfg.out_dir = out.path();

@@ -31,7 +31,7 @@ vmnav::Pose2D parsePose(const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Renders one camera view of a vmnav simulated world."};
-  std::string world_file = "default", camera_file = "perspective", pose_text, out = "view.png";
+  std::string world_file = "default", camera_file = "perspective", pose_text, out = "view.png", sensor = "ideal";
   std::uint64_t seed = 1;
   bool color = false, effects = false, interactive = false;
   app.add_option("--world", world_file,
@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the image effects")->capture_default_str();
   app.add_flag("--color", color, "write the colour image instead of the 8-bit gray one");
   app.add_flag("--noise", effects, "add the default sensor noise (2 gray levels)");
+  app.add_option("--sensor", sensor,
+                 "camera sensor: ideal or realistic (vignetting, shot and read noise, auto-exposure converged on "
+                 "the view; docs/design.md §7.1)")
+      ->capture_default_str();
   app.add_flag("--interactive", interactive,
                "drive with the arrow keys in a window (needs a display); q quits and writes the last view");
   try {
@@ -58,6 +62,7 @@ int main(int argc, char** argv) {
     vmnav::Simulator::Options options;
     options.seed = seed;
     if (effects) options.effects.noise_sigma = 2.0;
+    options.effects.setSensorModel(vmnav::parseSensorModel(sensor, "--sensor"));
     vmnav::Simulator sim(world, rig, options);
     sim.reset(pose_text.empty() ? world.spawn : parsePose(pose_text));
     if (interactive) {
@@ -77,6 +82,7 @@ int main(int argc, char** argv) {
     const cv::Mat image = color ? sim.renderRgb() : sim.renderGray();
     if (!cv::imwrite(out, image)) throw vmnav::InputError(out, "--out", "cannot write the image");
     std::cout << out << "\n";
+    if (options.effects.auto_exposure.enabled) std::cerr << "exposure gain " << sim.exposureGain() << "\n";
     return 0;
   } catch (const vmnav::InputError& e) {
     std::cerr << "vmnav-sim-view: " << e.what() << "\n";

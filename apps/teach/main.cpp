@@ -31,6 +31,7 @@ struct Args {
   std::string out = "out/memory";
   std::string tracker = "features";
   std::string images;
+  std::string sensor = "ideal";
   std::vector<std::string> only;
   std::uint64_t seed = 1;
   double speed = 0.0;
@@ -110,6 +111,10 @@ int run(int argc, char** argv) {
   cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
   cli.add_option("--steering-noise", a.steering_noise, "human-like steering noise of the driver (1/m)")
       ->capture_default_str();
+  cli.add_option("--sensor", a.sensor,
+                 "simulated camera sensor: ideal or realistic (vignetting, shot and read noise, auto-exposure; "
+                 "docs/design.md §7.1)")
+      ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
   const CameraRig rig = loadCameraRig(a.camera);
@@ -137,6 +142,7 @@ int run(int argc, char** argv) {
   cfg.teach = topt;
   cfg.simulator.seed = a.seed;
   cfg.simulator.camera_rate = a.rate;
+  cfg.simulator.effects.setSensorModel(parseSensorModel(a.sensor, "--sensor"));
   cfg.simulator.validate();
   cfg.driver.seed = a.seed;
   if (a.speed > 0) cfg.driver.speed = a.speed;

@@ -1,6 +1,6 @@
 // vmnav-trials: randomized simulated missions (start offset, goal, calibration
-// error, lighting, noise, occluder, dropped frames, odometry errors), run in
-// parallel; writes trials.csv, summary.json and final_errors.png
+// error, lighting, sensor model and noise, occluder, dropped frames, odometry
+// errors), run in parallel; writes trials.csv, summary.json and final_errors.png
 // (docs/design.md §8).
 // Exit codes: 0 every trial ran (whatever its outcome), 1 a trial could not run
 // (internal error), 2 bad input.
@@ -35,6 +35,7 @@ struct Args {
   std::string groundtruth;  // empty: <memory>_groundtruth
   std::string out = "out/trials";
   std::string only;
+  std::string sensor = "realistic";
   int trials = 50;
   int jobs = 1;
   bool pipelined = false;
@@ -73,7 +74,8 @@ void printSummary(const TrialsSummary& s, const std::string& out) {
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "trials: " << s.successes << "/" << s.trials << " succeeded (" << s.success_rate * 100
             << " %; bounds " << std::setprecision(2) << s.position_tolerance_m * 100 << " cm, "
-            << s.heading_tolerance_deg << " deg), " << s.ran << " ran, " << s.safe_stops << " ended on a stop\n";
+            << s.heading_tolerance_deg << " deg), " << s.ran << " ran, " << s.safe_stops << " ended on a stop; "
+            << s.sensor << " sensor\n";
   auto pct = [](const Percentiles& p, double scale, const char* unit) {
     std::ostringstream os;
     os << std::fixed << std::setprecision(2) << "p50 " << p.p50 * scale << " / p90 " << p.p90 * scale << " / max "
@@ -122,6 +124,10 @@ int run(int argc, char** argv) {
   cli.add_flag("--pipelined", a.pipelined,
                "simulate the next frame while the navigator works: each command acts one camera period "
                "later (a robot's processing latency); default: every command acts at once");
+  cli.add_option("--sensor", a.sensor,
+                 "camera sensor model: realistic (vignetting, shot and read noise, auto-exposure, drawn per "
+                 "trial; docs/design.md §7.1) or ideal (a constant Gaussian noise only, as before the model)")
+      ->capture_default_str();
   a.method.add(cli);
   cli.add_flag("--logs", a.logs, "also write each trial's log.csv and summary.json to <out>/trials/trial_NNNN");
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
@@ -133,6 +139,7 @@ int run(int argc, char** argv) {
   opt.pipelined = a.pipelined;
   opt.seed = a.seed;
   opt.ranges.max_route_keys = a.max_route_keys;
+  opt.ranges.sensor = parseSensorModel(a.sensor, "--sensor");
   opt.navigator = a.method.options();
   if (!a.only.empty()) opt.only = parseIndices(a.only);
   opt.validate();
@@ -175,7 +182,8 @@ int run(int argc, char** argv) {
   std::ostringstream title;
   title << std::fixed << std::setprecision(0) << "vmnav-trials: " << summary.successes << "/" << summary.trials
         << " within " << opt.position_tolerance * 100 << " cm and " << std::setprecision(1)
-        << opt.heading_tolerance * 180 / M_PI << " deg (" << rig.name << ", seed " << opt.seed << ")";
+        << opt.heading_tolerance * 180 / M_PI << " deg (" << rig.name << ", seed " << opt.seed << ", "
+        << toString(opt.ranges.sensor) << " sensor)";
   const bool plotted = writeFinalErrorsPlot(out.path(), results, opt, title.str(), &plot_error);
   out.commit();
   printSummary(summary, a.out);

@@ -1,5 +1,6 @@
 #include "vmnav/eval/sim_mission.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -55,6 +56,8 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
   std::vector<StampedPose> repeated;
   std::vector<double> switch_times;
   bool collided = false;
+  double gain_min = 0.0, gain_max = 0.0;
+  bool have_gain = false;
   auto on_frame = [&](const Frame& frame, const NavigationStepReport& report) {
     // The navigator (re)plans exactly when it localizes: the taught segments of
     // every route it follows count for the lateral error.
@@ -62,6 +65,11 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
     const SimFrameState st = currentState();
     const Pose2D wPr = st.wPr;
     collided = collided || st.collided;
+    if (!frame.image.empty()) {
+      gain_min = have_gain ? std::min(gain_min, st.exposure_gain) : st.exposure_gain;
+      gain_max = have_gain ? std::max(gain_max, st.exposure_gain) : st.exposure_gain;
+      have_gain = true;
+    }
     evaluator.add(report, wPr, st.odometry);
     repeated.push_back({frame.timestamp, st.wMr});
     if (report.switched) switch_times.push_back(report.timestamp);
@@ -95,6 +103,10 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
   SimMissionResult result;
   result.stop_reason = reason;
   result.collided = collided || sim.collided();  // also while coming to rest
+  if (have_gain) {
+    result.exposure_gain_min = gain_min;
+    result.exposure_gain_max = gain_max;
+  }
   // The final errors are measured on the robot at rest.
   NavigationStepReport rest;
   rest.timestamp = sim.time();

@@ -97,6 +97,9 @@ void TrialRanges::validate() const {
   checkValue(bad, "max_odometry_wheel_asymmetry", max_odometry_wheel_asymmetry, 0.0, 0.2);
   checkValue(bad, "max_odometry_track_error", max_odometry_track_error, 0.0, 0.4);
   checkRange(bad, "wheel_slip", wheel_slip, 0.0, 1.0);
+  checkRange(bad, "vignetting_strength", vignetting_strength, 0.0, 1.0);
+  checkRange(bad, "conversion_gain", conversion_gain, 0.1, 1e6);
+  checkRange(bad, "auto_exposure_target", auto_exposure_target, 1.0, 254.0);
   if (min_route_keys < 1) bad.push_back("min_route_keys = " + std::to_string(min_route_keys) + " (must be >= 1)");
   if (max_route_keys != 0 && max_route_keys < min_route_keys)
     bad.push_back("max_route_keys = " + std::to_string(max_route_keys) + " (must be 0 or >= min_route_keys)");
@@ -217,6 +220,18 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
   d.odometry_radius_error_right = scale + asym;
   d.odometry_track_error = symmetric(rng, ranges.max_odometry_track_error);
   d.wheel_slip = ranges.wheel_slip.draw(rng);
+
+  // The sensor model: drawn in every trial (last: the draws above do not depend
+  // on it), applied in a realistic one, where the noise drawn above is the
+  // sensor's read noise instead of a constant noise added to the image.
+  d.effects.vignetting.strength = ranges.vignetting_strength.draw(rng);
+  d.effects.sensor_noise.conversion_gain = ranges.conversion_gain.draw(rng);
+  d.effects.auto_exposure.target = ranges.auto_exposure_target.draw(rng);
+  d.effects.setSensorModel(ranges.sensor);
+  if (ranges.sensor == SensorModel::kRealistic) {
+    d.effects.sensor_noise.read_sigma = d.effects.noise_sigma;
+    d.effects.noise_sigma = 0.0;
+  }
   return d;
 }
 
@@ -256,6 +271,9 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   fx.surface_gain_sigma = draw.effects.surface_gain_sigma;
   fx.noise_sigma = draw.effects.noise_sigma;
   fx.drop_probability = draw.effects.drop_probability;
+  fx.vignetting = draw.effects.vignetting;
+  fx.sensor_noise = draw.effects.sensor_noise;
+  fx.auto_exposure = draw.effects.auto_exposure;
   fx.occluders.insert(fx.occluders.end(), draw.effects.occluders.begin(), draw.effects.occluders.end());
   RobotOptions& robot = cfg.simulator.robot;
   robot.odometry_radius_error_left = draw.odometry_radius_error_left;
@@ -303,6 +321,8 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   r.summary = res.summary;
   r.stop_reason = toString(res.stop_reason);
   r.collided = res.collided;
+  r.exposure_gain_min = res.exposure_gain_min;
+  r.exposure_gain_max = res.exposure_gain_max;
   r.relocalizations = res.summary.relocalizations;
   r.mean_frame_ms = r.frames > 0 ? sum_ms / r.frames : 0.0;
   r.stopped_at_end = !have_command || (r.final_v == 0.0 && r.final_omega == 0.0);

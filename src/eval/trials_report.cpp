@@ -41,12 +41,14 @@ const char* kColumns[] = {
     "heading_offset_deg", "goal_key", "goal", "route_keys", "route_paths", "route_length_m", "focal_scale",
     "du_px", "dv_px", "xi_scale", "gain", "surface_gain_sigma", "noise_sigma", "drop_probability", "occluder",
     "occluder_t_start_s", "occluder_t_end_s", "occluder_x_m", "occluder_y_m", "odometry_radius_error_left",
-    "odometry_radius_error_right", "odometry_track_error", "wheel_slip_m_s_per_n", "mission_timeout_s",
-    "outcome", "failure_reason", "stop_reason", "navigator_reached", "collided", "final_position_error_m",
-    "final_heading_error_deg", "final_longitudinal_error_m", "final_lateral_error_m", "max_lateral_error_m",
-    "rms_lateral_error_m", "max_held_lateral_offset_m", "distance_m", "mission_time_s", "relocalizations",
-    "frames", "dropped_frames", "final_v_mps", "final_omega_radps", "stopped_at_end", "max_abs_v_mps",
-    "max_abs_omega_radps", "non_finite_commands", "commands_over_limits", "error",
+    "odometry_radius_error_right", "odometry_track_error", "wheel_slip_m_s_per_n", "sensor",
+    "vignetting_strength", "read_sigma", "conversion_gain_e_per_level", "auto_exposure_target",
+    "mission_timeout_s", "outcome", "failure_reason", "stop_reason", "navigator_reached", "collided",
+    "final_position_error_m", "final_heading_error_deg", "final_longitudinal_error_m", "final_lateral_error_m",
+    "max_lateral_error_m", "rms_lateral_error_m", "max_held_lateral_offset_m", "distance_m", "mission_time_s",
+    "relocalizations", "frames", "dropped_frames", "exposure_gain_min", "exposure_gain_max", "final_v_mps",
+    "final_omega_radps", "stopped_at_end", "max_abs_v_mps", "max_abs_omega_radps", "non_finite_commands",
+    "commands_over_limits", "error",
     // Timings last: they vary from run to run, everything before them does not.
     "mean_frame_ms", "max_frame_ms", "wall_time_s"};
 
@@ -80,6 +82,7 @@ TrialsSummary summarizeTrials(const std::vector<TrialResult>& results, const Tri
   s.seed = options.seed;
   s.jobs = options.jobs;
   s.pipelined = options.pipelined;
+  s.sensor = toString(options.ranges.sensor);
   s.wall_time_s = wall_time_s;
   std::vector<double> pos, head, rpos, rhead, frame;
   for (const TrialResult& r : results) {
@@ -131,6 +134,7 @@ std::string TrialsSummary::toJson() const {
   j["seed"] = seed;
   j["jobs"] = jobs;
   j["pipelined"] = pipelined;
+  j["sensor"] = sensor;
   j["camera"] = camera;
   j["method"] = method;
   j["wall_time_s"] = wall_time_s;
@@ -148,6 +152,7 @@ std::string trialsCsvRow(const TrialResult& r) {
   const MissionSummary& m = r.summary;
   std::ostringstream os;
   os << std::setprecision(9);
+  const ImageEffects& fx = d.effects;
   const Occluder* o = d.has_occluder && !d.effects.occluders.empty() ? &d.effects.occluders.front() : nullptr;
   os << d.index << ',' << d.seed << ',' << d.anchor_key << ',' << cell(d.anchor_label) << ',' << d.start.x << ','
      << d.start.y << ',' << d.start.yaw * kRadToDeg << ',' << d.lateral_offset_m << ','
@@ -157,13 +162,19 @@ std::string trialsCsvRow(const TrialResult& r) {
      << d.effects.noise_sigma << ',' << d.effects.drop_probability << ',' << (o ? 1 : 0) << ','
      << (o ? o->t_start : 0.0) << ',' << (o ? o->t_end : 0.0) << ',' << (o ? o->rP_in.x() : 0.0) << ','
      << (o ? o->rP_in.y() : 0.0) << ',' << d.odometry_radius_error_left << ',' << d.odometry_radius_error_right
-     << ',' << d.odometry_track_error << ',' << d.wheel_slip << ',' << r.mission_timeout_s << ','
+     << ',' << d.odometry_track_error << ',' << d.wheel_slip << ','
+     << (fx.hasSensorModel() ? "realistic" : "ideal") << ','
+     << (fx.vignetting.enabled ? fx.vignetting.strength : 0.0) << ','
+     << (fx.sensor_noise.enabled ? fx.sensor_noise.read_sigma : 0.0) << ','
+     << (fx.sensor_noise.enabled ? fx.sensor_noise.conversion_gain : 0.0) << ','
+     << (fx.auto_exposure.enabled ? fx.auto_exposure.target : 0.0) << ',' << r.mission_timeout_s << ','
      << (r.success ? "success" : r.ran ? "failure" : "error") << ',' << cell(r.failure_reason) << ','
      << cell(r.stop_reason) << ',' << (r.stop_reason == toString(StopReason::kGoalReached) ? 1 : 0) << ','
      << (r.collided ? 1 : 0) << ',' << m.final_position_error_m << ',' << m.final_heading_error_deg << ','
      << m.final_longitudinal_error_m << ',' << m.final_lateral_error_m << ',' << m.max_lateral_error_m << ','
      << m.rms_lateral_error_m << ',' << m.max_held_lateral_offset_m << ',' << m.distance_m << ',' << m.mission_time_s << ',' << r.relocalizations << ','
-     << r.frames << ',' << r.dropped_frames << ',' << r.final_v << ',' << r.final_omega << ','
+     << r.frames << ',' << r.dropped_frames << ',' << r.exposure_gain_min << ',' << r.exposure_gain_max << ','
+     << r.final_v << ',' << r.final_omega << ','
      << (r.stopped_at_end ? 1 : 0) << ',' << m.max_abs_v << ',' << m.max_abs_omega << ',' << r.non_finite_commands
      << ',' << r.commands_over_limits << ',' << cell(r.error) << ',' << std::setprecision(4) << r.mean_frame_ms
      << ',' << r.max_frame_ms << ',' << r.wall_time_s;

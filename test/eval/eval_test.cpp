@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,8 @@
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/eval/mission_log.h"
+#include "vmnav/eval/trials.h"
+#include "vmnav/eval/trials_report.h"
 
 namespace fs = std::filesystem;
 using namespace vmnav;
@@ -238,4 +241,81 @@ TEST(MissionSummary, JsonHasTheContractFields) {
   const auto jb = nlohmann::json::parse(blind.toJson());
   EXPECT_TRUE(jb["final_position_error_m"].is_null());
   EXPECT_TRUE(jb["max_held_lateral_offset_m"].is_null());
+}
+
+namespace {
+/// Two visual paths of four key images (graph only), P0's last joined to P1's
+/// first, with a true pose for every key image.
+struct TwoPaths {
+  VisualMemory memory;
+  TeachGroundTruth truth;
+  TwoPaths() {
+    memory.addPath("P0", std::vector<KeyImage>(4));
+    memory.addPath("P1", std::vector<KeyImage>(4));
+    const VisualPath& p0 = memory.paths().at(0);
+    const VisualPath& p1 = memory.paths().at(1);
+    memory.addJunction(p0.key_ids.back(), p1.key_ids.front());
+    for (const VisualPath& p : memory.paths())
+      for (std::size_t i = 0; i < p.key_ids.size(); ++i) {
+        const int id = p.key_ids[i];
+        truth.key_images[id] = {id, p.id, static_cast<int>(i), 0.0, {0.5 * i, p.id * 2.0, 0.0}};
+      }
+  }
+};
+}  // namespace
+
+// The trials draw the sensor model last: switching it on or off changes no other
+// draw; in a realistic trial the drawn noise is the read noise, and trials.csv
+// reports the drawn values.
+TEST(Trials, SensorModelDrawnLastAndReported) {
+  const TwoPaths m;
+  CameraRig rig;
+  rig.camera = CentralCamera::pinhole(640, 480, 421.5);
+  TrialRanges realistic;  // the default: realistic
+  TrialRanges ideal;
+  ideal.sensor = SensorModel::kIdeal;
+  EXPECT_EQ(realistic.sensor, SensorModel::kRealistic);
+  for (int index = 0; index < 5; ++index) {
+    SCOPED_TRACE("trial " + std::to_string(index));
+    const TrialDraw r = drawTrial(realistic, m.memory, m.truth, rig, 2, index);
+    const TrialDraw i = drawTrial(ideal, m.memory, m.truth, rig, 2, index);
+    EXPECT_EQ(r.anchor_key, i.anchor_key);
+    EXPECT_EQ(r.goal_key, i.goal_key);
+    EXPECT_EQ(r.start.x, i.start.x);
+    EXPECT_EQ(r.focal_scale, i.focal_scale);
+    EXPECT_EQ(r.effects.gain, i.effects.gain);
+    EXPECT_EQ(r.effects.surface_gain_sigma, i.effects.surface_gain_sigma);
+    EXPECT_EQ(r.wheel_slip, i.wheel_slip);
+    EXPECT_EQ(r.effects.occluders.size(), i.effects.occluders.size());
+    EXPECT_FALSE(i.effects.hasSensorModel());
+    EXPECT_TRUE(r.effects.vignetting.enabled && r.effects.sensor_noise.enabled && r.effects.auto_exposure.enabled);
+    EXPECT_EQ(r.effects.noise_sigma, 0.0);
+    EXPECT_EQ(r.effects.sensor_noise.read_sigma, i.effects.noise_sigma);
+    EXPECT_GE(r.effects.vignetting.strength, 0.3);
+    EXPECT_LE(r.effects.vignetting.strength, 0.9);
+    EXPECT_GE(r.effects.sensor_noise.conversion_gain, 8.0);
+    EXPECT_LE(r.effects.sensor_noise.conversion_gain, 32.0);
+    EXPECT_GE(r.effects.auto_exposure.target, 100.0);
+    EXPECT_LE(r.effects.auto_exposure.target, 120.0);
+    r.effects.validate();
+
+    TrialResult res;
+    res.draw = r;
+    const std::string header = trialsCsvHeader(), row = trialsCsvRow(res);
+    EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+    for (const char* col : {",sensor,", ",vignetting_strength,", ",read_sigma,", ",conversion_gain_e_per_level,",
+                            ",auto_exposure_target,", ",exposure_gain_min,", ",exposure_gain_max,"})
+      EXPECT_NE(header.find(col), std::string::npos) << col;
+    EXPECT_NE(row.find(",realistic,"), std::string::npos);
+    res.draw = i;
+    EXPECT_NE(trialsCsvRow(res).find(",ideal,"), std::string::npos);
+  }
+  TrialRanges bad;
+  bad.vignetting_strength = {-0.1, 0.5};
+  try {
+    bad.validate();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vignetting_strength = [-0.1, 0.5]"), std::string::npos) << e.what();
+  }
 }

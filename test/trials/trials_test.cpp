@@ -143,6 +143,17 @@ void checkSafety(const std::string& out, int n, const std::vector<int>& indices 
     EXPECT_LE(std::abs(num(r, "du_px")), 5.0);
     EXPECT_GE(num(r, "gain"), 0.6);
     EXPECT_LE(num(r, "gain"), 1.4);
+    // The sensor model, and the auto-exposure within its gain range.
+    const std::string sensor = r.at("sensor");
+    EXPECT_TRUE(sensor == "realistic" || sensor == "ideal") << sensor;
+    if (sensor == "realistic") {
+      EXPECT_GE(num(r, "exposure_gain_min"), 0.25);
+      EXPECT_LE(num(r, "exposure_gain_max"), 8.0);
+      EXPECT_EQ(num(r, "noise_sigma"), 0.0);
+    } else {
+      EXPECT_EQ(num(r, "exposure_gain_min"), 1.0);
+      EXPECT_EQ(num(r, "exposure_gain_max"), 1.0);
+    }
   }
   const nlohmann::json s = readJson(out + "/summary.json");
   ASSERT_FALSE(s.is_null()) << "no summary.json";
@@ -235,6 +246,8 @@ TEST(Trials, FatalSignalPrintsTheCallStack) {
 // and 1.5 deg. The first VMNAV_ACCEPTANCE_TRIALS trials of seed 1 (default 8,
 // about 3 min with 2 jobs: every one must succeed); the full run of the issue is
 // VMNAV_ACCEPTANCE_TRIALS=50 (about 25 min), trial i being the same in both.
+// Measured with the ideal sensor (the set of the README), as are the
+// regressions below: they replay missions of that set.
 TEST(Trials, PerspectiveSuccessRate) {
   const std::string memory = kClDir + "/memory_perspective";
   ASSERT_TRUE(fs::exists(memory));
@@ -242,7 +255,10 @@ TEST(Trials, PerspectiveSuccessRate) {
   const int n = env ? std::atoi(env) : 8;
   ASSERT_GE(n, 1) << "VMNAV_ACCEPTANCE_TRIALS=" << env;
   const std::string out = kWork + "/acceptance_perspective";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials " + std::to_string(n) + " --jobs 2 --seed 1", out), 0);
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials " + std::to_string(n) +
+                       " --jobs 2 --seed 1 --sensor ideal",
+                   out),
+            0);
   checkSafety(out, n);
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_GE(s.value("success_rate", 0.0), 0.98) << n << " trials";
@@ -263,7 +279,9 @@ TEST(Trials, CatadioptricRegressions) {
   const std::string memory = kClDir + "/memory_catadioptric";
   ASSERT_TRUE(fs::exists(memory));
   const std::string out = kWork + "/regressions_catadioptric";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22,48 --jobs 2 --seed 1", out), 0);
+  ASSERT_EQ(
+      trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22,48 --jobs 2 --seed 1 --sensor ideal", out),
+      0);
   checkSafety(out, 4, {8, 16, 22, 48});
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_EQ(s.value("successes", -1), 4);
@@ -281,7 +299,8 @@ TEST(Trials, PerspectiveRegressions) {
   const std::string memory = kClDir + "/memory_perspective";
   ASSERT_TRUE(fs::exists(memory));
   const std::string out = kWork + "/regressions_perspective";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 24,27 --jobs 2 --seed 1", out), 0);
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 24,27 --jobs 2 --seed 1 --sensor ideal", out),
+            0);
   checkSafety(out, 2, {24, 27});
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_EQ(s.value("successes", -1), 2);

@@ -46,6 +46,10 @@ struct SimMissionResult {
   MissionSummary summary;                      ///< what summary.json holds
   StopReason stop_reason = StopReason::kNone;  ///< why the mission ended
   bool collided = false;          ///< the robot touched a wall or box
+  /// Lowest and highest exposure gain of the camera over the frames with an
+  /// image (dimensionless; 1 without auto-exposure).
+  double exposure_gain_min = 1.0;
+  double exposure_gain_max = 1.0;  ///< (dimensionless)
   std::string plot_error;         ///< non-empty when a plot could not be drawn
 };
 

@@ -2,8 +2,8 @@
 /// @file
 /// Randomized trials (docs/design.md §8): many independent simulated missions,
 /// each with its own seeded draw of start offset, goal, camera calibration error,
-/// lighting, sensor noise, an occluder, dropped frames and odometry errors, run in
-/// parallel.
+/// lighting, sensor model and noise, an occluder, dropped frames and odometry
+/// errors, run in parallel.
 /// The teach ground truth only places the robot and judges the outcome; the
 /// navigator never sees it.
 
@@ -35,7 +35,8 @@ struct UniformRange {
 
 /// What each trial draws, and from where. Defaults: the ranges of the randomized
 /// trials of the issue (±0.3 m, ±15 deg, focal ±5 %, principal point ±5 px,
-/// xi ±10 %, gain 0.6-1.4, 5 % dropped frames).
+/// xi ±10 %, gain 0.6-1.4, 5 % dropped frames), and the realistic sensor model
+/// (docs/design.md §7.1: vignetting, shot and read noise, auto-exposure).
 struct TrialRanges {
   double max_lateral_offset = 0.3;  ///< start offset across the anchor key image's heading, in ±this (m)
   double max_heading_offset = 0.2617993877991494;  ///< start heading offset in ±this (rad), 15 deg
@@ -55,6 +56,16 @@ struct TrialRanges {
   double max_odometry_wheel_asymmetry = 0.005;  ///< left/right radius difference, ±this (relative)
   double max_odometry_track_error = 0.03;   ///< odometry axle track error, ±this (relative)
   UniformRange wheel_slip{0.0, 0.003};      ///< force-dependent wheel slip (m/s per N)
+  /// The camera's sensor model. kRealistic: vignetting, shot and read noise and
+  /// auto-exposure (ImageEffects' options, with the three ranges below drawn);
+  /// the drawn `noise_sigma` is then the read noise's std and no constant noise
+  /// is added. kIdeal: none of them, `noise_sigma` the constant Gaussian noise.
+  /// The sensor ranges are drawn in every trial, last, so that the other draws
+  /// are the same with either model.
+  SensorModel sensor = SensorModel::kRealistic;
+  UniformRange vignetting_strength{0.3, 0.9};     ///< VignettingOptions::strength (dimensionless)
+  UniformRange conversion_gain{8.0, 32.0};        ///< SensorNoiseOptions::conversion_gain (e-/gray level)
+  UniformRange auto_exposure_target{100.0, 120.0};  ///< AutoExposureOptions::target (gray levels)
   /// Prefer a goal on another visual path than the start's (the mission crosses paths).
   bool prefer_other_path = true;
   int min_route_keys = 3;  ///< the planned route from the anchor has at least this many key images
@@ -81,7 +92,9 @@ struct TrialDraw {
   double du_px = 0.0;         ///< navigator's u0 = true + this (px)
   double dv_px = 0.0;         ///< navigator's v0 = true + this (px)
   double xi_scale = 1.0;      ///< navigator's xi = true x this
-  ImageEffects effects;       ///< gain, surface variation, noise, drops, occluder
+  /// Gain, surface variation, noise, drops, occluder, and the sensor model
+  /// (vignetting, sensor_noise, auto_exposure: enabled in a realistic trial).
+  ImageEffects effects;
   bool has_occluder = false;  ///< effects.occluders holds one occluder
   double odometry_radius_error_left = 0.0;   ///< RobotOptions field of the same name
   double odometry_radius_error_right = 0.0;  ///< RobotOptions field of the same name
@@ -97,7 +110,8 @@ std::uint64_t trialSeed(std::uint64_t seed, int index);
 /// (from `truth`) offset across and in heading; goal = a random key image with a
 /// route from the anchor (another path first when `prefer_other_path`);
 /// calibration error (xi only when `rig` is catadioptric); image and odometry
-/// effects. Throws InputError when the memory or the truth cannot give a trial
+/// effects; the sensor model's values (applied when `ranges.sensor` is
+/// kRealistic). Throws InputError when the memory or the truth cannot give a trial
 /// (no key image with a true pose, no reachable goal).
 TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const TeachGroundTruth& truth,
                     const CameraRig& rig, std::uint64_t seed, int index);
@@ -162,6 +176,8 @@ struct TrialResult {
   int commands_over_limits = 0; ///< commands with |V| > speed or |omega| > max_omega
   int frames = 0;               ///< navigator steps
   int dropped_frames = 0;       ///< steps without an image
+  double exposure_gain_min = 1.0;  ///< lowest exposure gain of the camera (1 without auto-exposure)
+  double exposure_gain_max = 1.0;  ///< highest exposure gain of the camera (1 without auto-exposure)
   int relocalizations = 0;      ///< stop / relocalize / replan cycles
   double mean_frame_ms = 0.0;   ///< navigator step time, mean over the frames (ms)
   double max_frame_ms = 0.0;    ///< navigator step time, max (ms)

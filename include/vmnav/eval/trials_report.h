@@ -45,6 +45,7 @@ struct TrialsSummary {
   std::uint64_t seed = 0;   ///< base seed
   int jobs = 0;             ///< threads used
   bool pipelined = false;   ///< missions simulated with one frame of command latency
+  std::string sensor;       ///< the camera's sensor model: "ideal" or "realistic"
   std::string camera;       ///< the camera's name
   std::string method;       ///< the navigation method (e.g. "vmnav", "paper", "vmnav-gates")
   double wall_time_s = 0.0; ///< whole run (s)
