@@ -78,7 +78,8 @@ int validate(const std::string& dir) {
   std::cout << dir << ": valid, " << m.size() << " key images, " << m.paths().size() << " paths, "
             << m.junctions().size() << " junctions, "
             << (r.strongly_connected ? "strongly connected" : "not strongly connected") << "\n";
-  // Junctions that the others between the same paths contradict (aliasing).
+  // Junctions that the others between the same paths, or chains of junctions
+  // through other paths, contradict (aliasing).
   int alone = 0;
   const std::vector<SuspectJunction> suspect = suspectJunctions(m, JunctionFinderOptions{}, &alone);
   for (const SuspectJunction& s : suspect) {
@@ -89,7 +90,7 @@ int validate(const std::string& dir) {
               << "\n";
   }
   std::cout << "  junctions: " << suspect.size() << " suspect, " << alone
-            << " alone between their two paths (nothing to check them against)\n";
+            << " uncorroborated (alone between their two paths, on no cycle of paths that agrees)\n";
   return 0;
 }
 

@@ -101,14 +101,17 @@ std::string TeachReport::text() const {
   }
   os << "  junctions: " << junctions;
   if (junctions_outvoted > 0)
-    os << " (" << junctions_outvoted << " candidate(s) outvoted by the other candidates of their paths: aliasing)";
+    os << " (" << junctions_outvoted
+       << " candidate(s) outvoted by the other candidates of their paths or by chains of junctions: aliasing)";
   os << "\n";
-  if (!junctions_uncorroborated.empty()) {
-    os << "    uncorroborated (one image pair is the only evidence):";
-    for (std::size_t i = 0; i < junctions_uncorroborated.size(); ++i)
-      os << (i ? "," : "") << " " << junctions_uncorroborated[i];
+  auto list = [&](const char* title, const std::vector<std::string>& names) {
+    if (names.empty()) return;
+    os << "    " << title << ":";
+    for (std::size_t i = 0; i < names.size(); ++i) os << (i ? "," : "") << " " << names[i];
     os << "\n";
-  }
+  };
+  list("uncorroborated (one image pair is the only evidence)", junctions_uncorroborated);
+  list("contested (a chain of junctions disagrees; nothing tells which is wrong)", junctions_contested);
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
   if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
   os << "\n";
@@ -204,6 +207,10 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     return memory.path(k.path_id).name + "[" + std::to_string(k.index) + "]";
   };
   for (const Junction& j : search.uncorroborated) rep.junctions_uncorroborated.push_back(name(j.from) + " -> " + name(j.to));
+  for (const Junction& j : search.added)
+    for (const JunctionCandidate& c : search.contested)
+      if (c.junction.from == j.from && c.junction.to == j.to)
+        rep.junctions_contested.push_back(name(j.from) + " -> " + name(j.to));
   rep.connectivity = memory.connectivity();
   if (report) *report = rep;
   return memory;

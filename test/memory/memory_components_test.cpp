@@ -347,5 +347,107 @@ TEST(JunctionConsensus, OutvotesAliasedCandidates) {
   }
 }
 
+
+// Consensus around cycles of paths (docs/design.md §2.7.1): four paths of a
+// square loop, each ending where the next starts, turned 90°. A junction alone
+// between its two paths (P0[2] -> P2[0], an alias through a twin view across the
+// loop) is rejected because the chains through the other paths contradict it
+// and chains confirm each of theirs; the true ones are corroborated by chains.
+// On a cycle of three paths with one aliased junction, nothing tells which is
+// wrong: all three are kept and listed as contested.
+TEST(JunctionConsensus, ChainsRejectAnAliasedJunctionAlone) {
+  const CameraRig rig = test::smallPinholeRig();
+  VisualMemory m(rig);
+  unsigned seed = 900;
+  const double side = 4.5;  // each path: 10 key images 0.5 m apart
+  std::vector<PlanarPose> wPpath;  // each path's frame in the world: the loop's corners
+  for (int p = 0; p < 4; ++p) {
+    std::vector<KeyImage> keys;
+    for (int i = 0; i < 10; ++i) {
+      KeyImage k = test::texturedKey(++seed, rig);
+      k.odo_from_previous = i == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.5, 0.0, 0.0);
+      keys.push_back(std::move(k));
+    }
+    m.addPath("P" + std::to_string(p), std::move(keys));
+    const double corner[4][2] = {{0, 0}, {side, 0}, {side, side}, {0, side}};
+    wPpath.push_back({corner[p][0], corner[p][1], p * M_PI / 2});
+  }
+  auto world = [&](int path, int i) { return compose(wPpath[path], PlanarPose{0.5 * i, 0.0, 0.0}); };
+  auto candidate = [&](int pa, int i, int pb, int j, const PlanarPose& error) {
+    const PlanarPose bPa = compose(compose(inverse(world(pb, j)), world(pa, i)), error);
+    JunctionCandidate c;
+    c.accepted = true;
+    c.junction.from = m.paths()[pa].key_ids[i];
+    c.junction.to = m.paths()[pb].key_ids[j];
+    c.junction.s = bPa.x;
+    c.junction.y = bPa.y;
+    c.junction.theta = bPa.yaw;
+    return c;
+  };
+  JunctionCandidate alias;  // P0[2] placed 0.6 m behind P2[0] (they are 4.9 m apart)
+  alias.accepted = true;
+  alias.junction.from = m.paths()[0].key_ids[2];
+  alias.junction.to = m.paths()[2].key_ids[0];
+  alias.junction.s = -0.6;
+  alias.junction.y = 0.3;
+  alias.junction.theta = 0.05;
+  const std::vector<JunctionCandidate> ring = {
+      candidate(0, 9, 1, 0, {0.03, -0.02, 0.01}), candidate(1, 9, 2, 0, {-0.02, 0.03, -0.02}),
+      candidate(2, 9, 3, 0, {0.02, 0.02, 0.02}), candidate(3, 9, 0, 0, {-0.03, -0.01, -0.01})};
+
+  // The true loop alone: every junction corroborated by the chain round the rest.
+  JunctionSearchReport clean;
+  const std::vector<JunctionCandidate> loop = filterByConsensus(m, ring, JunctionFinderOptions{}, &clean);
+  ASSERT_EQ(loop.size(), 4u);
+  for (const auto& c : loop) {
+    EXPECT_EQ(c.support, 0);
+    EXPECT_EQ(c.chain_support, 1);
+    EXPECT_TRUE(c.corroborated());
+  }
+  EXPECT_TRUE(clean.outvoted.empty());
+  EXPECT_TRUE(clean.contested.empty());
+
+  // With the alias: it is rejected, naming a chain; the true ones stay corroborated.
+  std::vector<JunctionCandidate> cands = ring;
+  cands.push_back(alias);
+  JunctionSearchReport report;
+  const std::vector<JunctionCandidate> kept = filterByConsensus(m, cands, JunctionFinderOptions{}, &report);
+  ASSERT_EQ(kept.size(), 4u);
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_EQ(kept[i].junction.to, ring[i].junction.to);
+    EXPECT_GE(kept[i].chain_support, 1) << i;
+  }
+  ASSERT_EQ(report.outvoted.size(), 1u);
+  EXPECT_EQ(report.outvoted[0].junction.from, alias.junction.from);
+  EXPECT_NE(report.outvoted[0].reason.find("chain of junctions through paths 0 -> "), std::string::npos)
+      << report.outvoted[0].reason;
+  EXPECT_TRUE(report.contested.empty());
+  // Without the chain test the alias stands, alone between P0 and P2.
+  JunctionFinderOptions pairs_only;
+  pairs_only.chain_max_hops = 0;
+  EXPECT_EQ(filterByConsensus(m, cands, pairs_only).size(), 5u);
+
+  // A cycle of three paths (P0, P1, P2) with the alias: undecidable, all contested.
+  JunctionSearchReport three;
+  const std::vector<JunctionCandidate> triangle =
+      filterByConsensus(m, {ring[0], ring[1], alias}, JunctionFinderOptions{}, &three);
+  EXPECT_EQ(triangle.size(), 3u);
+  EXPECT_TRUE(three.outvoted.empty());
+  EXPECT_EQ(three.contested.size(), 3u);
+  for (const auto& c : three.contested)
+    EXPECT_NE(c.reason.find("no other chain tells which junction is wrong"), std::string::npos) << c.reason;
+
+  // The audit of stored junctions names the alias.
+  for (const auto& c : cands) ASSERT_TRUE(m.addJunction(c.junction));
+  int alone = -1;
+  const std::vector<SuspectJunction> suspect = suspectJunctions(m, JunctionFinderOptions{}, &alone);
+  ASSERT_EQ(suspect.size(), 1u);
+  EXPECT_EQ(suspect[0].junction.from, alias.junction.from);
+  EXPECT_EQ(alone, 0);
+  JunctionFinderOptions bad;
+  bad.chain_max_hops = -1;
+  EXPECT_THROW(bad.validate(), InputError);
+}
+
 }  // namespace
 }  // namespace vmnav

@@ -95,6 +95,12 @@ struct JunctionFinderOptions {
   double consensus_relative = 0.25;  ///< (dimensionless, >= 0)
   double consensus_heading = 0.2;    ///< (rad, >= 0)
   double odometry_drift = 0.05;      ///< (m/m and rad/m, >= 0)
+  /// Consensus around cycles of paths (docs/design.md §2.7.1): the placement of
+  /// two paths must also agree with the chains of junctions through other paths
+  /// (P → R → Q for P, Q), of at most this many junctions (>= 2; 0 or 1: no chain
+  /// test). Same tolerances as above, the path lengths and junction lengths summed
+  /// along the chain.
+  int chain_max_hops = 4;
   /// Descriptor matching (see FeatureMatchOptions::memoryDefaults()).
   FeatureMatchOptions matching = FeatureMatchOptions::memoryDefaults();
   RayHomographyOptions homography;  ///< RANSAC and inlier threshold
@@ -112,6 +118,11 @@ struct JunctionCandidate {
   /// Other accepted candidates between the same two paths whose placement agrees
   /// with this one (-1: not computed; 0: nothing corroborates it).
   int support = -1;
+  /// Chains of junctions through other paths whose placement agrees with this
+  /// candidate's pair of paths (-1: not computed).
+  int chain_support = -1;
+  /// Corroborated: another candidate of its pair of paths or a chain agrees.
+  bool corroborated() const { return support > 0 || chain_support > 0; }
 };
 
 /// Result of findJunctions().
@@ -122,9 +133,13 @@ struct JunctionSearchReport {
   /// Candidates that passed every image test but disagreed with the consensus
   /// of their pair of paths (aliasing), with the reason.
   std::vector<JunctionCandidate> outvoted;
-  /// Junctions added that no other candidate corroborated (support 0): the only
+  /// Junctions added that no other candidate nor chain corroborated: the only
   /// evidence for them is one image pair.
   std::vector<Junction> uncorroborated;
+  /// Candidates kept although a chain of junctions contradicts their placement:
+  /// the evidence cannot tell which junction of the cycle is wrong (e.g. a cycle
+  /// of three paths, one of its three junctions aliased), with the reason.
+  std::vector<JunctionCandidate> contested;
 };
 
 /// Hypothesis 1 for a candidate edge A → B, from the pose (s, y, theta) of A in
@@ -149,11 +164,18 @@ JunctionCandidate evaluateJunction(const VisualMemory& memory, int from, int to,
 
 /// The consensus test of findJunctions() (see the file comment) on candidates
 /// that passed the image tests (`accepted`, each with its junction's from, to, s,
-/// y, theta): returns those that agree with the placement most candidates of
-/// their pair of paths agree on, in their order, with JunctionCandidate::support
-/// set; the others go to `report->outvoted` (when not null) with the reason.
-/// Uses the memory's paths and odometry only (no image). Throws
-/// std::out_of_range for a key image id the memory does not hold.
+/// y, theta), in two stages:
+/// 1. per pair of paths, the candidates that agree with the placement most
+///    candidates of the pair agree on are kept (JunctionCandidate::support);
+/// 2. the placement of each pair is compared with the chains of junctions
+///    through other paths (JunctionCandidate::chain_support). A pair that no
+///    chain agrees with, contradicted by a chain each of whose junctions another
+///    chain confirms, is rejected; contradicted otherwise, it is kept and listed
+///    in `report->contested`.
+/// Returns the kept candidates in their order; the rejected go to
+/// `report->outvoted` (when not null) with the reason. Uses the memory's paths
+/// and odometry only (no image). Throws std::out_of_range for a key image id the
+/// memory does not hold.
 std::vector<JunctionCandidate> filterByConsensus(const VisualMemory& memory, std::vector<JunctionCandidate> accepted,
                                                  const JunctionFinderOptions& options = {},
                                                  JunctionSearchReport* report = nullptr);
@@ -166,10 +188,12 @@ struct SuspectJunction {
 
 /// Audits a memory's stored automatic junctions (with a known pose) by the same
 /// consensus (filterByConsensus()): those between the same two paths that place
-/// the paths differently are suspect (aliasing, or a junction added by hand that
-/// the images contradict). With only two junctions between two paths that
-/// disagree, the one of higher transitionCost() is named. `uncorroborated` (when
-/// not null) receives the number of junctions that are alone between their paths.
+/// the paths differently, and those that chains of junctions through other
+/// paths contradict, are suspect (aliasing, or a junction added by hand that the
+/// images contradict). With only two junctions between two paths that disagree,
+/// the one of higher transitionCost() is named. `uncorroborated` (when not null)
+/// receives the number of junctions that nothing corroborates (alone between
+/// their paths, on no cycle that agrees).
 std::vector<SuspectJunction> suspectJunctions(const VisualMemory& memory, const JunctionFinderOptions& options = {},
                                               int* uncorroborated = nullptr);
 

@@ -106,10 +106,15 @@ struct TeachReport {
   std::vector<PathInfo> paths;      ///< one per path, in order
   int junctions = 0;                ///< junctions found between paths
   /// Candidates that passed the image tests but disagreed with the other
-  /// candidates between the same paths (aliasing, see findJunctions()).
+  /// candidates between the same paths or with the chains of junctions through
+  /// other paths (aliasing, see filterByConsensus()).
   int junctions_outvoted = 0;
-  /// Junctions added that no other candidate corroborated ("from -> to" as path[index]).
+  /// Junctions added that no other candidate nor chain corroborated ("from -> to"
+  /// as path[index]).
   std::vector<std::string> junctions_uncorroborated;
+  /// Junctions added that a chain contradicts, on a cycle that cannot tell which
+  /// of its junctions is wrong ("from -> to" as path[index]).
+  std::vector<std::string> junctions_contested;
   ConnectivityReport connectivity;  ///< reachability over the memory's graph
   /// Human-readable summary (several lines).
   std::string text() const;
