@@ -591,8 +591,11 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
   }
   if (o.one_per_path_pair)
     for (const auto& [g, i] : best) chosen.push_back(agreed[i]);
+  // An edge chosen for two groups (P's leaving, Q's entering) is listed once.
+  std::set<std::pair<int, int>> listed;
   for (const auto& c : chosen)
-    if (!c.corroborated()) report.uncorroborated.push_back(c.junction);
+    if (!c.corroborated() && listed.insert({c.junction.from, c.junction.to}).second)
+      report.uncorroborated.push_back(c.junction);
   report.pairs_tested = f.pairs_tested;
   for (const auto& c : chosen)
     if (memory.addJunction(c.junction)) report.added.push_back(c.junction);
