@@ -11,7 +11,7 @@
 
 #include "vmnav/core/error.h"
 #include "vmnav/memory/graph_export.h"
-#include "vmnav/memory/junction_finder.h"
+#include "vmnav/memory/junction_consensus.h"
 #include "vmnav/memory/memory_storage.h"
 
 using namespace vmnav;

@@ -13,6 +13,7 @@
 #include "memory_fixtures.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
+#include "vmnav/memory/junction_consensus.h"
 #include "vmnav/memory/junction_finder.h"
 #include "vmnav/memory/localizer.h"
 
