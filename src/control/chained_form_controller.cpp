@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
 
@@ -19,25 +20,18 @@ bool finite(double v) { return std::isfinite(v); }
 }  // namespace
 
 void ChainedFormControllerOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&bad](const std::string& field, double value, const std::string& what) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << "field '" << field << "' " << what << ", got " << formatValue(value);
-  };
-  if (!finite(convergence_distance) || convergence_distance <= 0.0)
-    add("convergence_distance", convergence_distance, "must be finite and > 0 m");
-  if (!finite(speed) || speed <= 0.0) add("speed", speed, "must be finite and > 0 m/s");
-  if (!finite(max_omega) || max_omega <= 0.0) add("max_omega", max_omega, "must be finite and > 0 rad/s");
-  if (!finite(max_accel) || max_accel <= 0.0) add("max_accel", max_accel, "must be finite and > 0 m/s^2");
-  if (!finite(decel_distance) || decel_distance < 0.0)
-    add("decel_distance", decel_distance, "must be finite and >= 0 m");
-  if (!finite(min_speed) || min_speed <= 0.0 || (finite(speed) && min_speed > speed))
-    add("min_speed", min_speed, "must be finite, > 0 and <= speed (" + formatValue(speed) + ") m/s");
-  if (!finite(stop_tolerance) || stop_tolerance < 0.0)
-    add("stop_tolerance", stop_tolerance, "must be finite and >= 0 m");
-  if (!finite(reverse_speed) || reverse_speed <= 0.0)
-    add("reverse_speed", reverse_speed, "must be finite and > 0 m/s");
-  if (bad.tellp() > 0) throw InputError("ChainedFormControllerOptions: " + bad.str());
+  internal::OptionErrors e("ChainedFormControllerOptions");
+  e.require(finite(convergence_distance) && convergence_distance > 0.0, "convergence_distance", convergence_distance,
+            "finite and > 0 m");
+  e.require(finite(speed) && speed > 0.0, "speed", speed, "finite and > 0 m/s");
+  e.require(finite(max_omega) && max_omega > 0.0, "max_omega", max_omega, "finite and > 0 rad/s");
+  e.require(finite(max_accel) && max_accel > 0.0, "max_accel", max_accel, "finite and > 0 m/s^2");
+  e.require(finite(decel_distance) && decel_distance >= 0.0, "decel_distance", decel_distance, "finite and >= 0 m");
+  e.require(finite(min_speed) && min_speed > 0.0 && !(finite(speed) && min_speed > speed), "min_speed", min_speed,
+            "finite, > 0 and <= speed m/s");
+  e.require(finite(stop_tolerance) && stop_tolerance >= 0.0, "stop_tolerance", stop_tolerance, "finite and >= 0 m");
+  e.require(finite(reverse_speed) && reverse_speed > 0.0, "reverse_speed", reverse_speed, "finite and > 0 m/s");
+  e.throwIfAny();
 }
 
 ChainedFormController::ChainedFormController(const ChainedFormControllerOptions& options) : options_(options) {

@@ -13,9 +13,11 @@ class OptionErrors {
   explicit OptionErrors(std::string options_name) : name_(std::move(options_name)) {}
   /// Records `field` as bad unless `ok`.
   void require(bool ok, const char* field, double value, const char* requirement) {
-    if (ok) return;
-    if (!msg_.empty()) msg_ += "; ";
-    msg_ += std::string(field) + " = " + formatValue(value) + " (" + requirement + ")";
+    if (!ok) add(field, formatValue(value), requirement);
+  }
+  /// The same for a value that is not one number (a vector, a matrix), given as text.
+  void require(bool ok, const char* field, const std::string& value, const std::string& requirement) {
+    if (!ok) add(field, value, requirement);
   }
   /// Runs the validate() of nested options `field` and records its message (so
   /// that every bad field of the whole tree is named at once).
@@ -34,6 +36,10 @@ class OptionErrors {
   }
 
  private:
+  void add(const char* field, const std::string& value, const std::string& requirement) {
+    if (!msg_.empty()) msg_ += "; ";
+    msg_ += std::string(field) + " = " + value + " (" + requirement + ")";
+  }
   std::string name_;
   std::string msg_;
 };

@@ -11,6 +11,7 @@
 
 #include <visp3/vision/vpHomography.h>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/visp_eigen.h"
 
@@ -157,22 +158,14 @@ std::vector<HomographySolution> decomposeHomography(const Eigen::Matrix3d& cHk) 
 }
 
 void SolutionSelectionOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&bad](const std::string& what) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << what;
-  };
-  if (!planar_axis_c.allFinite())
-    add("field 'planar_axis_c' must be finite, got (" + formatValue(planar_axis_c.x()) + ", " +
-        formatValue(planar_axis_c.y()) + ", " + formatValue(planar_axis_c.z()) + ")");
-  if (!previous_normal_k.allFinite())
-    add("field 'previous_normal_k' must be finite, got (" + formatValue(previous_normal_k.x()) + ", " +
-        formatValue(previous_normal_k.y()) + ", " + formatValue(previous_normal_k.z()) + ")");
-  if (!std::isfinite(max_behind_fraction) || max_behind_fraction < 0.0 || max_behind_fraction >= 0.5)
-    add("field 'max_behind_fraction' must be in [0, 0.5), got " + formatValue(max_behind_fraction));
-  if (!std::isfinite(planar_tolerance) || planar_tolerance < 0.0)
-    add("field 'planar_tolerance' must be finite and >= 0, got " + formatValue(planar_tolerance));
-  if (bad.tellp() > 0) throw InputError("SolutionSelectionOptions: " + bad.str());
+  internal::OptionErrors e("SolutionSelectionOptions");
+  e.require(planar_axis_c.allFinite(), "planar_axis_c", "(" + formatValue(planar_axis_c.x()) + ", " + formatValue(planar_axis_c.y()) + ", " + formatValue(planar_axis_c.z()) + ")", "finite");
+  e.require(previous_normal_k.allFinite(), "previous_normal_k", "(" + formatValue(previous_normal_k.x()) + ", " + formatValue(previous_normal_k.y()) + ", " + formatValue(previous_normal_k.z()) + ")", "finite");
+  e.require(std::isfinite(max_behind_fraction) && max_behind_fraction >= 0.0 && max_behind_fraction < 0.5,
+            "max_behind_fraction", max_behind_fraction, "in [0, 0.5)");
+  e.require(std::isfinite(planar_tolerance) && planar_tolerance >= 0.0, "planar_tolerance", planar_tolerance,
+            "finite and >= 0");
+  e.throwIfAny();
 }
 
 double planarMotionError(const HomographySolution& s, const Eigen::Vector3d& axis_c) {

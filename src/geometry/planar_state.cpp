@@ -10,6 +10,7 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/visp_eigen.h"
 
@@ -150,29 +151,19 @@ HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vecto
 }  // namespace
 
 void PlanarStateOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&bad](const std::string& what) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << what;
-  };
-  if (!std::isfinite(dk) || dk <= 0.0) add("field 'dk' must be finite and > 0 m, got " + formatValue(dk));
+  internal::OptionErrors e("PlanarStateOptions");
+  e.require(std::isfinite(dk) && dk > 0.0, "dk", dk, "finite and > 0 m");
   if (!finitePose(rMc)) {
-    add("field 'rMc' has non-finite elements");
+    e.require(false, "rMc", std::string("non-finite elements"), "finite");
   } else {
     const Eigen::Matrix3d r = rotationOf(rMc);
     const double err = (r.transpose() * r - Eigen::Matrix3d::Identity()).norm();
-    if (err > 1e-6 || r.determinant() < 0.0)
-      add("field 'rMc' rotation is not a rotation matrix (|R^T R - I| = " + formatValue(err) + ")");
+    e.require(err <= 1e-6 && r.determinant() >= 0.0, "rMc", "a rotation with |R^T R - I| = " + formatValue(err),
+              "a rotation matrix");
   }
-  if (!previous_normal_k.allFinite())
-    add("field 'previous_normal_k' must be finite, got (" + formatValue(previous_normal_k.x()) + ", " +
-        formatValue(previous_normal_k.y()) + ", " + formatValue(previous_normal_k.z()) + ")");
-  try {
-    selection.validate();
-  } catch (const InputError& e) {
-    add(std::string("selection: ") + e.what());
-  }
-  if (bad.tellp() > 0) throw InputError("PlanarStateOptions: " + bad.str());
+  e.require(previous_normal_k.allFinite(), "previous_normal_k", "(" + formatValue(previous_normal_k.x()) + ", " + formatValue(previous_normal_k.y()) + ", " + formatValue(previous_normal_k.z()) + ")", "finite");
+  e.nested("selection", selection);
+  e.throwIfAny();
 }
 
 PlanarState planarStateFromPose(const vpHomogeneousMatrix& rkMrc) {

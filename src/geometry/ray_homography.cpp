@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/option_errors_internal.h"
 #include "geometry/ray_homography_fit_internal.h"
 #include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
@@ -356,21 +357,14 @@ void conclude(Refined& r, const UnitPairs& p, const RayHomographyOptions& option
 }  // namespace
 
 void RayHomographyOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&bad](const std::string& field, const std::string& what) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << "field '" << field << "' " << what;
-  };
-  if (!std::isfinite(inlier_angle) || inlier_angle <= 0.0 || inlier_angle >= kPi / 2)
-    add("inlier_angle", "must be in (0, pi/2) rad, got " + formatValue(inlier_angle));
-  if (!std::isfinite(confidence) || confidence <= 0.0 || confidence >= 1.0)
-    add("confidence", "must be in (0, 1), got " + formatValue(confidence));
-  if (max_iterations < 1) add("max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
-  if (min_inliers < kSampleSize)
-    add("min_inliers", "must be >= 4, got " + std::to_string(min_inliers));
-  if (!std::isfinite(min_spread) || min_spread < 0.0)
-    add("min_spread", "must be finite and >= 0 rad, got " + formatValue(min_spread));
-  if (bad.tellp() > 0) throw InputError("RayHomographyOptions: " + bad.str());
+  internal::OptionErrors e("RayHomographyOptions");
+  e.require(std::isfinite(inlier_angle) && inlier_angle > 0.0 && inlier_angle < kPi / 2, "inlier_angle", inlier_angle,
+            "in (0, pi/2) rad");
+  e.require(std::isfinite(confidence) && confidence > 0.0 && confidence < 1.0, "confidence", confidence, "in (0, 1)");
+  e.require(max_iterations >= 1, "max_iterations", max_iterations, ">= 1");
+  e.require(min_inliers >= kSampleSize, "min_inliers", min_inliers, ">= 4");
+  e.require(std::isfinite(min_spread) && min_spread >= 0.0, "min_spread", min_spread, "finite and >= 0 rad");
+  e.throwIfAny();
 }
 
 double rayHomographyResidual(const Eigen::Matrix3d& cHk, const Eigen::Vector3d& cur, const Eigen::Vector3d& key) {

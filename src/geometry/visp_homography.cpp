@@ -7,6 +7,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/vision/vpHomography.h>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/visp_eigen.h"
 
@@ -23,15 +24,10 @@ double transferError(const Eigen::Matrix3d& h, const Eigen::Vector2d& cur, const
 }  // namespace
 
 void VispHomographyOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&bad](const std::string& what) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << what;
-  };
-  if (!std::isfinite(threshold) || threshold <= 0.0)
-    add("field 'threshold' must be finite and > 0, got " + formatValue(threshold));
-  if (consensus < 0) add("field 'consensus' must be >= 0, got " + std::to_string(consensus));
-  if (bad.tellp() > 0) throw InputError("VispHomographyOptions: " + bad.str());
+  internal::OptionErrors e("VispHomographyOptions");
+  e.require(std::isfinite(threshold) && threshold > 0.0, "threshold", threshold, "finite and > 0");
+  e.require(consensus >= 0, "consensus", consensus, ">= 0");
+  e.throwIfAny();
 }
 
 VispHomographyResult estimateHomographyVisp(const std::vector<Eigen::Vector2d>& cur_m,

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
@@ -109,25 +110,21 @@ cv::Mat panorama(const cv::Mat& image, const CentralCamera& camera, const Global
 }  // namespace
 
 void GlobalDescriptorOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&](const char* f, const std::string& v, const char* why) {
-    bad << (bad.tellp() > 0 ? "; " : "") << f << " = " << v << " (" << why << ")";
-  };
-  if (image_width < 4) add("image_width", std::to_string(image_width), "must be >= 4");
-  if (image_height < 4) add("image_height", std::to_string(image_height), "must be >= 4");
-  if (panorama_cols < 8) add("panorama_cols", std::to_string(panorama_cols), "must be >= 8");
-  if (panorama_rows < 2) add("panorama_rows", std::to_string(panorama_rows), "must be >= 2");
-  if (!std::isfinite(min_elevation) || std::abs(min_elevation) > kPi / 2)
-    add("min_elevation", formatValue(min_elevation), "must be finite, within [-pi/2, pi/2]");
-  if (!std::isfinite(max_elevation) || std::abs(max_elevation) > kPi / 2)
-    add("max_elevation", formatValue(max_elevation), "must be finite, within [-pi/2, pi/2]");
-  if (!std::isfinite(elevation_margin) || elevation_margin < 0)
-    add("elevation_margin", formatValue(elevation_margin), "must be finite and >= 0");
-  if (samples_per_cell < 1 || samples_per_cell > 16)
-    add("samples_per_cell", std::to_string(samples_per_cell), "must be in [1, 16]");
-  if (!std::isfinite(blur_sigma) || blur_sigma < 0 || blur_sigma > 10)
-    add("blur_sigma", formatValue(blur_sigma), "must be finite, in [0, 10]");
-  if (bad.tellp() > 0) throw InputError("", "GlobalDescriptorOptions", bad.str());
+  internal::OptionErrors e("GlobalDescriptorOptions");
+  e.require(image_width >= 4, "image_width", image_width, ">= 4");
+  e.require(image_height >= 4, "image_height", image_height, ">= 4");
+  e.require(panorama_cols >= 8, "panorama_cols", panorama_cols, ">= 8");
+  e.require(panorama_rows >= 2, "panorama_rows", panorama_rows, ">= 2");
+  e.require(std::isfinite(min_elevation) && std::abs(min_elevation) <= kPi / 2, "min_elevation", min_elevation,
+            "finite, within [-pi/2, pi/2]");
+  e.require(std::isfinite(max_elevation) && std::abs(max_elevation) <= kPi / 2, "max_elevation", max_elevation,
+            "finite, within [-pi/2, pi/2]");
+  e.require(std::isfinite(elevation_margin) && elevation_margin >= 0, "elevation_margin", elevation_margin,
+            "finite and >= 0");
+  e.require(samples_per_cell >= 1 && samples_per_cell <= 16, "samples_per_cell", samples_per_cell, "in [1, 16]");
+  e.require(std::isfinite(blur_sigma) && blur_sigma >= 0 && blur_sigma <= 10, "blur_sigma", blur_sigma,
+            "finite, in [0, 10]");
+  e.throwIfAny();
 }
 
 bool globalDescriptorIsPanoramic(const CentralCamera& camera) { return !camera.isPerspective(); }

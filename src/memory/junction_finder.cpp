@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/option_errors_internal.h"
 #include "verification_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
@@ -18,40 +19,30 @@
 namespace vmnav {
 
 void JunctionFinderOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&](const char* f, const std::string& v, const char* why) {
-    bad << (bad.tellp() > 0 ? "; " : "") << f << " = " << v << " (" << why << ")";
-  };
-  if (min_matches < 4) add("min_matches", std::to_string(min_matches), "must be >= 4");
-  if (min_inliers < 4 || min_inliers > min_matches)
-    add("min_inliers", std::to_string(min_inliers), "must be in [4, min_matches]");
-  if (!(max_behind_fraction >= 0.0 && max_behind_fraction < 0.5))
-    add("max_behind_fraction", formatValue(max_behind_fraction), "must be in [0, 0.5)");
-  if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0))
-    add("min_inlier_ratio", formatValue(min_inlier_ratio), "must be in [0, 1]");
-  if (!(same_place_distance >= 0.0) || !std::isfinite(same_place_distance))
-    add("same_place_distance", formatValue(same_place_distance), "must be finite and >= 0");
-  if (!(appearance_margin >= 0.0 && appearance_margin <= 2.0))
-    add("appearance_margin", formatValue(appearance_margin), "must be in [0, 2]");
-  if (!(same_place_min_inlier_ratio >= 0.0 && same_place_min_inlier_ratio <= 1.0))
-    add("same_place_min_inlier_ratio", formatValue(same_place_min_inlier_ratio), "must be in [0, 1]");
-  if (!(max_distance > 0.0) || !std::isfinite(max_distance))
-    add("max_distance", formatValue(max_distance), "must be finite and > 0");
-  if (!(max_turn > 0.0 && max_turn < M_PI / 2)) add("max_turn", formatValue(max_turn), "must be in (0, pi/2)");
-  if (!(min_turn_radius >= 0.0) || !std::isfinite(min_turn_radius))
-    add("min_turn_radius", formatValue(min_turn_radius), "must be finite and >= 0");
-  if (!(turn_cost >= 0.0) || !std::isfinite(turn_cost)) add("turn_cost", formatValue(turn_cost), "must be finite and >= 0");
-  if (same_path_min_gap < 0) add("same_path_min_gap", std::to_string(same_path_min_gap), "must be >= 0");
-  if (chain_max_hops < 0) add("chain_max_hops", std::to_string(chain_max_hops), "must be >= 0 (0, 1: no chain test)");
-  const std::pair<const char*, double> consensus_fields[] = {{"consensus_distance", consensus_distance},
-                                                            {"consensus_relative", consensus_relative},
-                                                            {"consensus_heading", consensus_heading},
-                                                            {"odometry_drift", odometry_drift}};
-  for (const auto& [field, value] : consensus_fields)
-    if (!(value >= 0.0) || !std::isfinite(value)) add(field, formatValue(value), "must be finite and >= 0");
-  if (bad.tellp() > 0) throw InputError("", "JunctionFinderOptions", bad.str());
-  matching.validate();
-  homography.validate();
+  internal::OptionErrors e("JunctionFinderOptions");
+  auto finiteAtLeast0 = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  e.require(min_matches >= 4, "min_matches", min_matches, ">= 4");
+  e.require(min_inliers >= 4 && min_inliers <= min_matches, "min_inliers", min_inliers, "in [4, min_matches]");
+  e.require(max_behind_fraction >= 0.0 && max_behind_fraction < 0.5, "max_behind_fraction", max_behind_fraction,
+            "in [0, 0.5)");
+  e.require(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0, "min_inlier_ratio", min_inlier_ratio, "in [0, 1]");
+  e.require(finiteAtLeast0(same_place_distance), "same_place_distance", same_place_distance, "finite and >= 0");
+  e.require(appearance_margin >= 0.0 && appearance_margin <= 2.0, "appearance_margin", appearance_margin, "in [0, 2]");
+  e.require(same_place_min_inlier_ratio >= 0.0 && same_place_min_inlier_ratio <= 1.0, "same_place_min_inlier_ratio",
+            same_place_min_inlier_ratio, "in [0, 1]");
+  e.require(std::isfinite(max_distance) && max_distance > 0.0, "max_distance", max_distance, "finite and > 0");
+  e.require(max_turn > 0.0 && max_turn < M_PI / 2, "max_turn", max_turn, "in (0, pi/2)");
+  e.require(finiteAtLeast0(min_turn_radius), "min_turn_radius", min_turn_radius, "finite and >= 0");
+  e.require(finiteAtLeast0(turn_cost), "turn_cost", turn_cost, "finite and >= 0");
+  e.require(same_path_min_gap >= 0, "same_path_min_gap", same_path_min_gap, ">= 0");
+  e.require(chain_max_hops >= 0, "chain_max_hops", chain_max_hops, ">= 0 (0, 1: no chain test)");
+  e.require(finiteAtLeast0(consensus_distance), "consensus_distance", consensus_distance, "finite and >= 0");
+  e.require(finiteAtLeast0(consensus_relative), "consensus_relative", consensus_relative, "finite and >= 0");
+  e.require(finiteAtLeast0(consensus_heading), "consensus_heading", consensus_heading, "finite and >= 0");
+  e.require(finiteAtLeast0(odometry_drift), "odometry_drift", odometry_drift, "finite and >= 0");
+  e.nested("matching", matching);
+  e.nested("homography", homography);
+  e.throwIfAny();
 }
 
 namespace {

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <numeric>
 #include <set>
-#include <functional>
 #include <sstream>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/option_errors_internal.h"
 #include "verification_internal.h"
 #include "vmnav/core/error.h"
 
@@ -74,34 +74,23 @@ int coarseLength(cv::Size grid, bool panoramic) {
 }  // namespace
 
 void LocalizerOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&](const char* f, const std::string& v, const char* why) {
-    bad << (bad.tellp() > 0 ? "; " : "") << f << " = " << v << " (" << why << ")";
-  };
-  if (shortlist < 1) add("shortlist", std::to_string(shortlist), "must be >= 1");
-  if (rerank < 1 || rerank > std::max(1, shortlist)) add("rerank", std::to_string(rerank), "must be in [1, shortlist]");
-  if (!(max_shift_fraction >= 0.0 && max_shift_fraction <= 0.5))
-    add("max_shift_fraction", formatValue(max_shift_fraction), "must be in [0, 0.5]");
-  if (min_inliers < 4) add("min_inliers", std::to_string(min_inliers), "must be >= 4");
-  if (confident_inliers < min_inliers)
-    add("confident_inliers", std::to_string(confident_inliers), "must be >= min_inliers");
-  if (!(eligible_inlier_fraction >= 0.0 && eligible_inlier_fraction <= 1.0))
-    add("eligible_inlier_fraction", formatValue(eligible_inlier_fraction), "must be in [0, 1]");
-  if (!(ambiguity_score_margin >= 0.0 && ambiguity_score_margin <= 2.0))
-    add("ambiguity_score_margin", formatValue(ambiguity_score_margin), "must be in [0, 2]");
-  if (!(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0))
-    add("ambiguity_ratio", formatValue(ambiguity_ratio), "must be in (0, 1]");
+  internal::OptionErrors e("LocalizerOptions");
+  e.require(shortlist >= 1, "shortlist", shortlist, ">= 1");
+  e.require(rerank >= 1 && rerank <= std::max(1, shortlist), "rerank", rerank, "in [1, shortlist]");
+  e.require(max_shift_fraction >= 0.0 && max_shift_fraction <= 0.5, "max_shift_fraction", max_shift_fraction,
+            "in [0, 0.5]");
+  e.require(min_inliers >= 4, "min_inliers", min_inliers, ">= 4");
+  e.require(confident_inliers >= min_inliers, "confident_inliers", confident_inliers, ">= min_inliers");
+  e.require(eligible_inlier_fraction >= 0.0 && eligible_inlier_fraction <= 1.0, "eligible_inlier_fraction",
+            eligible_inlier_fraction, "in [0, 1]");
+  e.require(ambiguity_score_margin >= 0.0 && ambiguity_score_margin <= 2.0, "ambiguity_score_margin",
+            ambiguity_score_margin, "in [0, 2]");
+  e.require(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0, "ambiguity_ratio", ambiguity_ratio, "in (0, 1]");
   // The nested options are checked too, so that every bad field is named at once.
-  for (const auto& [name, check] : {std::pair<const char*, std::function<void()>>{"orb", [this] { orb.validate(); }},
-                                    {"matching", [this] { matching.validate(); }}}) {
-    try {
-      check();
-    } catch (const InputError& e) {
-      add(name, e.what(), "nested options");
-    }
-  }
-  if (bad.tellp() > 0) throw InputError("LocalizerOptions: " + bad.str());
-  homography.validate();
+  e.nested("orb", orb);
+  e.nested("matching", matching);
+  e.nested("homography", homography);
+  e.throwIfAny();
 }
 
 struct Localizer::Index {

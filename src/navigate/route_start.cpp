@@ -4,21 +4,17 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
 
 void RouteStartOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&](const char* field, const std::string& value, const char* rule) {
-    if (bad.tellp() > 0) bad << "; ";
-    bad << field << " = " << value << " " << rule;
-  };
-  if (!(inlier_ratio > 0.0 && inlier_ratio <= 1.0)) add("inlier_ratio", formatValue(inlier_ratio), "must be in (0, 1]");
-  if (min_inliers < 4) add("min_inliers", std::to_string(min_inliers), "must be >= 4");
-  if (!(score_margin >= 0.0 && std::isfinite(score_margin)))
-    add("score_margin", formatValue(score_margin), "must be finite and >= 0");
-  if (bad.tellp() > 0) throw InputError("", "RouteStartOptions", bad.str());
+  internal::OptionErrors e("RouteStartOptions");
+  e.require(inlier_ratio > 0.0 && inlier_ratio <= 1.0, "inlier_ratio", inlier_ratio, "in (0, 1]");
+  e.require(min_inliers >= 4, "min_inliers", min_inliers, ">= 4");
+  e.require(score_margin >= 0.0 && std::isfinite(score_margin), "score_margin", score_margin, "finite and >= 0");
+  e.throwIfAny();
 }
 
 RouteStart chooseRouteStart(const VisualMemory& memory, const LocalizationResult& localization, int goal_id,

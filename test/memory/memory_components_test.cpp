@@ -206,7 +206,9 @@ TEST(Localizer, FindsTheKeyImageOrReportsNotFound) {
   LocalizerOptions bad;
   bad.rerank = 0;
   bad.confident_inliers = 3;
+  bad.homography.max_iterations = 0;  // nested options are named with the struct's own fields
   const std::string msg = messageOf([&] { bad.validate(); });
+  EXPECT_NE(msg.find("homography: RayHomographyOptions: max_iterations = 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("rerank = 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("confident_inliers = 3"), std::string::npos) << msg;
   EXPECT_THROW(
