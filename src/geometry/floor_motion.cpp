@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/option_errors_internal.h"
 #include "geometry/uniform_index_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
@@ -56,24 +57,17 @@ double rayAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }  // namespace
 
 void FloorMotionOptions::validate() const {
-  std::vector<std::string> bad;
-  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
-    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
-  };
-  check(std::isfinite(min_depression) && min_depression >= 0 && min_depression < 1.5, "min_depression",
-        min_depression, "must be in [0, 1.5) rad");
-  check(iterations >= 1, "iterations", iterations, "must be >= 1");
-  check(std::isfinite(inlier_angle) && inlier_angle > 0 && inlier_angle < 0.5, "inlier_angle", inlier_angle,
-        "must be in (0, 0.5) rad");
-  check(min_inliers >= 2, "min_inliers", min_inliers, "must be >= 2");
-  check(std::isfinite(min_inlier_ratio) && min_inlier_ratio >= 0 && min_inlier_ratio <= 1, "min_inlier_ratio",
-        min_inlier_ratio, "must be in [0, 1]");
-  check(refine_iterations >= 0, "refine_iterations", refine_iterations, "must be >= 0");
-  if (!bad.empty()) {
-    std::ostringstream os;
-    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
-    throw InputError("floor motion options", "", os.str());
-  }
+  internal::OptionErrors e("FloorMotionOptions");
+  e.require(std::isfinite(min_depression) && min_depression >= 0 && min_depression < 1.5, "min_depression",
+            min_depression, "in [0, 1.5) rad");
+  e.require(iterations >= 1, "iterations", iterations, ">= 1");
+  e.require(std::isfinite(inlier_angle) && inlier_angle > 0 && inlier_angle < 0.5, "inlier_angle", inlier_angle,
+            "in (0, 0.5) rad");
+  e.require(min_inliers >= 2, "min_inliers", min_inliers, ">= 2");
+  e.require(std::isfinite(min_inlier_ratio) && min_inlier_ratio >= 0 && min_inlier_ratio <= 1, "min_inlier_ratio",
+            min_inlier_ratio, "in [0, 1]");
+  e.require(refine_iterations >= 0, "refine_iterations", refine_iterations, ">= 0");
+  e.throwIfAny();
 }
 
 bool floorPoint(const Eigen::Vector3d& ray_c, const vpHomogeneousMatrix& rMc, double min_depression,

@@ -5,25 +5,19 @@
 
 #include <Eigen/Dense>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
 
 void PlanarEpipolarOptions::validate() const {
-  std::vector<std::string> bad;
-  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
-    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
-  };
-  check(std::isfinite(residual_scale) && residual_scale > 0, "residual_scale", residual_scale, "must be > 0");
-  check(max_iterations >= 1, "max_iterations", max_iterations, "must be >= 1");
-  check(std::isfinite(min_parallax) && min_parallax >= 0 && min_parallax < 1, "min_parallax", min_parallax,
-        "must be in [0, 1) rad");
-  check(min_inliers >= 3, "min_inliers", min_inliers, "must be >= 3");
-  if (!bad.empty()) {
-    std::ostringstream os;
-    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
-    throw InputError("planar epipolar options", "", os.str());
-  }
+  internal::OptionErrors e("PlanarEpipolarOptions");
+  e.require(std::isfinite(residual_scale) && residual_scale > 0, "residual_scale", residual_scale, "> 0");
+  e.require(max_iterations >= 1, "max_iterations", max_iterations, ">= 1");
+  e.require(std::isfinite(min_parallax) && min_parallax >= 0 && min_parallax < 1, "min_parallax", min_parallax,
+            "in [0, 1) rad");
+  e.require(min_inliers >= 3, "min_inliers", min_inliers, ">= 3");
+  e.throwIfAny();
 }
 
 namespace {

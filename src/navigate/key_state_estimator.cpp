@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
 #include "vmnav/core/visp_eigen.h"
@@ -19,35 +20,28 @@ double priorDistance(const PlanarState& a, const PlanarState& b) {
 }  // namespace
 
 void KeyStateEstimatorOptions::validate() const {
-  std::vector<std::string> bad;
-  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
-    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
-  };
-  check(min_inliers >= 4, "min_inliers", min_inliers, "must be >= 4");
-  check(std::isfinite(floor_min_depression) && floor_min_depression >= 0 && floor_min_depression < 1.5,
-        "floor_min_depression", floor_min_depression, "must be in [0, 1.5) rad");
-  check(std::isfinite(floor_max_tilt) && floor_max_tilt > 0 && floor_max_tilt < 1.5, "floor_max_tilt",
-        floor_max_tilt, "must be in (0, 1.5) rad");
-  check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
-  check(max_planes >= 1, "max_planes", max_planes, "must be >= 1");
-  check(std::isfinite(floor_max_prior_gap) && floor_max_prior_gap > 0, "floor_max_prior_gap", floor_max_prior_gap,
-        "must be > 0");
-  check(std::isfinite(max_key_normal_angle) && max_key_normal_angle > 0 && max_key_normal_angle < 1.6,
-        "max_key_normal_angle", max_key_normal_angle, "must be in (0, 1.6) rad");
-  check(std::isfinite(epipolar_min_baseline) && epipolar_min_baseline >= 0, "epipolar_min_baseline",
-        epipolar_min_baseline, "must be >= 0 m");
-  check(std::isfinite(epipolar_max_theta_change) && epipolar_max_theta_change > 0, "epipolar_max_theta_change",
-        epipolar_max_theta_change, "must be > 0 rad");
-  check(std::isfinite(epipolar_max_direction_change) && epipolar_max_direction_change > 0,
-        "epipolar_max_direction_change", epipolar_max_direction_change, "must be > 0 rad");
-  if (!bad.empty()) {
-    std::ostringstream os;
-    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
-    throw InputError("key state estimator options", "", os.str());
-  }
-  homography.validate();
-  epipolar.validate();
-  floor.validate();
+  internal::OptionErrors e("KeyStateEstimatorOptions");
+  e.require(min_inliers >= 4, "min_inliers", min_inliers, ">= 4");
+  e.require(std::isfinite(floor_min_depression) && floor_min_depression >= 0 && floor_min_depression < 1.5,
+            "floor_min_depression", floor_min_depression, "in [0, 1.5) rad");
+  e.require(std::isfinite(floor_max_tilt) && floor_max_tilt > 0 && floor_max_tilt < 1.5, "floor_max_tilt",
+            floor_max_tilt, "in (0, 1.5) rad");
+  e.require(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "> 0 m");
+  e.require(max_planes >= 1, "max_planes", max_planes, ">= 1");
+  e.require(std::isfinite(floor_max_prior_gap) && floor_max_prior_gap > 0, "floor_max_prior_gap", floor_max_prior_gap,
+            "> 0");
+  e.require(std::isfinite(max_key_normal_angle) && max_key_normal_angle > 0 && max_key_normal_angle < 1.6,
+            "max_key_normal_angle", max_key_normal_angle, "in (0, 1.6) rad");
+  e.require(std::isfinite(epipolar_min_baseline) && epipolar_min_baseline >= 0, "epipolar_min_baseline",
+            epipolar_min_baseline, ">= 0 m");
+  e.require(std::isfinite(epipolar_max_theta_change) && epipolar_max_theta_change > 0, "epipolar_max_theta_change",
+            epipolar_max_theta_change, "> 0 rad");
+  e.require(std::isfinite(epipolar_max_direction_change) && epipolar_max_direction_change > 0,
+            "epipolar_max_direction_change", epipolar_max_direction_change, "> 0 rad");
+  e.nested("homography", homography);
+  e.nested("epipolar", epipolar);
+  e.nested("floor", floor);
+  e.throwIfAny();
 }
 
 bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state) const {

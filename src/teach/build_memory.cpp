@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/global_descriptor.h"
@@ -54,28 +55,21 @@ PlaneFromMotion estimateKeyPlane(const CameraRig& rig, const KeyImage& cur, cons
 }  // namespace
 
 void TeachOptions::validate() const {
-  std::vector<std::string> bad;
-  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
-    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
-  };
-  check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
-  check(std::isfinite(min_dk) && min_dk > 0, "min_dk", min_dk, "must be > 0 m");
-  check(std::isfinite(max_dk) && max_dk > min_dk, "max_dk", max_dk, "must be > min_dk");
-  check(std::isfinite(min_dk_baseline) && min_dk_baseline >= 0, "min_dk_baseline", min_dk_baseline,
-        "must be >= 0 m");
-  check(std::isfinite(max_curvature) && max_curvature >= 0, "max_curvature", max_curvature,
-        "must be >= 0 1/m (0: no check)");
-  check(std::isfinite(max_key_rotation) && max_key_rotation >= 0 && max_key_rotation < M_PI, "max_key_rotation",
-        max_key_rotation, "must be in [0, pi) rad (0: no limit)");
-  if (!bad.empty()) {
-    std::ostringstream os;
-    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
-    throw InputError("teach options", "", os.str());
-  }
-  selector.validate();
-  features.validate();
-  junctions.validate();
-  homography.validate();
+  internal::OptionErrors e("TeachOptions");
+  e.require(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "> 0 m");
+  e.require(std::isfinite(min_dk) && min_dk > 0, "min_dk", min_dk, "> 0 m");
+  e.require(std::isfinite(max_dk) && max_dk > min_dk, "max_dk", max_dk, "> min_dk");
+  e.require(std::isfinite(min_dk_baseline) && min_dk_baseline >= 0, "min_dk_baseline", min_dk_baseline,
+            ">= 0 m");
+  e.require(std::isfinite(max_curvature) && max_curvature >= 0, "max_curvature", max_curvature,
+            ">= 0 1/m (0: no check)");
+  e.require(std::isfinite(max_key_rotation) && max_key_rotation >= 0 && max_key_rotation < M_PI, "max_key_rotation",
+            max_key_rotation, "in [0, pi) rad (0: no limit)");
+  e.nested("selector", selector);
+  e.nested("features", features);
+  e.nested("junctions", junctions);
+  e.nested("homography", homography);
+  e.throwIfAny();
 }
 
 std::string TeachReport::text() const {

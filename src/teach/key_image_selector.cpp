@@ -5,28 +5,24 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
 
 void KeyImageSelectorOptions::validate() const {
-  detector.validate();
-  matcher.validate();
-  homography.validate();
-  std::string msg;
-  auto bad = [&msg](const char* field, double v, const char* req) {
-    msg += (msg.empty() ? "" : "; ") + std::string(field) + " = " + formatValue(v) + " (" + req + ")";
-  };
-  if (!(min_surviving_fraction >= 0.0 && min_surviving_fraction <= 1.0))
-    bad("min_surviving_fraction", min_surviving_fraction, "must be in [0, 1]");
-  if (min_count < 4) bad("min_count", min_count, "must be >= 4");
-  if (!(border_margin >= 0.0 && std::isfinite(border_margin)))
-    bad("border_margin", border_margin, "must be >= 0 px");
-  if (verify_interval < 1) bad("verify_interval", verify_interval, "must be >= 1");
-  if (!(min_spacing >= 0.0 && std::isfinite(min_spacing))) bad("min_spacing", min_spacing, "must be >= 0 m");
-  if (min_poor_count < 4 || min_poor_count > min_count)
-    bad("min_poor_count", min_poor_count, "must be in [4, min_count]");
-  if (!msg.empty()) throw InputError("KeyImageSelectorOptions: " + msg);
+  internal::OptionErrors e("KeyImageSelectorOptions");
+  e.require(min_surviving_fraction >= 0.0 && min_surviving_fraction <= 1.0, "min_surviving_fraction",
+            min_surviving_fraction, "in [0, 1]");
+  e.require(min_count >= 4, "min_count", min_count, ">= 4");
+  e.require(border_margin >= 0.0 && std::isfinite(border_margin), "border_margin", border_margin, ">= 0 px");
+  e.require(verify_interval >= 1, "verify_interval", verify_interval, ">= 1");
+  e.require(min_spacing >= 0.0 && std::isfinite(min_spacing), "min_spacing", min_spacing, ">= 0 m");
+  e.require(min_poor_count >= 4 && min_poor_count <= min_count, "min_poor_count", min_poor_count, "in [4, min_count]");
+  e.nested("detector", detector);
+  e.nested("matcher", matcher);
+  e.nested("homography", homography);
+  e.throwIfAny();
 }
 
 KeyImageSelector::KeyImageSelector(const CentralCamera& camera, CorrespondenceSource& source,
