@@ -53,6 +53,16 @@ void addUnique(std::vector<HomographySolution>& out, const HomographySolution& s
   out.push_back(s);
 }
 
+/// Adds `s` and the other member of its pair, (R, -t/d, -n): the same
+/// homography R + (t/d) n^T with the plane seen from its other side.
+void addPair(std::vector<HomographySolution>& out, const HomographySolution& s) {
+  addUnique(out, s);
+  HomographySolution m = s;
+  m.nk = -s.nk;
+  m.ctk_over_d = -s.ctk_over_d;
+  addUnique(out, m);
+}
+
 /// Projects a near-rotation onto SO(3).
 Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& m) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -103,11 +113,7 @@ std::vector<HomographySolution> decomposeHomographyClosedForm(const Eigen::Matri
     s.cRk = nearestRotation(ww * uu.transpose());
     s.nk = v2.cross(u).normalized();
     s.ctk_over_d = (h - s.cRk) * s.nk;
-    addUnique(out, s);
-    HomographySolution m = s;
-    m.nk = -s.nk;
-    m.ctk_over_d = -s.ctk_over_d;
-    addUnique(out, m);
+    addPair(out, s);
   }
   return out;
 }
@@ -136,11 +142,7 @@ std::vector<HomographySolution> decomposeHomographyVisp(const Eigen::Matrix3d& c
     s.ctk_over_d = toEigen(*it);
     s.nk = toEigen3(*in);
     if (!reproduces(s, h)) return {};  // degenerate configuration ViSP does not handle
-    addUnique(out, s);
-    HomographySolution m = s;
-    m.nk = -s.nk;
-    m.ctk_over_d = -s.ctk_over_d;
-    addUnique(out, m);
+    addPair(out, s);
   }
   return out;
 }
