@@ -12,6 +12,7 @@
 
 #include "vmnav/core/error.h"
 #include "vmnav/core/visp_eigen.h"
+#include "vmnav/core/visp_planar_pose.h"
 
 namespace vmnav {
 namespace {
@@ -176,11 +177,8 @@ void PlanarStateOptions::validate() const {
 }
 
 PlanarState planarStateFromPose(const vpHomogeneousMatrix& rkMrc) {
-  PlanarState s;
-  s.s = rkMrc[0][3];
-  s.y = rkMrc[1][3];
-  s.theta = std::atan2(rkMrc[1][0], rkMrc[0][0]);
-  return s;
+  const PlanarPose p = toPlanarPose(rkMrc);
+  return {p.x, p.y, p.yaw};
 }
 
 PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::vector<Eigen::Vector3d>& key_rays,

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "vmnav/core/visp_planar_pose.h"
+
 namespace vmnav {
 
 vpHomogeneousMatrix toHomogeneous(const Pose2D& wPr) {
@@ -9,13 +11,7 @@ vpHomogeneousMatrix toHomogeneous(const Pose2D& wPr) {
                              vpRotationMatrix(vpRxyzVector(0.0, 0.0, wPr.yaw)));
 }
 
-Pose2D toPose2D(const vpHomogeneousMatrix& wMr) {
-  Pose2D p;
-  p.x = wMr[0][3];
-  p.y = wMr[1][3];
-  p.yaw = std::atan2(wMr[1][0], wMr[0][0]);
-  return p;
-}
+Pose2D toPose2D(const vpHomogeneousMatrix& wMr) { return toPlanarPose(wMr); }
 
 double simWrapAngle(double angle) {
   double a = std::fmod(angle + M_PI, 2.0 * M_PI);
