@@ -66,6 +66,39 @@ void checkValue(std::vector<std::string>& bad, const std::string& name, double v
                   "])");
 }
 
+/// A field of TrialRanges that a trial draws from, and its admissible bounds:
+/// a scalar (`value`: within [lo, hi]) or a range (`range`: both ends within
+/// [lo, hi], min <= max). Exactly one of `value` and `range` is set.
+struct DrawnField {
+  const char* name;
+  double TrialRanges::*value;
+  UniformRange TrialRanges::*range;
+  double lo, hi;  ///< in the field's unit (TrialRanges)
+};
+
+/// Every drawn field of TrialRanges, in the order of its declaration (and of the
+/// validation messages).
+constexpr DrawnField kDrawnFields[] = {
+    {"max_lateral_offset", &TrialRanges::max_lateral_offset, nullptr, 0.0, 2.0},
+    {"max_heading_offset", &TrialRanges::max_heading_offset, nullptr, 0.0, M_PI / 2},
+    {"max_focal_error", &TrialRanges::max_focal_error, nullptr, 0.0, 0.5},
+    {"max_principal_point_error", &TrialRanges::max_principal_point_error, nullptr, 0.0, 100.0},
+    {"max_xi_error", &TrialRanges::max_xi_error, nullptr, 0.0, 0.5},
+    {"gain", nullptr, &TrialRanges::gain, 0.0, 10.0},
+    {"surface_gain_sigma", nullptr, &TrialRanges::surface_gain_sigma, 0.0, 0.99},
+    {"noise_sigma", nullptr, &TrialRanges::noise_sigma, 0.0, 100.0},
+    {"drop_probability", &TrialRanges::drop_probability, nullptr, 0.0, 1.0},
+    {"occluder_probability", &TrialRanges::occluder_probability, nullptr, 0.0, 1.0},
+    {"occluder_start", nullptr, &TrialRanges::occluder_start, 0.0, 1e6},
+    {"occluder_duration", nullptr, &TrialRanges::occluder_duration, 1e-3, 1e6},
+    {"occluder_distance", nullptr, &TrialRanges::occluder_distance, 0.0, 20.0},
+    {"max_occluder_lateral", &TrialRanges::max_occluder_lateral, nullptr, 0.0, 5.0},
+    {"max_odometry_scale_error", &TrialRanges::max_odometry_scale_error, nullptr, 0.0, 0.2},
+    {"max_odometry_wheel_asymmetry", &TrialRanges::max_odometry_wheel_asymmetry, nullptr, 0.0, 0.2},
+    {"max_odometry_track_error", &TrialRanges::max_odometry_track_error, nullptr, 0.0, 0.4},
+    {"wheel_slip", nullptr, &TrialRanges::wheel_slip, 0.0, 1.0},
+};
+
 void throwIfBad(const std::vector<std::string>& bad, const std::string& what) {
   if (bad.empty()) return;
   std::string msg;
@@ -79,24 +112,10 @@ double UniformRange::draw(std::mt19937_64& rng) const { return min + (max - min)
 
 void TrialRanges::validate() const {
   std::vector<std::string> bad;
-  checkValue(bad, "max_lateral_offset", max_lateral_offset, 0.0, 2.0);
-  checkValue(bad, "max_heading_offset", max_heading_offset, 0.0, M_PI / 2);
-  checkValue(bad, "max_focal_error", max_focal_error, 0.0, 0.5);
-  checkValue(bad, "max_principal_point_error", max_principal_point_error, 0.0, 100.0);
-  checkValue(bad, "max_xi_error", max_xi_error, 0.0, 0.5);
-  checkRange(bad, "gain", gain, 0.0, 10.0);
-  checkRange(bad, "surface_gain_sigma", surface_gain_sigma, 0.0, 0.99);
-  checkRange(bad, "noise_sigma", noise_sigma, 0.0, 100.0);
-  checkValue(bad, "drop_probability", drop_probability, 0.0, 1.0);
-  checkValue(bad, "occluder_probability", occluder_probability, 0.0, 1.0);
-  checkRange(bad, "occluder_start", occluder_start, 0.0, 1e6);
-  checkRange(bad, "occluder_duration", occluder_duration, 1e-3, 1e6);
-  checkRange(bad, "occluder_distance", occluder_distance, 0.0, 20.0);
-  checkValue(bad, "max_occluder_lateral", max_occluder_lateral, 0.0, 5.0);
-  checkValue(bad, "max_odometry_scale_error", max_odometry_scale_error, 0.0, 0.2);
-  checkValue(bad, "max_odometry_wheel_asymmetry", max_odometry_wheel_asymmetry, 0.0, 0.2);
-  checkValue(bad, "max_odometry_track_error", max_odometry_track_error, 0.0, 0.4);
-  checkRange(bad, "wheel_slip", wheel_slip, 0.0, 1.0);
+  for (const DrawnField& f : kDrawnFields) {
+    if (f.value) checkValue(bad, f.name, this->*f.value, f.lo, f.hi);
+    else checkRange(bad, f.name, this->*f.range, f.lo, f.hi);
+  }
   if (min_route_keys < 1) bad.push_back("min_route_keys = " + std::to_string(min_route_keys) + " (must be >= 1)");
   if (max_route_keys != 0 && max_route_keys < min_route_keys)
     bad.push_back("max_route_keys = " + std::to_string(max_route_keys) + " (must be 0 or >= min_route_keys)");

@@ -1,4 +1,5 @@
-// Ground-truth files, the mission log and the evaluation figures.
+// Ground-truth files, the mission log, the evaluation figures and the trial
+// ranges' validation.
 
 #include <gtest/gtest.h>
 
@@ -6,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -15,6 +17,7 @@
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/eval/mission_log.h"
+#include "vmnav/eval/trials.h"
 
 namespace fs = std::filesystem;
 using namespace vmnav;
@@ -238,4 +241,57 @@ TEST(MissionSummary, JsonHasTheContractFields) {
   const auto jb = nlohmann::json::parse(blind.toJson());
   EXPECT_TRUE(jb["final_position_error_m"].is_null());
   EXPECT_TRUE(jb["max_held_lateral_offset_m"].is_null());
+}
+
+TEST(TrialRanges, ValidateNamesEveryBadFieldInDeclarationOrder) {
+  EXPECT_NO_THROW(TrialRanges{}.validate());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  TrialRanges r;
+  r.max_lateral_offset = nan;
+  r.max_heading_offset = 2.0;
+  r.max_focal_error = -0.1;
+  r.max_principal_point_error = 101;
+  r.max_xi_error = 0.6;
+  r.gain = {2, 1};
+  r.surface_gain_sigma = {0, 1};
+  r.noise_sigma = {-1, 3};
+  r.drop_probability = 1.5;
+  r.occluder_probability = nan;
+  r.occluder_start = {0, 2e6};
+  r.occluder_duration = {0, 1};
+  r.occluder_distance = {nan, 1};
+  r.max_occluder_lateral = 6;
+  r.max_odometry_scale_error = 0.3;
+  r.max_odometry_wheel_asymmetry = -1;
+  r.max_odometry_track_error = 0.5;
+  r.wheel_slip = {0, 1.5};
+  r.min_route_keys = 0;
+  r.max_route_keys = -1;
+  try {
+    r.validate();
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "trial ranges: max_lateral_offset = nan (must be within [0, 2]); max_heading_offset = 2 (must be "
+              "within [0, 1.570796327]); max_focal_error = -0.1 (must be within [0, 0.5]); "
+              "max_principal_point_error = 101 (must be within [0, 100]); max_xi_error = 0.6 (must be within [0, "
+              "0.5]); gain = [2, 1] (must be within [0, 10], min <= max); surface_gain_sigma = [0, 1] (must be "
+              "within [0, 0.99], min <= max); noise_sigma = [-1, 3] (must be within [0, 100], min <= max); "
+              "drop_probability = 1.5 (must be within [0, 1]); occluder_probability = nan (must be within [0, 1]); "
+              "occluder_start = [0, 2000000] (must be within [0, 1000000], min <= max); occluder_duration = [0, 1] "
+              "(must be within [0.001, 1000000], min <= max); occluder_distance = [nan, 1] (must be within [0, "
+              "20], min <= max); max_occluder_lateral = 6 (must be within [0, 5]); max_odometry_scale_error = 0.3 "
+              "(must be within [0, 0.2]); max_odometry_wheel_asymmetry = -1 (must be within [0, 0.2]); "
+              "max_odometry_track_error = 0.5 (must be within [0, 0.4]); wheel_slip = [0, 1.5] (must be within "
+              "[0, 1], min <= max); min_route_keys = 0 (must be >= 1); max_route_keys = -1 (must be 0 or >= "
+              "min_route_keys)");
+  }
+  TrialRanges one;
+  one.wheel_slip = {0.5, 0.4};
+  try {
+    one.validate();
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "trial ranges: wheel_slip = [0.5, 0.4] (must be within [0, 1], min <= max)");
+  }
 }
