@@ -10,8 +10,8 @@
 
 #include "common/app_util.h"
 #include "common/method_options.h"
+#include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
-#include "vmnav/core/data_dir.h"
 #include "vmnav/robot/image_sequence.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
@@ -29,7 +29,7 @@ using namespace vmnav;
 namespace {
 
 struct Args {
-  std::string world = "default";
+  app::WorldArgs world;
   std::string memory = "out/memory";
   std::string start;  // empty: the mission default
   std::string goal = "P1:2";
@@ -113,10 +113,7 @@ int run(int argc, char** argv) {
   CLI::App cli{"vmnav-navigate: follow a visual route through a visual memory to a goal key image.\n"
                "Runs in the simulator by default; --images replays a recorded sequence instead.",
                "vmnav-navigate"};
-  cli.add_option("--world", a.world,
-                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
-                 "extension)")
-      ->capture_default_str();
+  a.world.add(cli);
   cli.add_option("--memory", a.memory, "visual memory directory (written by vmnav-teach)")->capture_default_str();
   cli.add_option("--start", a.start,
                  "true start pose x,y,yaw_deg in the world (m, m, deg); default: 0.2 m to the left of and "
@@ -166,7 +163,7 @@ int run(int argc, char** argv) {
   // The world is only read in simulation; check it before the goal so that a bad
   // world file is reported as such.
   std::optional<World> world_file;
-  if (a.images.empty()) world_file = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  if (a.images.empty()) world_file = a.world.load();
   const int goal = resolveGoal(memory, a.goal);
 
   if (!a.images.empty()) return runOffline(a, memory, nav_rig, nopt, goal);

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
 #include "vmnav/sim/keyboard_driver.h"
@@ -31,13 +32,11 @@ vmnav::Pose2D parsePose(const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Renders one camera view of a vmnav simulated world."};
-  std::string world_file = "default", camera_file = "perspective", pose_text, out = "view.png";
+  vmnav::app::WorldArgs world_arg;
+  std::string camera_file = "perspective", pose_text, out = "view.png";
   std::uint64_t seed = 1;
   bool color = false, effects = false, interactive = false;
-  app.add_option("--world", world_file,
-                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
-                 "extension)")
-      ->capture_default_str();
+  world_arg.add(app);
   app.add_option("--camera", camera_file, "camera file or preset (perspective, catadioptric)")->capture_default_str();
   app.add_option("--pose", pose_text, "robot pose x,y,yaw_deg (m, m, deg); default: the world's spawn pose");
   app.add_option("--out", out, "output image (PNG)")->capture_default_str();
@@ -53,7 +52,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    const vmnav::World world = vmnav::loadWorld(world_file);
+    const vmnav::World world = world_arg.load();
     const vmnav::CameraRig rig = vmnav::loadCameraRig(camera_file);
     vmnav::Simulator::Options options;
     options.seed = seed;

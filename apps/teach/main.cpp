@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "common/app_util.h"
+#include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/robot/image_sequence.h"
@@ -25,7 +26,7 @@ using namespace vmnav;
 namespace {
 
 struct Args {
-  std::string world = "default";
+  app::WorldArgs world;
   std::string paths = "default";
   std::string camera = "perspective";
   std::string out = "out/memory";
@@ -88,10 +89,7 @@ int run(int argc, char** argv) {
   CLI::App cli{"vmnav-teach: drive the taught paths and build a visual memory of key images.\n"
                "Runs in the simulator by default; --images builds the memory from a recorded sequence.",
                "vmnav-teach"};
-  cli.add_option("--world", a.world,
-                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
-                 "extension)")
-      ->capture_default_str();
+  a.world.add(cli);
   cli.add_option("--paths", a.paths,
                  "paths: a name in share/paths (default, corridor_straight) or a file path (with a / or an "
                  "extension); several paths per file")
@@ -119,7 +117,7 @@ int run(int argc, char** argv) {
   topt.validate();
   if (!a.images.empty()) return runOffline(a, rig, topt);
 
-  const World world = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  const World world = a.world.load();
   std::vector<TaughtPath> paths = loadPaths(resolveDataFile(a.paths, "paths", ".yaml"));
   if (!a.only.empty()) {
     std::vector<TaughtPath> chosen;

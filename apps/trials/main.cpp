@@ -14,8 +14,8 @@
 
 #include "common/app_util.h"
 #include "common/method_options.h"
+#include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
-#include "vmnav/core/data_dir.h"
 #include "vmnav/core/output_dir.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/trials.h"
@@ -30,7 +30,7 @@ namespace {
 
 struct Args {
   std::string memory = "out/memory";
-  std::string world = "default";
+  app::WorldArgs world;
   std::string camera;       // empty: the memory's
   std::string groundtruth;  // empty: <memory>_groundtruth
   std::string out = "out/trials";
@@ -108,10 +108,7 @@ int run(int argc, char** argv) {
   cli.add_option("--camera", a.camera,
                  "the true camera (preset perspective, catadioptric, or a file); the navigator gets it with the "
                  "drawn calibration error; default: the memory's");
-  cli.add_option("--world", a.world,
-                 "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
-                 "extension)")
-      ->capture_default_str();
+  a.world.add(cli);
   cli.add_option("--groundtruth", a.groundtruth,
                  "teach ground truth directory, used to place the robot and judge the outcome only; "
                  "default: <memory>_groundtruth");
@@ -140,7 +137,7 @@ int run(int argc, char** argv) {
   CameraRig rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
   if (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height())
     throw InputError(a.camera, "", "camera image size differs from the memory's key images");
-  const World world = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
+  const World world = a.world.load();
   const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
   if (!fs::exists(gt))
     throw InputError(gt, "", "ground truth directory not found (the trials need it to place the robot and judge "
