@@ -9,7 +9,9 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
+#include <streambuf>
 
 #include <opencv2/core/persistence.hpp>
 #include <visp3/core/vpException.h>
@@ -26,6 +28,30 @@ namespace vmnav {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+
+/// While alive, what is written to std::cout is dropped: ViSP's XML camera parser
+/// reports the camera it found there, and stdout is the apps' report. The stream's
+/// buffer and state are restored on destruction.
+class QuietStdout {
+ public:
+  QuietStdout() : state_(std::cout.rdstate()), saved_(std::cout.rdbuf(&drop_)) {}
+  ~QuietStdout() {
+    std::cout.rdbuf(saved_);
+    std::cout.clear(state_);
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  /// Accepts every character and keeps none.
+  struct Drop : std::streambuf {
+    int_type overflow(int_type c) override { return traits_type::not_eof(c); }
+    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+  };
+  Drop drop_;
+  std::ios_base::iostate state_;
+  std::streambuf* saved_;
+};
 
 std::string readText(const std::string& path) {
   std::error_code ec;
@@ -214,6 +240,7 @@ CentralCamera loadVispXmlCamera(const std::string& path, const std::string& came
     vpXmlParserCamera p;
     int status = vpXmlParserCamera::SEQUENCE_ERROR;
     try {
+      const QuietStdout quiet;
       status = p.parse(cam, path, name, model, 0, 0);
     } catch (const vpException& e) {
       // ViSP rejects some values itself (e.g. px = 0) by throwing.

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,19 @@ std::string vmnavYaml(const std::string& gx, const std::string& xi, const std::s
   return std::string("vmnav_camera: 1\nname: t\nintrinsics:\n  image_width: 640\n") +
          (with_height ? "  image_height: 480\n" : "") + "  xi: " + xi + "\n  gx: " + gx +
          "\n  gy: 420\n  u0: " + u0 + "\n  v0: 239.5\nrMc:\n  translation: [0.1, 0, 0.3]\n  rotation: [0, 0, 1, -1, 0, 0, 0, -1, 0]\n";
+}
+
+// ViSP's XML parser reports the camera it found on stdout; the loader keeps
+// stdout for the apps' report, and leaves std::cout working afterwards.
+TEST_F(CameraFiles, VispXmlLoadsWithoutWritingToStdout) {
+  const std::string path = write("quiet.xml", vispXml("421.5", "319.5"));
+  ::testing::internal::CaptureStdout();
+  const CentralCamera v = loadVispXmlCamera(path);
+  std::cout << "after";
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out, "after");
+  EXPECT_TRUE(std::cout.good());
+  EXPECT_DOUBLE_EQ(v.parameters().gx, 421.5);
 }
 
 TEST_F(CameraFiles, GoodFilesLoad) {
