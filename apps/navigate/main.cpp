@@ -32,7 +32,7 @@ struct Args {
   std::string world = "default";
   std::string memory = "out/memory";
   std::string start;  // empty: the mission default
-  std::string goal = "P1:2";
+  std::string goal;  // empty: the simulator's P1:2, a replay's defaultReplayGoal()
   std::string out = "out/run";
   std::string camera;  // empty: the memory's camera
   std::string tracker = "features";
@@ -121,8 +121,10 @@ int run(int argc, char** argv) {
   cli.add_option("--start", a.start,
                  "true start pose x,y,yaw_deg in the world (m, m, deg); default: 0.2 m to the left of and "
                  "10 deg off the world's spawn pose (the start of path P0 in the default world)");
-  cli.add_option("--goal", a.goal, "goal: key image id, PATH:INDEX (e.g. P1:-1, P1:mid) or an image file")
-      ->capture_default_str();
+  cli.add_option("--goal", a.goal,
+                 "goal: key image id, PATH:INDEX (e.g. P1:-1, P1:mid) or an image file; default: P1:2 in the "
+                 "simulator; with --images, the last key image of the path named like the image directory, "
+                 "or of the memory's only path");
   cli.add_option("--out", a.out, "run directory for log.csv, summary.json, plots")->capture_default_str();
   cli.add_option("--camera", a.camera,
                  "camera file or preset (perspective, catadioptric) used by navigation; default: the memory's");
@@ -167,7 +169,9 @@ int run(int argc, char** argv) {
   // world file is reported as such.
   std::optional<World> world_file;
   if (a.images.empty()) world_file = loadWorld(resolveDataFile(a.world, "worlds", ".yaml"));
-  const int goal = resolveGoal(memory, a.goal);
+  const int goal = !a.goal.empty()     ? resolveGoal(memory, a.goal)
+                   : a.images.empty() ? resolveGoal(memory, "P1:2")
+                                      : defaultReplayGoal(memory, a.images);
 
   if (!a.images.empty()) return runOffline(a, memory, nav_rig, nopt, goal);
 

@@ -6,11 +6,14 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "common/app_util.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/robot/image_sequence.h"
+#include "vmnav/robot/odometry_track.h"
+#include "vmnav/robot/tum_odometry.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/sim_teach.h"
 #include "vmnav/memory/graph_export.h"
@@ -31,6 +34,7 @@ struct Args {
   std::string out = "out/memory";
   std::string tracker = "features";
   std::string images;
+  std::string odometry;  // TUM file; empty: no odometry
   std::vector<std::string> only;
   std::uint64_t seed = 1;
   double speed = 0.0;
@@ -62,20 +66,42 @@ int runOffline(const Args& a, const CameraRig& rig, TeachOptions topt) {
   sopt.rate = a.rate;
   sopt.expected_width = rig.camera.width();
   sopt.expected_height = rig.camera.height();
+  // The odometry of every image, at its time (times.txt, else index / rate) on the odometry's clock.
+  std::optional<OdometryTrack> oTrack;
+  if (!a.odometry.empty()) oTrack.emplace(loadTumOdometry(a.odometry), a.odometry);
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     ImageSequenceSource source(dirs[i], sopt);
-    PathRecorder rec(rig, topt, fs::path(dirs[i]).filename().string());
+    const std::string name = fs::path(dirs[i]).filename().string();
+    PathRecorder rec(rig, topt, name);
     app::Progress progress(app::stderrIsTerminal());
+    int outside = 0;  // images outside the odometry's time span, skipped
     while (auto f = source.next()) {
-      rec.addFrame(*f, Odometry{f->timestamp, {0, 0, 0}});
-      progress.show(fs::path(dirs[i]).filename().string() + ": frame " + std::to_string(f->index + 1) + "/" +
-                    std::to_string(source.files().size()) + ", " + std::to_string(rec.keyImageCount()) +
-                    " key images");
+      Odometry odometry{f->timestamp, {0, 0, 0}};
+      if (oTrack) {
+        const std::optional<Odometry> at = oTrack->at(f->timestamp);
+        if (!at) {
+          ++outside;
+          continue;
+        }
+        odometry = *at;
+      }
+      rec.addFrame(*f, odometry);
+      progress.show(name + ": frame " + std::to_string(f->index + 1) + "/" + std::to_string(source.files().size()) +
+                    ", " + std::to_string(rec.keyImageCount()) + " key images");
+    }
+    progress.done();
+    if (outside > 0) {
+      const std::string span = "the odometry's time span [" + formatValue(oTrack->start()) + ", " +
+                               formatValue(oTrack->end()) + "] s of " + a.odometry;
+      if (outside == static_cast<int>(source.files().size()))
+        throw InputError(dirs[i], "", "no image time lies in " + span);
+      std::cerr << "vmnav-teach: warning: " << name << ": skipped " << outside << " of " << source.files().size()
+                << " images outside " << span << "\n";
     }
     recorded.push_back(rec.finish());
   }
   // Without odometry, plane distances take the nominal value and Hypothesis 1 cannot be checked.
-  topt.max_curvature = 0.0;
+  if (!oTrack) topt.max_curvature = 0.0;
   TeachReport report;
   VisualMemory memory = buildMemory(rig, recorded, topt, &report);
   saveOutputs(memory, a.out);
@@ -105,12 +131,18 @@ int run(int argc, char** argv) {
   cli.add_option("--images", a.images,
                  "build the memory from this recorded image directory (one sub-directory per path) instead "
                  "of simulating");
+  cli.add_option("--odometry", a.odometry,
+                 "with --images: the recorded odometry, a TUM file (timestamp x y z qx qy qz qw per line) on the "
+                 "images' clock; gives the key images their odometry and metric plane distances. Images outside "
+                 "its time span are skipped with a warning");
   cli.add_option("--seed", a.seed, "seed of every random effect")->capture_default_str();
   cli.add_option("--speed", a.speed, "driving speed (m/s); 0: the path file's, else 0.2")->capture_default_str();
   cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
   cli.add_option("--steering-noise", a.steering_noise, "human-like steering noise of the driver (1/m)")
       ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
+  if (!a.odometry.empty() && a.images.empty())
+    throw InputError("--odometry", "", "needs --images (the simulator has its own odometry)");
 
   const CameraRig rig = loadCameraRig(a.camera);
   TeachOptions topt;

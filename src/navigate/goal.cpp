@@ -68,4 +68,22 @@ int resolveGoal(const VisualMemory& memory, const std::string& spec, const Local
   return r.key_id;
 }
 
+int defaultReplayGoal(const VisualMemory& memory, const std::string& images_dir, const std::string& option) {
+  std::filesystem::path dir(images_dir);
+  while (dir.has_relative_path() && dir.filename().empty()) dir = dir.parent_path();  // "run/P0/" -> "run/P0"
+  const std::string name = dir.filename().string();
+  const std::vector<VisualPath>& paths = memory.paths();
+  for (const VisualPath& p : paths)
+    if (p.name == name && !p.key_ids.empty()) return p.key_ids.back();
+  if (paths.size() == 1 && !paths.front().key_ids.empty()) return paths.front().key_ids.back();
+  std::string listed;
+  for (const VisualPath& p : paths)
+    listed += (listed.empty() ? "" : ", ") + p.name + " (" + std::to_string(p.key_ids.size()) + " key images)";
+  throw InputError(option, "",
+                   "not given, and the replayed directory '" + name +
+                       "' names no path of the memory: give the goal as PATH:INDEX (e.g. PATH:-1, the end of "
+                       "PATH), a key image id or an image file; the memory's paths: " +
+                       (listed.empty() ? std::string("none") : listed));
+}
+
 }  // namespace vmnav

@@ -1,1 +1,2 @@
 vmnav_add_test(NAME robot_test SOURCES robot_test.cpp LABELS unit)
+vmnav_add_test(NAME robot_odometry_test SOURCES odometry_test.cpp LABELS unit)
