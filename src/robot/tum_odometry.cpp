@@ -1,6 +1,5 @@
 #include "vmnav/robot/tum_odometry.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -41,11 +40,10 @@ std::vector<Odometry> loadTumOdometry(const std::string& path, const TumOdometry
     for (int i = 0; i < 8; ++i) {
       const char* begin = tokens[i].c_str();
       char* end = nullptr;
-      errno = 0;
       v[i] = std::strtod(begin, &end);
       if (end == begin || *end != '\0')
         throw InputError(where, kFields[i], "not a number: '" + tokens[i] + "'");
-      if (!std::isfinite(v[i]) || errno == ERANGE)
+      if (!std::isfinite(v[i]))  // nan, inf, or out of range
         throw InputError(where, kFields[i], "must be finite, got " + tokens[i]);
     }
     const double t = v[0], qx = v[4], qy = v[5], qz = v[6], qw = v[7];
