@@ -1,56 +1,48 @@
 #include "vmnav/memory/junction_finder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include "vmnav/core/planar_pose.h"
 #include <utility>
 
+#include "core/option_errors_internal.h"
 #include "verification_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
 #include "vmnav/core/visp_eigen.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/global_descriptor.h"
+#include "vmnav/memory/junction_consensus.h"
 
 namespace vmnav {
 
 void JunctionFinderOptions::validate() const {
-  std::ostringstream bad;
-  auto add = [&](const char* f, const std::string& v, const char* why) {
-    bad << (bad.tellp() > 0 ? "; " : "") << f << " = " << v << " (" << why << ")";
-  };
-  if (min_matches < 4) add("min_matches", std::to_string(min_matches), "must be >= 4");
-  if (min_inliers < 4 || min_inliers > min_matches)
-    add("min_inliers", std::to_string(min_inliers), "must be in [4, min_matches]");
-  if (!(max_behind_fraction >= 0.0 && max_behind_fraction < 0.5))
-    add("max_behind_fraction", formatValue(max_behind_fraction), "must be in [0, 0.5)");
-  if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0))
-    add("min_inlier_ratio", formatValue(min_inlier_ratio), "must be in [0, 1]");
-  if (!(same_place_distance >= 0.0) || !std::isfinite(same_place_distance))
-    add("same_place_distance", formatValue(same_place_distance), "must be finite and >= 0");
-  if (!(appearance_margin >= 0.0 && appearance_margin <= 2.0))
-    add("appearance_margin", formatValue(appearance_margin), "must be in [0, 2]");
-  if (!(same_place_min_inlier_ratio >= 0.0 && same_place_min_inlier_ratio <= 1.0))
-    add("same_place_min_inlier_ratio", formatValue(same_place_min_inlier_ratio), "must be in [0, 1]");
-  if (!(max_distance > 0.0) || !std::isfinite(max_distance))
-    add("max_distance", formatValue(max_distance), "must be finite and > 0");
-  if (!(max_turn > 0.0 && max_turn < M_PI / 2)) add("max_turn", formatValue(max_turn), "must be in (0, pi/2)");
-  if (!(min_turn_radius >= 0.0) || !std::isfinite(min_turn_radius))
-    add("min_turn_radius", formatValue(min_turn_radius), "must be finite and >= 0");
-  if (!(turn_cost >= 0.0) || !std::isfinite(turn_cost)) add("turn_cost", formatValue(turn_cost), "must be finite and >= 0");
-  if (same_path_min_gap < 0) add("same_path_min_gap", std::to_string(same_path_min_gap), "must be >= 0");
-  const std::pair<const char*, double> consensus_fields[] = {{"consensus_distance", consensus_distance},
-                                                            {"consensus_relative", consensus_relative},
-                                                            {"consensus_heading", consensus_heading},
-                                                            {"odometry_drift", odometry_drift}};
-  for (const auto& [field, value] : consensus_fields)
-    if (!(value >= 0.0) || !std::isfinite(value)) add(field, formatValue(value), "must be finite and >= 0");
-  if (bad.tellp() > 0) throw InputError("", "JunctionFinderOptions", bad.str());
-  matching.validate();
-  homography.validate();
+  internal::OptionErrors e("JunctionFinderOptions");
+  auto finiteAtLeast0 = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  e.require(min_matches >= 4, "min_matches", min_matches, ">= 4");
+  e.require(min_inliers >= 4 && min_inliers <= min_matches, "min_inliers", min_inliers, "in [4, min_matches]");
+  e.require(max_behind_fraction >= 0.0 && max_behind_fraction < 0.5, "max_behind_fraction", max_behind_fraction,
+            "in [0, 0.5)");
+  e.require(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0, "min_inlier_ratio", min_inlier_ratio, "in [0, 1]");
+  e.require(finiteAtLeast0(same_place_distance), "same_place_distance", same_place_distance, "finite and >= 0");
+  e.require(appearance_margin >= 0.0 && appearance_margin <= 2.0, "appearance_margin", appearance_margin, "in [0, 2]");
+  e.require(same_place_min_inlier_ratio >= 0.0 && same_place_min_inlier_ratio <= 1.0, "same_place_min_inlier_ratio",
+            same_place_min_inlier_ratio, "in [0, 1]");
+  e.require(std::isfinite(max_distance) && max_distance > 0.0, "max_distance", max_distance, "finite and > 0");
+  e.require(max_turn > 0.0 && max_turn < M_PI / 2, "max_turn", max_turn, "in (0, pi/2)");
+  e.require(finiteAtLeast0(min_turn_radius), "min_turn_radius", min_turn_radius, "finite and >= 0");
+  e.require(finiteAtLeast0(turn_cost), "turn_cost", turn_cost, "finite and >= 0");
+  e.require(same_path_min_gap >= 0, "same_path_min_gap", same_path_min_gap, ">= 0");
+  e.require(chain_max_hops >= 0, "chain_max_hops", chain_max_hops, ">= 0 (0, 1: no chain test)");
+  e.require(finiteAtLeast0(consensus_distance), "consensus_distance", consensus_distance, "finite and >= 0");
+  e.require(finiteAtLeast0(consensus_relative), "consensus_relative", consensus_relative, "finite and >= 0");
+  e.require(finiteAtLeast0(consensus_heading), "consensus_heading", consensus_heading, "finite and >= 0");
+  e.require(finiteAtLeast0(odometry_drift), "odometry_drift", odometry_drift, "finite and >= 0");
+  e.nested("matching", matching);
+  e.nested("homography", homography);
+  e.throwIfAny();
 }
 
 namespace {
@@ -191,102 +183,6 @@ struct Finder {
   }
 };
 
-// Odometric pose of every key image in its path's frame (the path's first key
-// image), and its path length from there (m).
-struct PathPoses {
-  std::map<int, PlanarPose> pose;
-  std::map<int, double> length;
-  explicit PathPoses(const VisualMemory& m) {
-    for (const VisualPath& p : m.paths()) {
-      PlanarPose w;
-      double l = 0.0;
-      for (std::size_t i = 0; i < p.key_ids.size(); ++i) {
-        const KeyImage& k = m.keyImage(p.key_ids[i]);
-        if (i > 0) {
-          w = compose(w, PlanarPose{k.odo_from_previous.x(), k.odo_from_previous.y(), k.odo_from_previous.z()});
-          l += k.odo_from_previous.head<2>().norm();
-        }
-        pose[k.id] = w;
-        length[k.id] = l;
-      }
-    }
-  }
-};
-
-// Where the candidate places the frame of the lower-numbered of its two paths
-// in the frame of the other: `hiPlo`.
-PlanarPose placement(const VisualMemory& m, const PathPoses& poses, const Junction& j) {
-  const PlanarPose bPa{j.s, j.y, j.theta};
-  // Frame of A's path in the frame of B's path: W(B) * bPa * W(A)^-1.
-  const PlanarPose qPp = compose(compose(poses.pose.at(j.to), bPa), inverse(poses.pose.at(j.from)));
-  return m.keyImage(j.from).path_id < m.keyImage(j.to).path_id ? qPp : inverse(qPp);
-}
-
-}  // namespace
-
-std::vector<JunctionCandidate> filterByConsensus(const VisualMemory& m, std::vector<JunctionCandidate> accepted,
-                                                 const JunctionFinderOptions& o, JunctionSearchReport* report) {
-  if (!o.consensus) return accepted;
-  const PathPoses poses(m);
-  auto pathsOf = [&](const JunctionCandidate& c) {
-    const int a = m.keyImage(c.junction.from).path_id, b = m.keyImage(c.junction.to).path_id;
-    return std::make_pair(std::min(a, b), std::max(a, b));
-  };
-  std::map<std::pair<int, int>, std::vector<std::size_t>> groups;
-  for (std::size_t i = 0; i < accepted.size(); ++i) groups[pathsOf(accepted[i])].push_back(i);
-  // How far apart two candidates' placements may be.
-  auto disagreement = [&](const JunctionCandidate& ci, const JunctionCandidate& cj, double* dpos, double* dyaw) {
-    // compose(inverse()), not between(), which rounds differently: the figures were made with this.
-    const PlanarPose d = compose(inverse(placement(m, poses, ci.junction)), placement(m, poses, cj.junction));
-    *dpos = std::hypot(d.x, d.y);
-    *dyaw = std::abs(d.yaw);
-    // The path length between the two candidates' key images, along each path.
-    double along = 0.0;
-    for (const int ki : {ci.junction.from, ci.junction.to})
-      for (const int kj : {cj.junction.from, cj.junction.to})
-        if (m.keyImage(ki).path_id == m.keyImage(kj).path_id) along += std::abs(poses.length.at(ki) - poses.length.at(kj));
-    const double di = std::hypot(ci.junction.s, ci.junction.y), dj = std::hypot(cj.junction.s, cj.junction.y);
-    const bool agree = *dpos <= o.consensus_distance + o.consensus_relative * (di + dj) + o.odometry_drift * along &&
-                       *dyaw <= o.consensus_heading + o.odometry_drift * along;
-    return agree;
-  };
-  std::vector<bool> keep(accepted.size(), true);
-  for (const auto& [paths, members] : groups) {
-    // Support of each candidate: the others that agree with it.
-    std::size_t seed = members.front();
-    for (const std::size_t i : members) {
-      int support = 0;
-      for (const std::size_t j : members) {
-        double dp = 0.0, dy = 0.0;
-        if (i != j && disagreement(accepted[i], accepted[j], &dp, &dy)) ++support;
-      }
-      accepted[i].support = support;
-      const double cost_i = transitionCost(accepted[i].junction.s, accepted[i].junction.y, accepted[i].junction.theta, o);
-      const double cost_s =
-          transitionCost(accepted[seed].junction.s, accepted[seed].junction.y, accepted[seed].junction.theta, o);
-      if (support > accepted[seed].support || (support == accepted[seed].support && cost_i < cost_s)) seed = i;
-    }
-    for (const std::size_t i : members) {
-      double dp = 0.0, dy = 0.0;
-      if (i == seed || disagreement(accepted[i], accepted[seed], &dp, &dy)) continue;
-      keep[i] = false;
-      JunctionCandidate c = accepted[i];
-      c.accepted = false;
-      c.reason = "disagrees with the placement of paths " + std::to_string(paths.first) + " and " +
-                 std::to_string(paths.second) + " that " + std::to_string(accepted[seed].support + 1) +
-                 " candidate(s) agree on, by " + formatValue(dp) + " m and " + formatValue(dy) +
-                 " rad: aliasing (a repeated or twin view)?";
-      if (report) report->outvoted.push_back(c);
-    }
-  }
-  std::vector<JunctionCandidate> kept;
-  for (std::size_t i = 0; i < accepted.size(); ++i)
-    if (keep[i]) kept.push_back(accepted[i]);
-  return kept;
-}
-
-namespace {
-
 std::string poseText(double s, double y, double th) {
   std::ostringstream os;
   os << " (s " << s << " m, y " << y << " m, theta " << th << " rad)";
@@ -394,13 +290,12 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
     std::set<std::pair<int, int>> seen;
     for (const auto& c : accepted)
       if (seen.insert({c.junction.from, c.junction.to}).second) unique.push_back(c);
-    std::map<std::pair<int, int>, int> support;
-    for (const auto& c : filterByConsensus(memory, unique, o, &report)) support[{c.junction.from, c.junction.to}] = c.support;
+    std::map<std::pair<int, int>, JunctionCandidate> kept;
+    for (const auto& c : filterByConsensus(memory, unique, o, &report)) kept.emplace(std::make_pair(c.junction.from, c.junction.to), c);
     for (std::size_t i = 0; i < accepted.size(); ++i) {
-      const auto it = support.find({accepted[i].junction.from, accepted[i].junction.to});
-      if (it == support.end()) continue;
-      agreed.push_back(accepted[i]);
-      agreed.back().support = it->second;
+      const auto it = kept.find({accepted[i].junction.from, accepted[i].junction.to});
+      if (it == kept.end()) continue;
+      agreed.push_back(it->second);
       agreed_group.push_back(group_of[i]);
     }
   }
@@ -421,38 +316,17 @@ std::vector<Junction> findJunctions(VisualMemory& memory, const JunctionFinderOp
   }
   if (o.one_per_path_pair)
     for (const auto& [g, i] : best) chosen.push_back(agreed[i]);
+  // An edge chosen for two groups (P's leaving, Q's entering) is listed once.
+  std::set<std::pair<int, int>> listed;
   for (const auto& c : chosen)
-    if (c.support == 0) report.uncorroborated.push_back(c.junction);
+    if (!c.corroborated() && listed.insert({c.junction.from, c.junction.to}).second)
+      report.uncorroborated.push_back(c.junction);
   report.pairs_tested = f.pairs_tested;
   for (const auto& c : chosen)
     if (memory.addJunction(c.junction)) report.added.push_back(c.junction);
   std::vector<Junction> added = report.added;
   if (out) *out = std::move(report);
   return added;
-}
-
-std::vector<SuspectJunction> suspectJunctions(const VisualMemory& memory, const JunctionFinderOptions& options,
-                                              int* uncorroborated) {
-  options.validate();
-  std::vector<JunctionCandidate> stored;
-  for (const Junction& j : memory.junctions()) {
-    if (!(std::isfinite(j.s) && std::isfinite(j.y) && std::isfinite(j.theta))) continue;
-    JunctionCandidate c;
-    c.junction = j;
-    c.accepted = true;
-    stored.push_back(c);
-  }
-  JunctionFinderOptions o = options;
-  o.consensus = true;
-  JunctionSearchReport report;
-  const std::vector<JunctionCandidate> kept = filterByConsensus(memory, stored, o, &report);
-  if (uncorroborated) {
-    *uncorroborated = 0;
-    for (const auto& c : kept) *uncorroborated += c.support == 0 ? 1 : 0;
-  }
-  std::vector<SuspectJunction> out;
-  for (const auto& c : report.outvoted) out.push_back({c.junction, c.reason});
-  return out;
 }
 
 }  // namespace vmnav

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/geometry/planar_state.h"
 #include "vmnav/memory/global_descriptor.h"
@@ -54,28 +55,21 @@ PlaneFromMotion estimateKeyPlane(const CameraRig& rig, const KeyImage& cur, cons
 }  // namespace
 
 void TeachOptions::validate() const {
-  std::vector<std::string> bad;
-  auto check = [&bad](bool ok, const char* field, double v, const char* rule) {
-    if (!ok) bad.push_back(std::string("field '") + field + "' " + rule + ", got " + formatValue(v));
-  };
-  check(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "must be > 0 m");
-  check(std::isfinite(min_dk) && min_dk > 0, "min_dk", min_dk, "must be > 0 m");
-  check(std::isfinite(max_dk) && max_dk > min_dk, "max_dk", max_dk, "must be > min_dk");
-  check(std::isfinite(min_dk_baseline) && min_dk_baseline >= 0, "min_dk_baseline", min_dk_baseline,
-        "must be >= 0 m");
-  check(std::isfinite(max_curvature) && max_curvature >= 0, "max_curvature", max_curvature,
-        "must be >= 0 1/m (0: no check)");
-  check(std::isfinite(max_key_rotation) && max_key_rotation >= 0 && max_key_rotation < M_PI, "max_key_rotation",
-        max_key_rotation, "must be in [0, pi) rad (0: no limit)");
-  if (!bad.empty()) {
-    std::ostringstream os;
-    for (std::size_t i = 0; i < bad.size(); ++i) os << (i ? "; " : "") << bad[i];
-    throw InputError("teach options", "", os.str());
-  }
-  selector.validate();
-  features.validate();
-  junctions.validate();
-  homography.validate();
+  internal::OptionErrors e("TeachOptions");
+  e.require(std::isfinite(nominal_dk) && nominal_dk > 0, "nominal_dk", nominal_dk, "> 0 m");
+  e.require(std::isfinite(min_dk) && min_dk > 0, "min_dk", min_dk, "> 0 m");
+  e.require(std::isfinite(max_dk) && max_dk > min_dk, "max_dk", max_dk, "> min_dk");
+  e.require(std::isfinite(min_dk_baseline) && min_dk_baseline >= 0, "min_dk_baseline", min_dk_baseline,
+            ">= 0 m");
+  e.require(std::isfinite(max_curvature) && max_curvature >= 0, "max_curvature", max_curvature,
+            ">= 0 1/m (0: no check)");
+  e.require(std::isfinite(max_key_rotation) && max_key_rotation >= 0 && max_key_rotation < M_PI, "max_key_rotation",
+            max_key_rotation, "in [0, pi) rad (0: no limit)");
+  e.nested("selector", selector);
+  e.nested("features", features);
+  e.nested("junctions", junctions);
+  e.nested("homography", homography);
+  e.throwIfAny();
 }
 
 std::string TeachReport::text() const {
@@ -101,14 +95,17 @@ std::string TeachReport::text() const {
   }
   os << "  junctions: " << junctions;
   if (junctions_outvoted > 0)
-    os << " (" << junctions_outvoted << " candidate(s) outvoted by the other candidates of their paths: aliasing)";
+    os << " (" << junctions_outvoted
+       << " candidate(s) outvoted by the other candidates of their paths or by chains of junctions: aliasing)";
   os << "\n";
-  if (!junctions_uncorroborated.empty()) {
-    os << "    uncorroborated (one image pair is the only evidence):";
-    for (std::size_t i = 0; i < junctions_uncorroborated.size(); ++i)
-      os << (i ? "," : "") << " " << junctions_uncorroborated[i];
+  auto list = [&](const char* title, const std::vector<std::string>& names) {
+    if (names.empty()) return;
+    os << "    " << title << ":";
+    for (std::size_t i = 0; i < names.size(); ++i) os << (i ? "," : "") << " " << names[i];
     os << "\n";
-  }
+  };
+  list("uncorroborated (one image pair is the only evidence)", junctions_uncorroborated);
+  list("contested (a chain of junctions disagrees; nothing tells which is wrong)", junctions_contested);
   os << "  connectivity: " << (connectivity.strongly_connected ? "strongly connected" : "NOT strongly connected");
   if (!connectivity.strongly_connected) os << " (" << connectivity.components.size() << " components)";
   os << "\n";
@@ -204,6 +201,10 @@ VisualMemory buildMemory(const CameraRig& rig, const std::vector<RecordedPath>& 
     return memory.path(k.path_id).name + "[" + std::to_string(k.index) + "]";
   };
   for (const Junction& j : search.uncorroborated) rep.junctions_uncorroborated.push_back(name(j.from) + " -> " + name(j.to));
+  for (const Junction& j : search.added)
+    for (const JunctionCandidate& c : search.contested)
+      if (c.junction.from == j.from && c.junction.to == j.to)
+        rep.junctions_contested.push_back(name(j.from) + " -> " + name(j.to));
   rep.connectivity = memory.connectivity();
   if (report) *report = rep;
   return memory;
