@@ -91,5 +91,5 @@ if(VMNAV_BUILD_SIM)
     PRIVATE PkgConfig::ODE PkgConfig::OSMESA ${VMNAV_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
   vmnav_add_module(eval
     PUBLIC camera geometry memory teach navigate sim ${VISP_LIBRARIES} ${OpenCV_LIBS}
-    PRIVATE core nlohmann_json::nlohmann_json Threads::Threads)
+    PRIVATE core ${VMNAV_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
 endif()

@@ -148,8 +148,9 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--noise", a.noise, "simulated constant sensor noise std (gray levels)")->capture_default_str();
   cli.add_option("--sensor", a.sensor,
-                 "simulated camera sensor: ideal or realistic (vignetting, shot and read noise, auto-exposure; "
-                 "docs/design.md §7.1)")
+                 "simulated camera sensor (docs/design.md §7.1): ideal, or realistic (the default lens's "
+                 "vignetting, shot and read noise, auto-exposure), the same as the memory's vmnav-teach --sensor: "
+                 "the lens is the camera's, the same at teach and repeat")
       ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
@@ -211,6 +212,18 @@ int run(int argc, char** argv) {
   cfg.simulator.effects.noise_sigma = a.noise;
   cfg.simulator.effects.setSensorModel(sensor);
   cfg.simulator.validate();
+  // The teach's lens, when its ground truth recorded it: only a note when this
+  // run's differs (the run itself never depends on the ground truth).
+  if (truth && truth->sensor) {
+    const VignettingOptions &taught = truth->sensor->vignetting, &now = cfg.simulator.effects.vignetting;
+    if (taught.enabled != now.enabled ||
+        (now.enabled && (taught.strength != now.strength || taught.rim_field_angle != now.rim_field_angle)))
+      std::cerr << "vmnav-navigate: note: the memory was taught with "
+                << (taught.enabled ? "vignetting " + formatValue(taught.strength) : std::string("no vignetting"))
+                << ", this run renders "
+                << (now.enabled ? "vignetting " + formatValue(now.strength) : std::string("none"))
+                << ": a lens changed between teach and repeat (docs/design.md §7.1)\n";
+  }
   OutputDir out(a.out);
   cfg.out_dir = out.path();
   if (a.video) cfg.video_path = out.file("video.avi");

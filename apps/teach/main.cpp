@@ -140,8 +140,9 @@ int run(int argc, char** argv) {
   cli.add_option("--steering-noise", a.steering_noise, "human-like steering noise of the driver (1/m)")
       ->capture_default_str();
   cli.add_option("--sensor", a.sensor,
-                 "simulated camera sensor: ideal or realistic (vignetting, shot and read noise, auto-exposure; "
-                 "docs/design.md §7.1)")
+                 "simulated camera sensor (docs/design.md §7.1): ideal, or realistic (the default lens's "
+                 "vignetting, shot and read noise, auto-exposure); recorded in <out>_groundtruth/sensor.yaml, "
+                 "whose lens the trials on this memory use")
       ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
   if (!a.odometry.empty() && a.images.empty())

@@ -75,7 +75,12 @@ void printSummary(const TrialsSummary& s, const std::string& out) {
   std::cout << "trials: " << s.successes << "/" << s.trials << " succeeded (" << s.success_rate * 100
             << " %; bounds " << std::setprecision(2) << s.position_tolerance_m * 100 << " cm, "
             << s.heading_tolerance_deg << " deg), " << s.ran << " ran, " << s.safe_stops << " ended on a stop; "
-            << s.sensor << " sensor\n";
+            << s.sensor << " sensor";
+  if (s.sensor == "realistic") {
+    if (s.vignetting_strength > 0) std::cout << ", the teach's vignetting " << s.vignetting_strength;
+    else std::cout << ", no vignetting";
+  }
+  std::cout << "\n";
   auto pct = [](const Percentiles& p, double scale, const char* unit) {
     std::ostringstream os;
     os << std::fixed << std::setprecision(2) << "p50 " << p.p50 * scale << " / p90 " << p.p90 * scale << " / max "
@@ -122,8 +127,10 @@ int run(int argc, char** argv) {
                "simulate the next frame while the navigator works: each command acts one camera period "
                "later (a robot's processing latency); default: every command acts at once");
   cli.add_option("--sensor", a.sensor,
-                 "camera sensor model: realistic (vignetting, shot and read noise, auto-exposure, drawn per "
-                 "trial; docs/design.md §7.1) or ideal (a constant Gaussian noise only, as before the model)")
+                 "camera sensor model (docs/design.md §7.1): realistic (the teach's lens, i.e. the vignetting "
+                 "recorded in <groundtruth>/sensor.yaml, none when the memory was taught with the ideal sensor; "
+                 "shot and read noise and auto-exposure drawn per trial) or ideal (a constant Gaussian noise "
+                 "only, as before the model)")
       ->capture_default_str();
   a.method.add(cli);
   cli.add_flag("--logs", a.logs, "also write each trial's log.csv and summary.json to <out>/trials/trial_NNNN");
@@ -150,6 +157,11 @@ int run(int argc, char** argv) {
     throw InputError(gt, "", "ground truth directory not found (the trials need it to place the robot and judge "
                              "the outcome)");
   const TeachGroundTruth truth = loadTeachGroundTruth(gt);
+  if (opt.ranges.sensor == SensorModel::kRealistic && !(truth.sensor && truth.sensor->vignetting.enabled))
+    std::cerr << "vmnav-trials: note: "
+              << (truth.sensor ? "the memory was taught with the ideal sensor"
+                               : "no sensor record in " + gt + " (taught before the record existed)")
+              << ": no vignetting, the lens being the teach's (docs/design.md §7.1)\n";
   TrialInputs in;
   in.world = &world;
   in.memory = &memory;

@@ -83,6 +83,7 @@ void saveTeachGroundTruth(const TeachGroundTruth& truth, const std::string& dir)
   }
   for (const auto& [pid, traj] : truth.trajectories)
     writeTum((tmp / ("taught_path_" + std::to_string(pid) + ".tum")).string(), traj);
+  if (truth.sensor) saveTeachSensorRecord(*truth.sensor, (tmp / kTeachSensorFile).string());
   const fs::path old = final_dir.string() + ".old";
   fs::remove_all(old, ec);
   if (fs::exists(final_dir)) fs::rename(final_dir, old, ec);
@@ -109,6 +110,8 @@ TeachGroundTruth loadTeachGroundTruth(const std::string& dir) {
       throw InputError(csv_path.string() + ":" + std::to_string(lineno), "", "expected 7 values");
     truth.key_images[k.key_id] = k;
   }
+  const fs::path sensor_path = fs::path(dir) / kTeachSensorFile;
+  if (fs::exists(sensor_path)) truth.sensor = loadTeachSensorRecord(sensor_path.string());
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();

@@ -14,6 +14,7 @@ SimTeachResult runSimTeach(const SimTeachConfig& cfg) {
   cfg.teach.validate();
   SimTeachResult result;
   result.truth.world = cfg.world->source;
+  result.truth.sensor = TeachSensorRecord::of(cfg.simulator.effects);  // the lens of its repeats (§7.1)
   std::vector<std::vector<StampedPose>> dense;
   for (std::size_t pi = 0; pi < cfg.paths.size(); ++pi) {
     const TaughtPath& path = cfg.paths[pi];

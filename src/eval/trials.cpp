@@ -97,7 +97,6 @@ constexpr DrawnField kDrawnFields[] = {
     {"max_odometry_wheel_asymmetry", &TrialRanges::max_odometry_wheel_asymmetry, nullptr, 0.0, 0.2},
     {"max_odometry_track_error", &TrialRanges::max_odometry_track_error, nullptr, 0.0, 0.4},
     {"wheel_slip", nullptr, &TrialRanges::wheel_slip, 0.0, 1.0},
-    {"vignetting_strength", nullptr, &TrialRanges::vignetting_strength, 0.0, 1.0},
     {"conversion_gain", nullptr, &TrialRanges::conversion_gain, 0.1, 1e6},
     {"auto_exposure_target", nullptr, &TrialRanges::auto_exposure_target, 1.0, 254.0},
 };
@@ -240,16 +239,18 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
   d.odometry_track_error = symmetric(rng, ranges.max_odometry_track_error);
   d.wheel_slip = ranges.wheel_slip.draw(rng);
 
-  // The sensor model: drawn in every trial (last: the draws above do not depend
-  // on it), applied in a realistic one, where the noise drawn above is the
-  // sensor's read noise instead of a constant noise added to the image.
-  d.effects.vignetting.strength = ranges.vignetting_strength.draw(rng);
+  // The sensor model (docs/design.md §7.1): drawn in every trial (last: the
+  // draws above do not depend on it), applied in a realistic one, where the
+  // noise drawn above is the sensor's read noise instead of a constant noise
+  // added to the image. The lens is not drawn: it is the teach's.
   d.effects.sensor_noise.conversion_gain = ranges.conversion_gain.draw(rng);
   d.effects.auto_exposure.target = ranges.auto_exposure_target.draw(rng);
   d.effects.setSensorModel(ranges.sensor);
+  d.effects.vignetting.enabled = false;
   if (ranges.sensor == SensorModel::kRealistic) {
     d.effects.sensor_noise.read_sigma = d.effects.noise_sigma;
     d.effects.noise_sigma = 0.0;
+    if (truth.sensor && truth.sensor->vignetting.enabled) d.effects.vignetting = truth.sensor->vignetting;
   }
   return d;
 }

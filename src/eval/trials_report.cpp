@@ -94,6 +94,7 @@ TrialsSummary summarizeTrials(const std::vector<TrialResult>& results, const Tri
     s.non_finite_commands += r.non_finite_commands;
     s.commands_over_limits += r.commands_over_limits;
     if (s.camera.empty()) s.camera = r.summary.camera;
+    if (r.draw.effects.vignetting.enabled) s.vignetting_strength = r.draw.effects.vignetting.strength;
     for (float f : r.frame_ms) frame.push_back(f);
     if (!r.ran || !r.summary.has_ground_truth) continue;
     pos.push_back(r.summary.final_position_error_m);
@@ -135,6 +136,7 @@ std::string TrialsSummary::toJson() const {
   j["jobs"] = jobs;
   j["pipelined"] = pipelined;
   j["sensor"] = sensor;
+  j["vignetting_strength"] = vignetting_strength;
   j["camera"] = camera;
   j["method"] = method;
   j["wall_time_s"] = wall_time_s;

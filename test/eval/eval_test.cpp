@@ -1,5 +1,5 @@
 // Ground-truth files, the mission log, the evaluation figures and the trial
-// ranges' validation.
+// ranges' validation, the teach's sensor record and the trials' sensor draws.
 
 #include <gtest/gtest.h>
 
@@ -18,6 +18,8 @@
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/eval/mission_log.h"
+#include "vmnav/eval/sim_teach.h"
+#include "vmnav/eval/teach_sensor_record.h"
 #include "vmnav/eval/trials.h"
 #include "vmnav/eval/trials_report.h"
 
@@ -317,42 +319,75 @@ struct TwoPaths {
       }
   }
 };
+
+/// A lens other than the defaults, as a teach's record would hold it.
+TeachSensorRecord realisticRecord() {
+  ImageEffects fx;
+  fx.setSensorModel(SensorModel::kRealistic);
+  fx.vignetting.strength = 0.45;
+  fx.vignetting.rim_field_angle = 0.4;
+  fx.sensor_noise.read_sigma = 1.25;
+  fx.auto_exposure.target = 105.5;
+  return TeachSensorRecord::of(fx);
+}
+
+/// `d` with its sensor model (vignetting, sensor_noise, auto_exposure and the
+/// noise they take over) replaced by `ref`'s: the trials.csv row of every
+/// other draw.
+std::string rowWithoutSensor(TrialDraw d, const TrialDraw& ref) {
+  d.effects.vignetting = ref.effects.vignetting;
+  d.effects.sensor_noise = ref.effects.sensor_noise;
+  d.effects.auto_exposure = ref.effects.auto_exposure;
+  d.effects.noise_sigma = ref.effects.noise_sigma;
+  TrialResult res;
+  res.draw = d;
+  return trialsCsvRow(res);
+}
 }  // namespace
 
-// The trials draw the sensor model last: switching it on or off changes no other
-// draw; in a realistic trial the drawn noise is the read noise, and trials.csv
-// reports the drawn values.
+// The trials draw the sensor model last: switching it on or off, and the teach's
+// lens, change no other draw; in a realistic trial the drawn noise is the read
+// noise, and trials.csv reports the drawn values.
 TEST(Trials, SensorModelDrawnLastAndReported) {
-  const TwoPaths m;
+  TwoPaths m;
   CameraRig rig;
   rig.camera = CentralCamera::pinhole(640, 480, 421.5);
   TrialRanges realistic;  // the default: realistic
   TrialRanges ideal;
   ideal.sensor = SensorModel::kIdeal;
   EXPECT_EQ(realistic.sensor, SensorModel::kRealistic);
+  TeachGroundTruth with_lens = m.truth;
+  with_lens.sensor = realisticRecord();
   for (int index = 0; index < 5; ++index) {
     SCOPED_TRACE("trial " + std::to_string(index));
     const TrialDraw r = drawTrial(realistic, m.memory, m.truth, rig, 2, index);
     const TrialDraw i = drawTrial(ideal, m.memory, m.truth, rig, 2, index);
-    EXPECT_EQ(r.anchor_key, i.anchor_key);
-    EXPECT_EQ(r.goal_key, i.goal_key);
-    EXPECT_EQ(r.start.x, i.start.x);
-    EXPECT_EQ(r.focal_scale, i.focal_scale);
-    EXPECT_EQ(r.effects.gain, i.effects.gain);
-    EXPECT_EQ(r.effects.surface_gain_sigma, i.effects.surface_gain_sigma);
-    EXPECT_EQ(r.wheel_slip, i.wheel_slip);
+    const TrialDraw rl = drawTrial(realistic, m.memory, with_lens, rig, 2, index);
+    const TrialDraw il = drawTrial(ideal, m.memory, with_lens, rig, 2, index);
+    // Every other draw, i.e. every other column of trials.csv, is the same.
+    EXPECT_EQ(rowWithoutSensor(r, i), rowWithoutSensor(i, i));
+    EXPECT_EQ(rowWithoutSensor(rl, i), rowWithoutSensor(i, i));
+    EXPECT_EQ(rowWithoutSensor(il, i), rowWithoutSensor(i, i));
     EXPECT_EQ(r.effects.occluders.size(), i.effects.occluders.size());
     EXPECT_FALSE(i.effects.hasSensorModel());
-    EXPECT_TRUE(r.effects.vignetting.enabled && r.effects.sensor_noise.enabled && r.effects.auto_exposure.enabled);
+    EXPECT_FALSE(il.effects.hasSensorModel());  // ideal: as before, whatever the teach
+    EXPECT_EQ(il.effects.noise_sigma, i.effects.noise_sigma);
+    // Realistic: the noise and the auto-exposure drawn, the lens the teach's
+    // (none here: no record).
+    EXPECT_TRUE(r.effects.sensor_noise.enabled && r.effects.auto_exposure.enabled);
+    EXPECT_FALSE(r.effects.vignetting.enabled);
     EXPECT_EQ(r.effects.noise_sigma, 0.0);
     EXPECT_EQ(r.effects.sensor_noise.read_sigma, i.effects.noise_sigma);
-    EXPECT_GE(r.effects.vignetting.strength, 0.3);
-    EXPECT_LE(r.effects.vignetting.strength, 0.9);
     EXPECT_GE(r.effects.sensor_noise.conversion_gain, 8.0);
     EXPECT_LE(r.effects.sensor_noise.conversion_gain, 32.0);
     EXPECT_GE(r.effects.auto_exposure.target, 100.0);
     EXPECT_LE(r.effects.auto_exposure.target, 120.0);
+    // The lens does not change the per-trial sensor draws either.
+    EXPECT_EQ(rl.effects.sensor_noise.conversion_gain, r.effects.sensor_noise.conversion_gain);
+    EXPECT_EQ(rl.effects.sensor_noise.read_sigma, r.effects.sensor_noise.read_sigma);
+    EXPECT_EQ(rl.effects.auto_exposure.target, r.effects.auto_exposure.target);
     r.effects.validate();
+    rl.effects.validate();
 
     TrialResult res;
     res.draw = r;
@@ -361,16 +396,181 @@ TEST(Trials, SensorModelDrawnLastAndReported) {
     for (const char* col : {",sensor,", ",vignetting_strength,", ",read_sigma,", ",conversion_gain_e_per_level,",
                             ",auto_exposure_target,", ",exposure_gain_min,", ",exposure_gain_max,"})
       EXPECT_NE(header.find(col), std::string::npos) << col;
-    EXPECT_NE(row.find(",realistic,"), std::string::npos);
+    EXPECT_NE(row.find(",realistic,0,"), std::string::npos) << row;  // no vignetting
+    res.draw = rl;
+    EXPECT_NE(trialsCsvRow(res).find(",realistic,0.45,"), std::string::npos) << trialsCsvRow(res);
     res.draw = i;
     EXPECT_NE(trialsCsvRow(res).find(",ideal,"), std::string::npos);
   }
   TrialRanges bad;
-  bad.vignetting_strength = {-0.1, 0.5};
+  bad.conversion_gain = {-0.1, 0.5};
   try {
     bad.validate();
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("vignetting_strength = [-0.1, 0.5]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("conversion_gain = [-0.1, 0.5]"), std::string::npos) << e.what();
   }
+}
+
+// A trial's lens is the teach's (docs/design.md §7.1): the vignetting of the
+// record, every field, in every realistic trial; none when the teach was ideal.
+TEST(Trials, TrialLensIsTheTeachs) {
+  TwoPaths m;
+  CameraRig rig;
+  rig.camera = CentralCamera::pinhole(640, 480, 421.5);
+  const TrialRanges realistic;
+  m.truth.sensor = realisticRecord();
+  const VignettingOptions& taught = m.truth.sensor->vignetting;
+  for (int index = 0; index < 5; ++index) {
+    const TrialDraw d = drawTrial(realistic, m.memory, m.truth, rig, 7, index);
+    EXPECT_TRUE(d.effects.vignetting.enabled) << index;
+    EXPECT_EQ(d.effects.vignetting.strength, taught.strength) << index;
+    EXPECT_EQ(d.effects.vignetting.rim_field_angle, taught.rim_field_angle) << index;
+  }
+  // Taught with the ideal sensor: no lens in the trials.
+  m.truth.sensor = TeachSensorRecord::of(ImageEffects{});
+  EXPECT_FALSE(drawTrial(realistic, m.memory, m.truth, rig, 7, 0).effects.vignetting.enabled);
+  // And through the ground truth files: the record read back gives the same lens.
+  m.truth.sensor = realisticRecord();
+  m.truth.world = "default.yaml";
+  const fs::path d = scratch("gt_lens");
+  saveTeachGroundTruth(m.truth, d.string());
+  const TeachGroundTruth back = loadTeachGroundTruth(d.string());
+  ASSERT_TRUE(back.sensor);
+  const TrialDraw a = drawTrial(realistic, m.memory, m.truth, rig, 7, 3);
+  const TrialDraw b = drawTrial(realistic, m.memory, back, rig, 7, 3);
+  EXPECT_EQ(rowWithoutSensor(a, a), rowWithoutSensor(b, a));
+  EXPECT_EQ(b.effects.vignetting.strength, taught.strength);
+  EXPECT_EQ(b.effects.vignetting.rim_field_angle, taught.rim_field_angle);
+}
+
+namespace {
+void expectSameRecord(const TeachSensorRecord& a, const TeachSensorRecord& b) {
+  EXPECT_EQ(a.vignetting.enabled, b.vignetting.enabled);
+  EXPECT_EQ(a.vignetting.strength, b.vignetting.strength);
+  EXPECT_EQ(a.vignetting.rim_field_angle, b.vignetting.rim_field_angle);
+  EXPECT_EQ(a.sensor_noise.enabled, b.sensor_noise.enabled);
+  EXPECT_EQ(a.sensor_noise.read_sigma, b.sensor_noise.read_sigma);
+  EXPECT_EQ(a.sensor_noise.conversion_gain, b.sensor_noise.conversion_gain);
+  EXPECT_EQ(a.auto_exposure.enabled, b.auto_exposure.enabled);
+  EXPECT_EQ(a.auto_exposure.target, b.auto_exposure.target);
+  EXPECT_EQ(a.auto_exposure.time_constant, b.auto_exposure.time_constant);
+  EXPECT_EQ(a.auto_exposure.min_gain, b.auto_exposure.min_gain);
+  EXPECT_EQ(a.auto_exposure.max_gain, b.auto_exposure.max_gain);
+  EXPECT_EQ(a.noise_sigma, b.noise_sigma);
+}
+}  // namespace
+
+// The teach's sensor record reads back exactly, alone and inside the ground
+// truth; a ground truth without it (written before the record) reads as none.
+TEST(TeachSensorRecord, RoundTrip) {
+  TeachSensorRecord r = realisticRecord();
+  r.vignetting.strength = 0.1 + 0.2;  // not a short decimal
+  r.noise_sigma = 2.0 / 3.0;
+  const fs::path f = scratch("sensor.yaml");
+  saveTeachSensorRecord(r, f.string());
+  expectSameRecord(loadTeachSensorRecord(f.string()), r);
+  const TeachSensorRecord ideal = TeachSensorRecord::of(ImageEffects{});
+  saveTeachSensorRecord(ideal, f.string());
+  expectSameRecord(loadTeachSensorRecord(f.string()), ideal);
+  EXPECT_FALSE(loadTeachSensorRecord(f.string()).vignetting.enabled);
+
+  TeachGroundTruth t;
+  t.key_images[0] = {0, 0, 0, 0.0, {0, 0, 0}};
+  const fs::path d = scratch("gt_sensor");
+  saveTeachGroundTruth(t, d.string());
+  EXPECT_FALSE(fs::exists(d / kTeachSensorFile));
+  EXPECT_FALSE(loadTeachGroundTruth(d.string()).sensor);
+  t.sensor = r;
+  saveTeachGroundTruth(t, d.string());
+  ASSERT_TRUE(fs::exists(d / kTeachSensorFile));
+  const TeachGroundTruth b = loadTeachGroundTruth(d.string());
+  ASSERT_TRUE(b.sensor);
+  expectSameRecord(*b.sensor, r);
+  EXPECT_EQ(b.key_images.size(), 1u);
+
+  TeachSensorRecord bad = r;
+  bad.vignetting.strength = 2.0;
+  EXPECT_THROW(saveTeachSensorRecord(bad, f.string()), InputError);
+}
+
+// A bad value in the record names the file, the field and the value.
+TEST(TeachSensorRecord, BadValuesNameFileFieldAndValue) {
+  const fs::path f = scratch("bad_sensor.yaml");
+  saveTeachSensorRecord(realisticRecord(), f.string());
+  std::string good;
+  {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    good = ss.str();
+  }
+  struct Case {
+    std::string from, to;  ///< replace the line(s) beginning with `from` by `to`
+    std::string field, value;
+  };
+  const std::vector<Case> cases = {
+      {"  strength: 0.45", "  strength: .nan", "vignetting.strength", "nan"},
+      {"  strength: 0.45", "  strength: 1.5", "vignetting.strength", "1.5"},
+      {"  strength: 0.45", "  strength: strong", "vignetting.strength", "strong"},
+      {"  strength: 0.45", "  strength: [0.4]", "vignetting.strength", "expected a number"},
+      {"  strength: 0.45", "", "vignetting.strength", "missing"},
+      {"vignetting:\n  enabled: true", "vignetting:\n  enabled: 3", "vignetting.enabled", "3"},
+      {"  rim_field_angle: 0.4", "  rim_field_angle: -.inf", "vignetting.rim_field_angle", "-inf"},
+      {"  conversion_gain: 16", "  conversion_gain: 0", "sensor_noise.conversion_gain", "0"},
+      {"  read_sigma: 1.25", "  read_sigma: -1", "sensor_noise.read_sigma", "-1"},
+      {"  target: 105.5", "  target: 300", "auto_exposure.target", "300"},
+      {"  max_gain: 8", "  max_gain: 0.2", "auto_exposure.max_gain", "0.2"},
+      // Each value valid alone, not together: the block is named.
+      {"  min_gain: 0.25\n  max_gain", "  min_gain: 6\n  max_gain: 5", "auto_exposure", "max_gain = 5"},
+      {"noise_sigma: 0", "noise_sigma: -2", "noise_sigma", "-2"},
+      {"noise_sigma: 0", "noise_sigma: 0\nlens: 1", "lens", "unknown field"},
+      {"  read_sigma: 1.25", "  read_sigma: 1.25\n  gain: 2", "sensor_noise.gain", "unknown field"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::size_t at = good.find("\n" + c.from);
+    ASSERT_NE(at, std::string::npos) << c.from << " not in\n" << good;
+    const std::size_t end = good.find('\n', at + 1 + c.from.size());
+    std::string text = good;
+    text.replace(at + 1, end - at, c.to.empty() ? "" : c.to + "\n");
+    std::ofstream(f, std::ios::trunc) << text;
+    try {
+      loadTeachSensorRecord(f.string());
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.file(), f.string());
+      EXPECT_EQ(e.field(), c.field) << what;
+      EXPECT_NE(what.find(f.string()), std::string::npos) << what;
+      EXPECT_NE(what.find(c.value), std::string::npos) << what;
+    }
+  }
+  // In a ground-truth directory, the same error.
+  const fs::path d = scratch("gt_bad_sensor");
+  TeachGroundTruth t;
+  t.key_images[0] = {0, 0, 0, 0.0, {0, 0, 0}};
+  saveTeachGroundTruth(t, d.string());
+  std::ofstream(d / kTeachSensorFile) << "vignetting: 1\n";
+  EXPECT_THROW(loadTeachGroundTruth(d.string()), InputError);
+}
+
+// A simulated teach records the sensor it rendered with in its ground truth.
+TEST(TeachSensorRecord, SimulatedTeachRecordsItsSensor) {
+  const World world = loadWorld("default");
+  SimTeachConfig cfg;
+  cfg.world = &world;
+  cfg.rig = loadCameraRig("perspective");
+  cfg.paths = {TaughtPath{"P0", {{2.0, 1.3}, {2.5, 1.3}}}};
+  cfg.simulator.camera_rate = 5.0;
+  cfg.simulator.effects.setSensorModel(SensorModel::kRealistic);
+  cfg.simulator.effects.vignetting.strength = 0.35;
+  const SimTeachResult res = runSimTeach(cfg);
+  ASSERT_TRUE(res.truth.sensor);
+  expectSameRecord(*res.truth.sensor, TeachSensorRecord::of(cfg.simulator.effects));
+  EXPECT_TRUE(res.truth.sensor->vignetting.enabled);
+  cfg.simulator.effects = ImageEffects{};
+  const SimTeachResult ideal = runSimTeach(cfg);
+  ASSERT_TRUE(ideal.truth.sensor);
+  EXPECT_FALSE(ideal.truth.sensor->vignetting.enabled);
 }

@@ -147,6 +147,8 @@ void checkSafety(const std::string& out, int n, const std::vector<int>& indices 
     const std::string sensor = r.at("sensor");
     EXPECT_TRUE(sensor == "realistic" || sensor == "ideal") << sensor;
     if (sensor == "realistic") {
+      EXPECT_GE(num(r, "vignetting_strength"), 0.0);  // the teach's lens (docs/design.md §7.1)
+      EXPECT_LE(num(r, "vignetting_strength"), 1.0);
       EXPECT_GE(num(r, "exposure_gain_min"), 0.25);
       EXPECT_LE(num(r, "exposure_gain_max"), 8.0);
       EXPECT_EQ(num(r, "noise_sigma"), 0.0);
@@ -217,6 +219,58 @@ TEST(Trials, BadInputsExitWith2AndLeaveTheOutput) {
     EXPECT_TRUE(fs::exists(out + "/keep.txt")) << args;
     EXPECT_FALSE(fs::exists(out + "/trials.csv")) << args;
   }
+  // A bad value in the teach's sensor record: exit 2, the file, field and value named.
+  const std::string gt = kWork + "/bad_sensor_gt";
+  fs::remove_all(gt);
+  fs::copy(memory + "_groundtruth", gt, fs::copy_options::recursive);
+  std::ofstream(gt + "/sensor.yaml", std::ios::trunc)
+      << "vignetting: {enabled: true, strength: .nan, rim_field_angle: 0.5}\n"
+         "sensor_noise: {enabled: true, read_sigma: 1.5, conversion_gain: 16}\n"
+         "auto_exposure: {enabled: true, target: 110, time_constant: 0.5, min_gain: 0.25, max_gain: 8}\n"
+         "noise_sigma: 0\n";
+  EXPECT_EQ(trials("--memory " + quote(memory) + " --groundtruth " + quote(gt), out), 2);
+  EXPECT_FALSE(fs::exists(out + "/trials.csv"));
+  std::ifstream in(out + ".stderr");
+  std::stringstream err;
+  err << in.rdbuf();
+  for (const std::string& part : {gt + "/sensor.yaml", std::string("'vignetting.strength'"), std::string("nan")})
+    EXPECT_NE(err.str().find(part), std::string::npos) << part << " not in: " << err.str();
+}
+
+// The lens of the trials is the teach's (docs/design.md §7.1): none on the
+// fixture's memory, taught with the ideal sensor (a note says so), the
+// recorded one when the record has a lens; the other draws are the same.
+TEST(Trials, LensFromTheTeachRecord) {
+  const std::string memory = kClDir + "/memory_perspective";
+  ASSERT_TRUE(fs::exists(memory + "_groundtruth/sensor.yaml")) << "the fixture's teach records its sensor";
+  const std::string args = "--memory " + quote(memory) + " --trials 1 --seed 7 --max-route-keys 10";
+  const std::string plain = kWork + "/lens_none", lens = kWork + "/lens_teach";
+  ASSERT_EQ(trials(args, plain), 0);
+  {
+    std::ifstream in(plain + ".stderr");
+    std::stringstream err;
+    err << in.rdbuf();
+    EXPECT_NE(err.str().find("note: the memory was taught with the ideal sensor"), std::string::npos) << err.str();
+  }
+  // The same ground truth, its record saying the teach's lens left 50 % of the falloff.
+  const std::string gt = kWork + "/lens_gt";
+  fs::remove_all(gt);
+  fs::copy(memory + "_groundtruth", gt, fs::copy_options::recursive);
+  std::ofstream(gt + "/sensor.yaml", std::ios::trunc)
+      << "vignetting: {enabled: true, strength: 0.5, rim_field_angle: 0.5}\n"
+         "sensor_noise: {enabled: true, read_sigma: 1.5, conversion_gain: 16}\n"
+         "auto_exposure: {enabled: true, target: 110, time_constant: 0.5, min_gain: 0.25, max_gain: 8}\n"
+         "noise_sigma: 0\n";
+  ASSERT_EQ(trials(args + " --groundtruth " + quote(gt), lens), 0);
+  const Csv a = readCsv(plain + "/trials.csv"), b = readCsv(lens + "/trials.csv");
+  ASSERT_EQ(a.rows.size(), 1u);
+  ASSERT_EQ(b.rows.size(), 1u);
+  EXPECT_EQ(num(a.rows[0], "vignetting_strength"), 0.0);
+  EXPECT_EQ(num(b.rows[0], "vignetting_strength"), 0.5);
+  EXPECT_EQ(readJson(lens + "/summary.json").value("vignetting_strength", -1.0), 0.5);
+  for (const char* col : {"anchor_key", "goal_key", "start_x_m", "focal_scale", "gain", "read_sigma",
+                          "conversion_gain_e_per_level", "auto_exposure_target", "wheel_slip_m_s_per_n"})
+    EXPECT_EQ(a.rows[0].at(col), b.rows[0].at(col)) << col;
 }
 
 // A crash is reported, not hidden: a fatal signal prints the app's name, the

@@ -5,11 +5,13 @@
 /// Only the evaluation reads these files; navigation never does.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include "vmnav/eval/teach_sensor_record.h"
 #include "vmnav/sim/pose2d.h"
 
 namespace vmnav {
@@ -34,18 +36,23 @@ struct KeyImageTruth {
   Pose2D wPr;              ///< robot pose (m, rad)
 };
 
-/// Ground truth of a teach session: every path's dense robot trajectory and the
-/// pose of every key image.
+/// Ground truth of a teach session: every path's dense robot trajectory, the
+/// pose of every key image, and the camera sensor it was taught with.
 struct TeachGroundTruth {
   std::map<int, std::vector<StampedPose>> trajectories;  ///< path id -> robot trajectory
   std::map<int, KeyImageTruth> key_images;               ///< key id -> true pose
   std::string world;                                     ///< world file used
+  /// The simulated teach's camera sensor (docs/design.md §7.1); empty for a
+  /// ground truth written before the record existed.
+  std::optional<TeachSensorRecord> sensor;
 };
 
-/// Writes `dir/keyimages.csv`, `dir/keyimages.tum` and `dir/taught_path_<id>.tum`
+/// Writes `dir/keyimages.csv`, `dir/keyimages.tum`, `dir/taught_path_<id>.tum`
+/// and, when `truth.sensor` is set, `dir/sensor.yaml` (kTeachSensorFile)
 /// (written beside, then renamed).
 void saveTeachGroundTruth(const TeachGroundTruth& truth, const std::string& dir);
-/// Reads what saveTeachGroundTruth() wrote; throws InputError on bad files.
+/// Reads what saveTeachGroundTruth() wrote (`sensor` from `dir/sensor.yaml` when
+/// that file exists); throws InputError on bad files.
 TeachGroundTruth loadTeachGroundTruth(const std::string& dir);
 
 /// The ground-truth directory that goes with a memory directory: `<memory>_groundtruth`.

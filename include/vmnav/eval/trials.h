@@ -36,7 +36,8 @@ struct UniformRange {
 /// What each trial draws, and from where. Defaults: the ranges of the randomized
 /// trials of the issue (±0.3 m, ±15 deg, focal ±5 %, principal point ±5 px,
 /// xi ±10 %, gain 0.6-1.4, 5 % dropped frames), and the realistic sensor model
-/// (docs/design.md §7.1: vignetting, shot and read noise, auto-exposure).
+/// (docs/design.md §7.1: the teach's vignetting, shot and read noise,
+/// auto-exposure).
 struct TrialRanges {
   double max_lateral_offset = 0.3;  ///< start offset across the anchor key image's heading, in ±this (m)
   double max_heading_offset = 0.2617993877991494;  ///< start heading offset in ±this (rad), 15 deg
@@ -56,14 +57,16 @@ struct TrialRanges {
   double max_odometry_wheel_asymmetry = 0.005;  ///< left/right radius difference, ±this (relative)
   double max_odometry_track_error = 0.03;   ///< odometry axle track error, ±this (relative)
   UniformRange wheel_slip{0.0, 0.003};      ///< force-dependent wheel slip (m/s per N)
-  /// The camera's sensor model. kRealistic: vignetting, shot and read noise and
-  /// auto-exposure (ImageEffects' options, with the three ranges below drawn);
-  /// the drawn `noise_sigma` is then the read noise's std and no constant noise
-  /// is added. kIdeal: none of them, `noise_sigma` the constant Gaussian noise.
-  /// The sensor ranges are drawn in every trial, last, so that the other draws
-  /// are the same with either model.
+  /// The camera's sensor model (docs/design.md §7.1). kRealistic: the teach's
+  /// lens (its vignetting, from TeachGroundTruth::sensor; none when the memory
+  /// was taught with the ideal sensor or has no record), and per trial what
+  /// changes between runs: shot and read noise (the drawn `noise_sigma` is then
+  /// the read noise's std, and no constant noise is added; `conversion_gain`
+  /// drawn) and the auto-exposure (`auto_exposure_target` drawn, with the scene
+  /// brightness `gain`). kIdeal: none of them, `noise_sigma` the constant
+  /// Gaussian noise. The sensor ranges are drawn in every trial, last, so that
+  /// the other draws are the same with either model and with any lens.
   SensorModel sensor = SensorModel::kRealistic;
-  UniformRange vignetting_strength{0.3, 0.9};     ///< VignettingOptions::strength (dimensionless)
   UniformRange conversion_gain{8.0, 32.0};        ///< SensorNoiseOptions::conversion_gain (e-/gray level)
   UniformRange auto_exposure_target{100.0, 120.0};  ///< AutoExposureOptions::target (gray levels)
   /// Prefer a goal on another visual path than the start's (the mission crosses paths).
@@ -93,7 +96,8 @@ struct TrialDraw {
   double dv_px = 0.0;         ///< navigator's v0 = true + this (px)
   double xi_scale = 1.0;      ///< navigator's xi = true x this
   /// Gain, surface variation, noise, drops, occluder, and the sensor model
-  /// (vignetting, sensor_noise, auto_exposure: enabled in a realistic trial).
+  /// (sensor_noise, auto_exposure: enabled in a realistic trial; vignetting:
+  /// the teach's lens in a realistic trial, disabled otherwise).
   ImageEffects effects;
   bool has_occluder = false;  ///< effects.occluders holds one occluder
   double odometry_radius_error_left = 0.0;   ///< RobotOptions field of the same name
@@ -111,7 +115,7 @@ std::uint64_t trialSeed(std::uint64_t seed, int index);
 /// route from the anchor (another path first when `prefer_other_path`);
 /// calibration error (xi only when `rig` is catadioptric); image and odometry
 /// effects; the sensor model's values (applied when `ranges.sensor` is
-/// kRealistic). Throws InputError when the memory or the truth cannot give a trial
+/// kRealistic, with the vignetting of `truth.sensor`: the teach's lens). Throws InputError when the memory or the truth cannot give a trial
 /// (no key image with a true pose, no reachable goal).
 TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const TeachGroundTruth& truth,
                     const CameraRig& rig, std::uint64_t seed, int index);

@@ -46,6 +46,9 @@ struct TrialsSummary {
   int jobs = 0;             ///< threads used
   bool pipelined = false;   ///< missions simulated with one frame of command latency
   std::string sensor;       ///< the camera's sensor model: "ideal" or "realistic"
+  /// The lens's vignetting strength in the trials, the teach's (dimensionless;
+  /// 0: no vignetting).
+  double vignetting_strength = 0.0;
   std::string camera;       ///< the camera's name
   std::string method;       ///< the navigation method (e.g. "vmnav", "paper", "vmnav-gates")
   double wall_time_s = 0.0; ///< whole run (s)
