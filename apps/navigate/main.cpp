@@ -149,8 +149,8 @@ int run(int argc, char** argv) {
   cli.add_option("--noise", a.noise, "simulated constant sensor noise std (gray levels)")->capture_default_str();
   cli.add_option("--sensor", a.sensor,
                  "simulated camera sensor (docs/design.md §7.1): ideal, or realistic (the default lens's "
-                 "vignetting, shot and read noise, auto-exposure), the same as the memory's vmnav-teach --sensor: "
-                 "the lens is the camera's, the same at teach and repeat")
+                 "vignetting, shot and read noise, auto-exposure); pass the one the memory was taught with (the lens "
+                 "is the camera's, the same at teach and repeat)")
       ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
