@@ -20,7 +20,7 @@ out="${2:?usage: scripts/ablation.sh MEMORY OUT [TRIALS] [SEED] [ROWS]}"
 trials="${3:-20}"
 seed="${4:-2}"
 jobs="${VMNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
-additions="taught_arc longitudinal_switch floor planes gates dead_reckoning progress_check goal_checks in_place_turn goal_profile blocked route_start skip_target regain_view"
+additions="taught_arc longitudinal_switch floor planes gates dead_reckoning progress_check goal_checks in_place_turn goal_profile blocked route_start skip_target regain_view start_heading"
 rows="${5:-}"
 if [ -z "$rows" ]; then
   rows="paper vmnav"

@@ -175,6 +175,7 @@ std::vector<LocalizationCandidate> Localizer::rank(const cv::Mat& qd) const {
     c.key_id = keys[ix.slots[row]].id;
     c.global_score = sim.score;
     c.heading = ix.panoramic ? ix.heading_sign * sim.shift : 0.0;
+    c.heading_measured = ix.panoramic && ix.heading_sign != 0.0;
     if (c.heading > M_PI) c.heading -= 2 * M_PI;
     if (c.heading <= -M_PI) c.heading += 2 * M_PI;
     out.push_back(c);

@@ -35,23 +35,37 @@ double EstimateGate::jumpTolerance(const GateContext& context) const {
 
 GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext& context) {
   GateDecision d;
+  const double jump = jumpTolerance(context);
+  // A rejected estimate counts towards overriding the gates only with the
+  // others of its family, those whose offset from the reference agrees with
+  // its own: a wrong plane or decomposition is rarely consistent from frame
+  // to frame, a genuine change of the state (or a drifted prediction) is.
+  auto rejects = [&](const PlanarState& reference, const char* why) {
+    if (rejected_.add(estimate, reference, jump, options_.max_heading_jump, context.may_override)) {
+      d.overridden = true;
+      d.decided_by = "gate_override";
+      return false;
+    }
+    d.accepted = false;
+    d.reason = why;
+    return true;
+  };
+  const bool predicted = options_.enabled && context.prediction && context.prediction_gate;
+  // No last estimate and no prediction, but the heading measured by the
+  // localizer (docs/design.md §2.10.15, departure `start_heading`, which gives
+  // it whether or not the other gates are on): the first estimates must agree
+  // with it.
+  if (!has_last_ && !predicted && context.heading_prior) {
+    d.decided_by = "gate";
+    const PlanarState reference{estimate.s, estimate.y, *context.heading_prior};
+    if (std::abs(wrapAngle(estimate.theta - reference.theta)) > context.heading_prior_gap &&
+        rejects(reference, "disagrees with the localizer's heading"))
+      return d;
+    accept(estimate);
+    return d;
+  }
   if (options_.enabled) {
     d.decided_by = "gate";
-    const double jump = jumpTolerance(context);
-    // A rejected estimate counts towards overriding the gates only with the
-    // others of its family, those whose offset from the reference agrees with
-    // its own: a wrong plane or decomposition is rarely consistent from frame
-    // to frame, a genuine change of the state (or a drifted prediction) is.
-    auto rejects = [&](const PlanarState& reference, const char* why) {
-      if (rejected_.add(estimate, reference, jump, options_.max_heading_jump, context.may_override)) {
-        d.overridden = true;
-        d.decided_by = "gate_override";
-        return false;
-      }
-      d.accepted = false;
-      d.reason = why;
-      return true;
-    };
     // Between two frames (1/30 s) the state changes by millimetres: a jump from
     // the last estimate, carried by the odometry since, is a wrong plane or a bad
     // decomposition.
@@ -63,7 +77,7 @@ GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext&
     // On a new target the first estimates must agree with the state predicted
     // from the previous target and the taught odometry (a wrong plane or scale
     // would otherwise pass the target, or several, in one frame).
-    if (!has_last_ && context.prediction && context.prediction_gate) {
+    if (!has_last_ && predicted) {
       const PlanarState& p = *context.prediction;
       const bool off = std::abs(estimate.s - p.s) > options_.max_prediction_gap ||
                        std::abs(estimate.y - p.y) > options_.max_prediction_gap ||
@@ -73,7 +87,7 @@ GateDecision EstimateGate::check(const PlanarState& estimate, const GateContext&
     }
     // Nothing to compare with (docs/design.md §2.10.3, measure or defer): the
     // gates cannot tell a wrong estimate from a right one and defer to it.
-    if (!has_last_ && !(context.prediction && context.prediction_gate)) {
+    if (!has_last_ && !predicted) {
       d.deferred = true;
       d.decided_by = "gate_deferred";
       d.reason = context.prediction ? "no prior: the prediction gate is off for this law"

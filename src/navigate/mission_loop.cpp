@@ -24,6 +24,7 @@ std::string toString(NavigationPhase phase) {
     case NavigationPhase::kAligning: return "aligning";
     case NavigationPhase::kRetreating: return "retreating";
     case NavigationPhase::kRegaining: return "regaining";
+    case NavigationPhase::kTurning: return "turning";
     case NavigationPhase::kRelocalizing: return "relocalizing";
     case NavigationPhase::kGoalReached: return "goal_reached";
     case NavigationPhase::kFailed: return "failed";

@@ -23,6 +23,14 @@ std::unique_ptr<SteeringLaw> makeRouteLaw(const NavigatorOptions& o) {
   return std::make_unique<ChainedFormLaw>(o.control);
 }
 
+// The turn onto the start key image's heading: the goal's in-place turn law,
+// ending at the start heading's tolerance.
+InPlaceTurnOptions startTurnOptions(const NavigatorOptions& o) {
+  InPlaceTurnOptions t = o.align;
+  t.tolerance = std::min(o.start_heading.turn_tolerance, 0.49);
+  return t;
+}
+
 ChainedFormControllerOptions withConvergence(ChainedFormControllerOptions c, double l) {
   c.convergence_distance = l;
   return c;
@@ -57,6 +65,8 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
       law(makeRouteLaw(o)),
       retreat(withConvergence(o.control, o.goal.retreat_convergence_distance), o.goal.retreat_distance),
       turn(o.align),
+      start_heading(o.start_heading),
+      start_turn(startTurnOptions(o)),
       regain(o.regain) {
   source = s ? std::move(s) : makeSource(o, r.camera);
   localizer = std::make_unique<Localizer>(m, o.localizer);
@@ -149,12 +159,19 @@ void Navigator::Impl::stopWith(StopReason reason, NavigationStepReport& report, 
 bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry, NavigationStepReport& report) {
   report.command = stopCommand();
   if (lost_since < 0) lost_since = frame.timestamp;
-  if (!report.dropped_frame && localizeAndPlan(frame.image, report)) {
+  if (!report.dropped_frame && localizeAndPlan(frame.image, odometry, report)) {
     if (phase == NavigationPhase::kRelocalizing) report.event = "replanned: " + report.event;
     phase = NavigationPhase::kFollowing;
     lost_since = -1;
     last_estimate_time = frame.timestamp;
     follower.startTravel(odometry);
+    if (start_heading.needsTurn(odometry)) {
+      phase = NavigationPhase::kTurning;
+      turn_start = frame.timestamp;
+      appendEvent(report, "turning in place onto key image " + std::to_string(follower.targetKey()) +
+                              "'s heading (the localizer's: " + formatValue(start_heading.carried(odometry)) +
+                              " rad)");
+    }
     return true;
   }
   if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout) {
@@ -171,7 +188,8 @@ bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry,
   return false;
 }
 
-bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, NavigationStepReport& report) {
+bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, const Odometry& odometry,
+                                      NavigationStepReport& report) {
   const LocalizationResult loc = localizer->localize(image);
   if (!loc.found) {
     report.event = "localization: no key image found";
@@ -195,6 +213,8 @@ bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, NavigationStepReport
   report.event = os.str();
   report.route_planned = true;
   setTarget(0);
+  for (const LocalizationCandidate& c : loc.candidates)
+    if (c.key_id == follower.targetKey() && c.heading_measured) start_heading.measured(c.heading, odometry);
   localized_on_goal = follower.finalTarget();
   goal_estimate_fresh = false;
   law->reset();
@@ -221,6 +241,10 @@ void Navigator::Impl::followStep(const Frame& frame, const Odometry& odometry, d
   odometry_now = odometry;
   if (phase == NavigationPhase::kRegaining) {
     regainStep(frame, odometry, dt, report);
+    return;
+  }
+  if (phase == NavigationPhase::kTurning) {
+    turnStep(frame, odometry, dt, report);
     return;
   }
   if (report.dropped_frame) {
@@ -382,6 +406,36 @@ void Navigator::Impl::noEstimateStep(const cv::Mat& image, NavigationStepReport&
   // (docs/design.md §2.10.14).
   if (startRegain(report)) return;
   relocalizeOrGiveUp(image, report);
+}
+
+void Navigator::Impl::turnStep(const Frame& frame, const Odometry& odometry, double dt,
+                               NavigationStepReport& report) {
+  report.target_key = follower.targetKey();
+  report.route_position = follower.position();
+  report.command = stopCommand();
+  const double theta = start_heading.carried(odometry);
+  if (std::abs(theta) <= options.start_heading.turn_tolerance) {
+    // Turned: law (4) and the gates take over, the first estimates checked
+    // against this heading (docs/design.md §2.10.15).
+    phase = NavigationPhase::kFollowing;
+    last_estimate_time = frame.timestamp;
+    follower.startTravel(odometry);
+    law->reset();
+    report.event = "turned onto key image " + std::to_string(follower.targetKey()) + "'s heading (" +
+                   formatValue(theta) + " rad left)";
+  } else if (frame.timestamp - turn_start > options.start_heading.turn_timeout) {
+    start_heading.clear();
+    relocalizeOrGiveUp(frame.image, report);
+    appendEvent(report, "the turn onto the start key image's heading timed out");
+  } else {
+    SteeringInput in;
+    in.state.theta = theta;
+    in.dt = dt;
+    report.command = start_turn.steer(in).command;
+    last_estimate_time = frame.timestamp;  // a manoeuvre, not a loss
+    if (report.event.empty()) report.event = "turning onto the start key image's heading";
+  }
+  last_command = report.command;
 }
 
 void Navigator::Impl::relocalizeOrGiveUp(const cv::Mat& image, NavigationStepReport& report) {

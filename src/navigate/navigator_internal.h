@@ -63,7 +63,13 @@ struct Navigator::Impl {
   /// the limit cannot tell the robot is lost and defers to that estimate (the
   /// goal decision is taken on it); true when it did.
   bool deferToGoalEstimate(const cv::Mat& image, const std::string& limit, NavigationStepReport& report);
-  bool localizeAndPlan(const cv::Mat& image, NavigationStepReport& report);
+  /// Localizes `image` and plans the route from the start it chooses; the
+  /// localizer's heading of the start key image, if measured, is kept with
+  /// `odometry` (start_heading.h).
+  bool localizeAndPlan(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report);
+  /// One frame of the turn onto the start key image's heading (departure
+  /// `start_heading`): in place, on the localizer's heading carried by odometry.
+  void turnStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
   void setTarget(int position);
   /// Tracks the target in `image` and estimates the state; true when accepted.
   bool measure(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report);
@@ -119,6 +125,8 @@ struct Navigator::Impl {
   std::unique_ptr<SteeringLaw> law;  // along the route and on the approach of the goal
   RetreatLaw retreat;                // backing up from the goal
   InPlaceTurn turn;                  // on the goal
+  StartHeading start_heading;        // the localizer's heading of the start key image
+  InPlaceTurn start_turn;            // onto the start key image's heading
   RegainView regain;                 // lost on or near the goal
 
   // --- the mission ---
@@ -131,6 +139,7 @@ struct Navigator::Impl {
   double last_estimate_time = -1.0;  // (s) last frame steered on an estimate (or a prediction)
   double lost_since = -1.0;          // (s) start of the current (re)localization
   double align_start = 0.0;          // (s) start of the in-place turn
+  double turn_start = 0.0;           // (s) start of the turn onto the start key image's heading
   VelocityCommand last_command;
   double target_convergence = 0.0;   // L of the route law on the target (m)
   std::vector<bool> floor_mask;      // the target's key features on the floor, for guided matching

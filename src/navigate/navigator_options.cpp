@@ -36,6 +36,7 @@ constexpr AdditionName kAdditionNames[] = {
     {Addition::kInPlaceTurn, "in_place_turn"},  {Addition::kGoalProfile, "goal_profile"},
     {Addition::kBlocked, "blocked"},            {Addition::kRouteStart, "route_start"},
     {Addition::kSkipTarget, "skip_target"},     {Addition::kRegainView, "regain_view"},
+    {Addition::kStartHeading, "start_heading"},
 };
 }  // namespace
 
@@ -90,6 +91,7 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
     case Addition::kRouteStart: o.route_start.enabled = from.route_start.enabled; break;
     case Addition::kSkipTarget: o.skip_unusable_target = from.skip_unusable_target; break;
     case Addition::kRegainView: o.regain.enabled = from.regain.enabled; break;
+    case Addition::kStartHeading: o.start_heading.enabled = from.start_heading.enabled; break;
   }
 }
 
@@ -120,6 +122,7 @@ NavigatorOptions NavigatorOptions::paper() {
   o.route_start.enabled = false;                   // the route from the localizer's answer
   o.skip_unusable_target = false;
   o.regain.enabled = false;                        // lost on the goal: stop and relocalize
+  o.start_heading.enabled = false;                 // the localizer's heading is not used
   return o;
 }
 
@@ -154,6 +157,7 @@ void NavigatorOptions::validate() const {
   e.nested("pattern", pattern);
   e.nested("localizer", localizer);
   e.nested("route_start", route_start);
+  e.nested("start_heading", start_heading);
   e.nested("route", route);
   e.nested("gates", gates);
   e.nested("dead_reckoning", dead_reckoning);

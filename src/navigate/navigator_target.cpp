@@ -10,6 +10,7 @@ namespace vmnav {
 
 void Navigator::Impl::setTarget(int position) {
   follower.setTarget(position);
+  start_heading.clear();  // measured on the route's start key image only: localizeAndPlan()
   const KeyImage& key = memory.keyImage(follower.targetKey());
   TrackingTarget target;
   target.key_id = key.id;
@@ -65,12 +66,20 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   // A family that puts the robot on the target before the wheels could have got
   // there is a consistent wrong plane, not a genuine change: it never overrides.
   context.may_override = !(est.state.s > -follower.switchDistance() && follower.tooEarlyTravel(odometry) >= 0);
+  // The localizer's heading, until an estimate on the start key image passes
+  // (docs/design.md §2.10.15).
+  const double heading_prior = start_heading.valid() ? start_heading.carried(odometry) : 0.0;
+  if (start_heading.valid() && !prediction) {
+    context.heading_prior = &heading_prior;
+    context.heading_prior_gap = options.start_heading.max_gap;
+  }
   const GateDecision decision = gate.check(est.state, context);
   appendDecision(report, decision.decided_by);
   if (!decision.accepted) {
     appendEvent(report, "estimate rejected (" + decision.reason + ")");
     return false;
   }
+  start_heading.clear();
   report.inliers = est.inliers;
   for (std::size_t i : est.inlier_indices) {
     report.cur_points.push_back(corr.pairs.cur_px[i]);

@@ -1,5 +1,7 @@
 #include "vmnav/sim/keyboard_driver.h"
 
+#include "core/option_errors_internal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -18,15 +20,13 @@ bool isRight(int k) { return k == 65363 || k == 0x270000 || k == 83; }
 }  // namespace
 
 void KeyboardDriver::Options::validate() const {
-  std::string bad;
-  auto check = [&](const char* n, double v) {
-    if (!(v > 0) || !std::isfinite(v)) bad += (bad.empty() ? "" : "; ") + std::string(n) + " = " + formatValue(v);
-  };
-  check("speed_step", speed_step);
-  check("max_speed", max_speed);
-  check("curvature_step", curvature_step);
-  check("max_curvature", max_curvature);
-  if (!bad.empty()) throw InputError(std::string("KeyboardDriver::Options: ") + bad);  // options: no file, every bad field named
+  internal::OptionErrors e("KeyboardDriver::Options");
+  auto check = [&](const char* n, double v, const char* unit) { e.require(v > 0 && std::isfinite(v), n, v, unit); };
+  check("speed_step", speed_step, "> 0 m/s");
+  check("max_speed", max_speed, "> 0 m/s");
+  check("curvature_step", curvature_step, "> 0 1/m");
+  check("max_curvature", max_curvature, "> 0 1/m");
+  e.throwIfAny();
 }
 
 KeyboardDriver::KeyboardDriver() : KeyboardDriver(Options()) {}

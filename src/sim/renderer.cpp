@@ -1,5 +1,7 @@
 #include "vmnav/sim/renderer.h"
 
+#include "core/option_errors_internal.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -61,16 +63,18 @@ std::array<double, 16> columnMajor(const vpHomogeneousMatrix& M) {
 }  // namespace
 
 void RendererOptions::validate() const {
-  std::string bad;
-  auto add = [&](const std::string& f, double v) { bad += (bad.empty() ? "" : "; ") + f + " = " + formatValue(v); };
-  if (!(near_clip > 0 && std::isfinite(near_clip))) add("near_clip", near_clip);
-  if (!(far_clip > near_clip && std::isfinite(far_clip))) add("far_clip", far_clip);
-  if (cube_face_size != 0 && (cube_face_size < 16 || cube_face_size > 4096)) add("cube_face_size", cube_face_size);
-  if (!(cube_resolution_scale > 0.1 && cube_resolution_scale <= 4)) add("cube_resolution_scale", cube_resolution_scale);
-  if (anisotropy < 1 || anisotropy > 16) add("anisotropy", anisotropy);
-  if (!(lighting_cell >= 0.05 && lighting_cell <= 10)) add("lighting_cell", lighting_cell);
-  if (!(surface_gain_sigma >= 0 && surface_gain_sigma < 1)) add("surface_gain_sigma", surface_gain_sigma);
-  if (!bad.empty()) throw InputError(std::string("RendererOptions: ") + bad);  // options: no file, every bad field named
+  internal::OptionErrors e("RendererOptions");
+  e.require(near_clip > 0 && std::isfinite(near_clip), "near_clip", near_clip, "> 0 m");
+  e.require(far_clip > near_clip && std::isfinite(far_clip), "far_clip", far_clip, "> near_clip m");
+  e.require(cube_face_size == 0 || (cube_face_size >= 16 && cube_face_size <= 4096), "cube_face_size",
+            cube_face_size, "0 (automatic) or in [16, 4096] px");
+  e.require(cube_resolution_scale > 0.1 && cube_resolution_scale <= 4, "cube_resolution_scale",
+            cube_resolution_scale, "in (0.1, 4]");
+  e.require(anisotropy >= 1 && anisotropy <= 16, "anisotropy", anisotropy, "in [1, 16]");
+  e.require(lighting_cell >= 0.05 && lighting_cell <= 10, "lighting_cell", lighting_cell, "in [0.05, 10] m");
+  e.require(surface_gain_sigma >= 0 && surface_gain_sigma < 1, "surface_gain_sigma", surface_gain_sigma,
+            "in [0, 1)");
+  e.throwIfAny();
 }
 
 

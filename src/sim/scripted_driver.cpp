@@ -1,5 +1,7 @@
 #include "vmnav/sim/scripted_driver.h"
 
+#include "core/option_errors_internal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -9,23 +11,23 @@
 namespace vmnav {
 
 void ScriptedDriver::Options::validate() const {
-  std::string bad;
-  auto check = [&](const char* name, double v, bool ok) {
-    if (!ok || !std::isfinite(v)) bad += (bad.empty() ? "" : "; ") + std::string(name) + " = " + formatValue(v);
+  internal::OptionErrors e("ScriptedDriver::Options");
+  auto check = [&](const char* name, double v, bool ok, const char* requirement) {
+    e.require(ok && std::isfinite(v), name, v, requirement);
   };
-  check("speed", speed, speed > 0 && speed <= 2);
-  check("max_curvature", max_curvature, max_curvature > 0);
-  check("max_accel", max_accel, max_accel > 0);
-  check("lookahead", lookahead, lookahead >= 0 && lookahead <= 2);
-  check("lateral_gain", lateral_gain, lateral_gain >= 0);
-  check("heading_gain", heading_gain, heading_gain >= 0);
-  check("stop_distance", stop_distance, stop_distance >= 0);
-  check("min_speed", min_speed, min_speed > 0 && min_speed <= speed);
-  check("end_tolerance", end_tolerance, end_tolerance > 0);
-  check("steering_noise", steering_noise, steering_noise >= 0);
-  check("noise_time_constant", noise_time_constant, noise_time_constant > 0);
-  check("sample_spacing", sample_spacing, sample_spacing > 0 && sample_spacing <= 0.2);
-  if (!bad.empty()) throw InputError(std::string("ScriptedDriver::Options: ") + bad);  // options: no file, every bad field named
+  check("speed", speed, speed > 0 && speed <= 2, "in (0, 2] m/s");
+  check("max_curvature", max_curvature, max_curvature > 0, "> 0 1/m");
+  check("max_accel", max_accel, max_accel > 0, "> 0 m/s^2");
+  check("lookahead", lookahead, lookahead >= 0 && lookahead <= 2, "in [0, 2] m");
+  check("lateral_gain", lateral_gain, lateral_gain >= 0, ">= 0");
+  check("heading_gain", heading_gain, heading_gain >= 0, ">= 0");
+  check("stop_distance", stop_distance, stop_distance >= 0, ">= 0 m");
+  check("min_speed", min_speed, min_speed > 0 && min_speed <= speed, "in (0, speed] m/s");
+  check("end_tolerance", end_tolerance, end_tolerance > 0, "> 0 m");
+  check("steering_noise", steering_noise, steering_noise >= 0, ">= 0");
+  check("noise_time_constant", noise_time_constant, noise_time_constant > 0, "> 0 s");
+  check("sample_spacing", sample_spacing, sample_spacing > 0 && sample_spacing <= 0.2, "in (0, 0.2] m");
+  e.throwIfAny();
 }
 
 ScriptedDriver::ScriptedDriver(const TaughtPath& path) : ScriptedDriver(path, Options()) {}

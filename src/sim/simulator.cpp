@@ -1,5 +1,7 @@
 #include "vmnav/sim/simulator.h"
 
+#include "core/option_errors_internal.h"
+
 #include <cmath>
 #include <deque>
 #include <string>
@@ -31,14 +33,15 @@ double gaussian(std::uint64_t key) {
 }  // namespace
 
 void Simulator::Options::validate() const {
-  std::string bad;
-  if (!(physics_step > 0 && physics_step <= 0.01)) bad += "physics_step = " + formatValue(physics_step);
-  if (!(camera_rate > 0 && camera_rate <= 1000 && std::isfinite(camera_rate)))
-    bad += (bad.empty() ? "" : "; ") + std::string("camera_rate = ") + formatValue(camera_rate);
-  if (!bad.empty()) throw InputError(std::string("Simulator::Options: ") + bad);  // options: no file, every bad field named
-  effects.validate();
-  robot.validate();
-  renderer.validate();
+  internal::OptionErrors e("Simulator::Options");
+  e.require(physics_step > 0 && physics_step <= 0.01, "physics_step", physics_step, "in (0, 0.01] s");
+  e.require(camera_rate > 0 && camera_rate <= 1000 && std::isfinite(camera_rate), "camera_rate", camera_rate,
+            "in (0, 1000] Hz");
+  // The nested options are checked too, so that every bad field is named at once.
+  e.nested("effects", effects);
+  e.nested("robot", robot);
+  e.nested("renderer", renderer);
+  e.throwIfAny();
 }
 
 struct Simulator::Impl {

@@ -202,3 +202,41 @@ TEST(EstimateGate, ValidationNamesEveryBadField) {
     EXPECT_NE(m.find("override_frames = 0"), std::string::npos) << m;
   }
 }
+
+TEST(EstimateGate, WithoutAPredictionTheFirstEstimatesMustAgreeWithTheLocalizersHeading) {
+  // The localizer measured the robot 2.9 rad (166 deg) off the key image's
+  // heading: an estimate that puts it on the key image, facing its way, is a
+  // wrong decomposition, however good it looks (docs/design.md §2.10.15).
+  for (const bool gates_on : {true, false}) {
+    EstimateGateOptions o;
+    o.enabled = gates_on;  // the heading prior is checked whether or not the other gates are on
+    EstimateGate gate(o);
+    GateContext ctx;
+    const double heading = 2.9;
+    ctx.heading_prior = &heading;
+    ctx.heading_prior_gap = 0.3;
+    const GateDecision wrong = gate.check({0.05, 0.1, 0.02}, ctx);
+    EXPECT_FALSE(wrong.accepted) << gates_on;
+    EXPECT_EQ(wrong.reason, "disagrees with the localizer's heading");
+    EXPECT_EQ(wrong.decided_by, "gate");
+    EXPECT_FALSE(gate.hasLast());
+    // Across the wrap at pi: -3.1 rad is 0.28 rad from 2.9 rad.
+    const GateDecision right = gate.check({0.05, 0.1, -3.1}, ctx);
+    EXPECT_TRUE(right.accepted) << gates_on;
+    EXPECT_FALSE(right.deferred);  // measured against the heading, not deferred
+    EXPECT_EQ(right.decided_by, "gate");
+    EXPECT_TRUE(gate.hasLast());
+  }
+}
+
+TEST(EstimateGate, TheLocalizersHeadingYieldsToTheOdometricPrediction) {
+  EstimateGate gate;
+  GateContext ctx;
+  const double heading = 1.0;
+  const PlanarState pred{-0.5, 0.0, 0.0};
+  ctx.heading_prior = &heading;
+  ctx.prediction = &pred;
+  // With a prediction, the prediction gate decides (the heading prior is for
+  // the frames that have none).
+  EXPECT_TRUE(gate.check({-0.5, 0.01, 0.01}, ctx).accepted);
+}

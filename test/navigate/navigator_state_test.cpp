@@ -16,6 +16,7 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -23,6 +24,7 @@
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/control/unicycle.h"
 #include "vmnav/core/error.h"
+#include "vmnav/memory/localizer.h"
 #include "vmnav/navigate/navigator.h"
 #include "vmnav/tracking/feature_detector.h"
 
@@ -95,20 +97,23 @@ class SyntheticSource : public CorrespondenceSource {
 
 /// A mission: the memory, the navigator, the robot, and what happened.
 struct Mission {
-  CameraRig rig = loadCameraRig("perspective");
+  CameraRig rig;
   Scene scene;
   VisualMemory memory;
   std::map<int, cv::Mat> images;  // key images by id
   PlanarPose robot;
   bool blind = false;    // the source sees nothing
   std::function<bool(const PlanarPose&)> blind_at;  // the source sees nothing from these poses
+  /// The image of a robot pose (null: the nearest key image, see step()).
+  std::function<cv::Mat(const PlanarPose&)> view;
   bool wheels = true;    // the robot moves when commanded
   cv::Mat noise;         // an image that matches no key image
   std::unique_ptr<Navigator> nav;
   std::vector<NavigationStepReport> log;
   double t = 0.0;
 
-  explicit Mission(const NavigatorOptions& options) {
+  explicit Mission(const NavigatorOptions& options, const std::string& camera = "perspective")
+      : rig(loadCameraRig(camera)) {
     std::vector<KeyImage> keys(kKeys);
     for (int i = 0; i < kKeys; ++i) {
       cv::Mat img(rig.camera.height(), rig.camera.width(), CV_8UC1);
@@ -137,7 +142,8 @@ struct Mission {
   /// the key image nearest to the robot, or `noise` (blind, or asked for).
   const NavigationStepReport& step(bool noisy = false) {
     const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
-    Frame f{static_cast<int>(log.size()), t, noisy || blind ? noise : images.at(key(nearest))};
+    const cv::Mat seen = view ? view(robot) : images.at(key(nearest));
+    Frame f{static_cast<int>(log.size()), t, noisy || blind ? noise : seen};
     NavigationStepReport r = nav->step(f, Odometry{t, robot});
     if (wheels) robot = integrateUnicycle(robot, r.command, kDt);
     t += kDt;
@@ -401,6 +407,95 @@ TEST(NavigatorStates, AnUnknownViewIsNotLocalized) {
   EXPECT_NEAR(m.t, 8.0, 0.2);  // relocalize_timeout
 }
 
+namespace {
+
+/// A catadioptric view of the key image at the robot's position, turned by the
+/// robot's yaw: its camera axis is the robot's z axis, so a yaw rotates the
+/// image about the principal point. `sign` is the image angle per azimuth of a
+/// direction in the robot frame (+1 or -1), from the camera model.
+cv::Mat turnedView(const cv::Mat& key_image, const CameraRig& rig, double yaw) {
+  const Eigen::Matrix3d K = rig.camera.K();
+  const double cx = K(0, 2), cy = K(1, 2);
+  auto imageAngle = [&](double azimuth) {
+    // A direction of the robot frame at this azimuth, 20 deg below the horizon.
+    const vpColVector d_r(std::vector<double>{std::cos(azimuth), std::sin(azimuth), -0.36, 0.0});
+    const vpColVector d_c = rig.rMc.inverse() * d_r;
+    const auto px = rig.camera.project(Eigen::Vector3d(d_c[0], d_c[1], d_c[2]));
+    return std::atan2(px->y() - cy, px->x() - cx);
+  };
+  const double sign = std::remainder(imageAngle(0.1) - imageAngle(0.0), 2 * M_PI) > 0 ? 1.0 : -1.0;
+  // A world direction at azimuth a in the key frame is at a - yaw for the robot:
+  // the query pixel at image angle phi shows the key pixel at phi + sign * yaw.
+  cv::Mat map_x(key_image.size(), CV_32F), map_y(key_image.size(), CV_32F);
+  const double c = std::cos(sign * yaw), s = std::sin(sign * yaw);
+  for (int v = 0; v < key_image.rows; ++v)
+    for (int u = 0; u < key_image.cols; ++u) {
+      const double du = u - cx, dv = v - cy;
+      map_x.at<float>(v, u) = static_cast<float>(cx + c * du - s * dv);
+      map_y.at<float>(v, u) = static_cast<float>(cy + s * du + c * dv);
+    }
+  cv::Mat out;
+  cv::remap(key_image, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  return out;
+}
+
+}  // namespace
+
+TEST(NavigatorStates, LocalizedFacingAwayItTurnsOntoTheStartKeyImageFirst) {
+  // An omnidirectional camera localizes the robot on key image 0 facing 2.6 rad
+  // (149 deg) away from its heading, as after a relocalization onto a path
+  // taught the other way: it turns in place onto the localizer's heading, then
+  // follows (docs/design.md §2.10.15).
+  Mission m(NavigatorOptions{}, "catadioptric");
+  m.robot = {0.02, 0.03, 2.6};
+  m.view = [&m](const PlanarPose& robot) {
+    const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
+    return turnedView(m.images.at(m.key(nearest)), m.rig, robot.yaw);
+  };
+  // The localizer measures the heading (the image model above is right).
+  const Localizer localizer(m.memory);
+  const LocalizationResult loc = localizer.localize(m.view(m.robot));
+  ASSERT_TRUE(loc.found) << loc.reason;
+  ASSERT_EQ(loc.key_id, m.key(0));
+  ASSERT_TRUE(loc.candidates.front().heading_measured);
+  ASSERT_NEAR(loc.candidates.front().heading, 2.6, 0.1);
+  m.nav->setGoal(m.key(4));
+  const NavigationStepReport& first = m.step();
+  EXPECT_EQ(first.phase, NavigationPhase::kTurning) << first.event;
+  EXPECT_NE(first.event.find("turning in place onto key image"), std::string::npos) << first.event;
+  m.run(60.0);
+  ASSERT_TRUE(m.sawPhase(NavigationPhase::kTurning));
+  double turned_at = -1.0;
+  for (std::size_t i = 0; i < m.log.size(); ++i) {
+    const auto& r = m.log[i];
+    if (r.phase == NavigationPhase::kTurning) {
+      EXPECT_EQ(r.command.v, 0.0);
+      EXPECT_LE(r.command.omega, 0.0);  // clockwise: the short way from +2.6 rad
+    } else if (turned_at < 0 && i > 0 && m.log[i - 1].phase == NavigationPhase::kTurning) {
+      turned_at = r.timestamp;
+      EXPECT_NE(r.event.find("turned onto key image"), std::string::npos) << r.event;
+    }
+  }
+  EXPECT_GT(turned_at, 0.0);
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  EXPECT_LT(m.errorTo(4), 0.03);
+  EXPECT_LT(std::abs(m.robot.yaw), 0.02);
+}
+
+TEST(NavigatorStates, WithoutTheStartHeadingItDoesNotTurnFirst) {
+  NavigatorOptions o;
+  setAddition(o, Addition::kStartHeading, false);
+  Mission m(o, "catadioptric");
+  m.robot = {0.02, 0.03, 2.6};
+  m.view = [&m](const PlanarPose& robot) {
+    const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
+    return turnedView(m.images.at(m.key(nearest)), m.rig, robot.yaw);
+  };
+  m.nav->setGoal(m.key(4));
+  m.run(5.0);
+  EXPECT_FALSE(m.sawPhase(NavigationPhase::kTurning));
+}
+
 TEST(NavigatorStates, ThePapersMethodStopsRoughlyWithoutTurningOrChecking) {
   Mission m(NavigatorOptions::paper());
   m.robot = {-0.1, 0.05, 0.05};
@@ -438,4 +533,6 @@ TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
   EXPECT_EQ(p.route.switch_rule, v.route.switch_rule);
   EXPECT_EQ(p.regain.enabled, v.regain.enabled);
   EXPECT_FALSE(NavigatorOptions::paper().regain.enabled);
+  EXPECT_EQ(p.start_heading.enabled, v.start_heading.enabled);
+  EXPECT_FALSE(NavigatorOptions::paper().start_heading.enabled);
 }

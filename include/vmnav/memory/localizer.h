@@ -74,6 +74,9 @@ struct LocalizationCandidate {
   /// Catadioptric: robot heading of the query relative to the key image from the
   /// panorama shift (rad, counter-clockwise about the robot's z axis); 0 otherwise.
   double heading = 0.0;
+  /// `heading` is a measurement (a panoramic descriptor, whose circular shift
+  /// gives the robot's yaw relative to the key image); false: it is 0 by default.
+  bool heading_measured = false;
   bool verified = false;  ///< geometric verification was run on it
   int matches = 0;        ///< descriptor matches (verified candidates)
   int inliers = 0;        ///< ray homography inliers (verified candidates)

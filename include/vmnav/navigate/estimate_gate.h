@@ -47,6 +47,12 @@ struct GateContext {
   /// A family may override the gates with this estimate (false: it puts the
   /// robot on the target before the wheels could have got there).
   bool may_override = true;
+  /// The robot's heading in the target key frame measured otherwise (rad): the
+  /// localizer's, carried by odometry (start_heading.h), or null. With no last
+  /// estimate and no prediction, the first estimates whose theta differs from it
+  /// by more than `heading_prior_gap` are rejected.
+  const double* heading_prior = nullptr;
+  double heading_prior_gap = 0.3;  ///< see `heading_prior` (rad)
 };
 
 /// Result of EstimateGate::check().
@@ -58,8 +64,8 @@ struct GateDecision {
   bool deferred = false;
   /// A consistent family of rejected estimates overrode the gates (accepted).
   bool overridden = false;
-  /// Why rejected ("jump", "disagrees with the odometric prediction") or why
-  /// deferred ("no prior: ...").
+  /// Why rejected ("jump", "disagrees with the odometric prediction",
+  /// "disagrees with the localizer's heading") or why deferred ("no prior: ...").
   std::string reason;
   /// Which check decided, as log.csv's decided_by names it: "gate" (compared
   /// with the reference: accepted within the tolerance, or rejected),

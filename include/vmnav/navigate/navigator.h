@@ -31,6 +31,7 @@ enum class NavigationPhase {
   kAligning,      ///< stopped on the goal key image, turning in place onto its heading
   kRetreating,    ///< backing up from the goal key image for a new approach
   kRegaining,     ///< lost on the goal key image where a relocalization put it: backing off, scanning
+  kTurning,       ///< (re)localized facing away from the start key image: turning in place onto its heading
   kRelocalizing,  ///< stopped after a loss, looking for the closest key image again
   kGoalReached,   ///< done, on the goal key image
   kFailed,        ///< stopped for good; see StopReason
@@ -52,7 +53,7 @@ enum class StopReason {
 /// "goal_reached", "lost", "timeout", "unreachable_goal", "not_localized", "end_of_stream", "goal_missed",
 /// "blocked", "none".
 std::string toString(StopReason reason);
-/// "localizing", "following", "aligning", "retreating", "regaining",
+/// "localizing", "following", "aligning", "retreating", "regaining", "turning",
 /// "relocalizing", "goal_reached", "failed".
 std::string toString(NavigationPhase phase);
 

@@ -19,6 +19,7 @@
 #include "vmnav/navigate/regain_view.h"
 #include "vmnav/navigate/route_follower.h"
 #include "vmnav/navigate/route_start.h"
+#include "vmnav/navigate/start_heading.h"
 #include "vmnav/tracking/feature_correspondence_source.h"
 #include "vmnav/tracking/pattern_correspondence_source.h"
 #include "vmnav/tracking/tracker_kind.h"
@@ -64,6 +65,7 @@ enum class Addition {
   kRouteStart,          ///< `route_start`: the route from the near-equal candidate with the cheapest route
   kSkipTarget,          ///< `skip_target`: the next key image when the target gives no estimate
   kRegainView,          ///< `regain_view`: lost on or near the goal, back off and scan to see it again
+  kStartHeading,        ///< `start_heading`: the localizer's heading: turn onto the start key image, gate the first estimates
 };
 
 /// Every Addition, in the order above.
@@ -91,7 +93,8 @@ struct NavigatorOptions {
   /// the whole state is small; a rough stop with V = 0 on the goal key image.
   /// No floor logic, no gates, no dead reckoning, no progress check, no goal
   /// checks or retries, no in-place turn, no blocked detector, the route from
-  /// the localizer's answer, no regaining a view of the goal.
+  /// the localizer's answer, no regaining a view of the goal, the localizer's
+  /// heading not used.
   static NavigatorOptions paper();
   /// The preset of `method`.
   static NavigatorOptions preset(NavigationMethod method);
@@ -115,6 +118,10 @@ struct NavigatorOptions {
   /// Where the route starts: the localizer's answer or a near-equally supported
   /// candidate with a cheaper route (departure `route_start`).
   RouteStartOptions route_start;
+  /// The localizer's heading of the route's start key image, when it measures
+  /// one (an omnidirectional camera): turn in place onto it first when large, and
+  /// gate the first estimates with it (departure `start_heading`).
+  StartHeadingOptions start_heading;
   /// Switching and the progress check; with ControllerKind::kChainedForm,
   /// route.follow_taught_curvature selects TaughtArcLaw (in turns, the arc
   /// through the previous and the target key image, departure `taught_arc`)
