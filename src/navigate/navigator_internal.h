@@ -1,6 +1,7 @@
 #pragma once
 // The Navigator's state, in one place (private to src/navigate/): its parts and
-// the few fields of the mission itself. navigator.cpp runs the route phases,
+// the few fields of the mission itself. navigator_start.cpp (re)localizes and
+// starts a route, navigator.cpp runs the route phases,
 // navigator_goal.cpp the phases on the goal key image.
 
 #include <memory>
