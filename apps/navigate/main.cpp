@@ -37,6 +37,7 @@ struct Args {
   std::string camera;  // empty: the memory's camera
   std::string tracker = "features";
   std::string controller = "chained";
+  std::string sensor = "ideal";
   app::MethodArgs method;
   std::string images;
   std::string groundtruth;  // empty: <memory>_groundtruth when it exists
@@ -145,7 +146,12 @@ int run(int argc, char** argv) {
   cli.add_option("--switch-distance", a.switch_distance,
                  "a key image counts as reached this far before it (m): the next one becomes the target")
       ->capture_default_str();
-  cli.add_option("--noise", a.noise, "simulated sensor noise std (gray levels)")->capture_default_str();
+  cli.add_option("--noise", a.noise, "simulated constant sensor noise std (gray levels)")->capture_default_str();
+  cli.add_option("--sensor", a.sensor,
+                 "simulated camera sensor (docs/design.md §7.1): ideal, or realistic (the default lens's "
+                 "vignetting, shot and read noise, auto-exposure); pass the one the memory was taught with (the lens "
+                 "is the camera's, the same at teach and repeat)")
+      ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
   // Load and validate every input before anything is written.
@@ -162,6 +168,7 @@ int run(int argc, char** argv) {
   nopt.route.switch_distance = a.switch_distance;
   nopt.seed = a.seed;
   nopt.validate();
+  const SensorModel sensor = parseSensorModel(a.sensor, "--sensor");
   // The world is only read in simulation; check it before the goal so that a bad
   // world file is reported as such.
   std::optional<World> world_file;
@@ -203,7 +210,20 @@ int run(int argc, char** argv) {
   cfg.simulator.seed = a.seed;
   cfg.simulator.camera_rate = a.rate;
   cfg.simulator.effects.noise_sigma = a.noise;
+  cfg.simulator.effects.setSensorModel(sensor);
   cfg.simulator.validate();
+  // The teach's lens, when its ground truth recorded it: only a note when this
+  // run's differs (the run itself never depends on the ground truth).
+  if (truth && truth->sensor) {
+    const VignettingOptions &taught = truth->sensor->vignetting, &now = cfg.simulator.effects.vignetting;
+    if (taught.enabled != now.enabled ||
+        (now.enabled && (taught.strength != now.strength || taught.rim_field_angle != now.rim_field_angle)))
+      std::cerr << "vmnav-navigate: note: the memory was taught with "
+                << (taught.enabled ? "vignetting " + formatValue(taught.strength) : std::string("no vignetting"))
+                << ", this run renders "
+                << (now.enabled ? "vignetting " + formatValue(now.strength) : std::string("none"))
+                << ": a lens changed between teach and repeat (docs/design.md §7.1)\n";
+  }
   OutputDir out(a.out);
   cfg.out_dir = out.path();
   if (a.video) cfg.video_path = out.file("video.avi");

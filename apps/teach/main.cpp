@@ -36,6 +36,7 @@ struct Args {
   std::string tracker = "features";
   std::string images;
   std::string odometry;  // TUM file; empty: no odometry
+  std::string sensor = "ideal";
   std::vector<std::string> only;
   std::uint64_t seed = 1;
   double speed = 0.0;
@@ -138,6 +139,11 @@ int run(int argc, char** argv) {
   cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
   cli.add_option("--steering-noise", a.steering_noise, "human-like steering noise of the driver (1/m)")
       ->capture_default_str();
+  cli.add_option("--sensor", a.sensor,
+                 "simulated camera sensor (docs/design.md §7.1): ideal, or realistic (the default lens's "
+                 "vignetting, shot and read noise, auto-exposure); recorded in <out>_groundtruth/sensor.yaml, "
+                 "whose lens the trials on this memory use")
+      ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
   if (!a.odometry.empty() && a.images.empty())
     throw InputError("--odometry", "", "needs --images (the simulator has its own odometry)");
@@ -167,6 +173,7 @@ int run(int argc, char** argv) {
   cfg.teach = topt;
   cfg.simulator.seed = a.seed;
   cfg.simulator.camera_rate = a.rate;
+  cfg.simulator.effects.setSensorModel(parseSensorModel(a.sensor, "--sensor"));
   cfg.simulator.validate();
   cfg.driver.seed = a.seed;
   if (a.speed > 0) cfg.driver.speed = a.speed;

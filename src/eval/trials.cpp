@@ -97,6 +97,8 @@ constexpr DrawnField kDrawnFields[] = {
     {"max_odometry_wheel_asymmetry", &TrialRanges::max_odometry_wheel_asymmetry, nullptr, 0.0, 0.2},
     {"max_odometry_track_error", &TrialRanges::max_odometry_track_error, nullptr, 0.0, 0.4},
     {"wheel_slip", nullptr, &TrialRanges::wheel_slip, 0.0, 1.0},
+    {"conversion_gain", nullptr, &TrialRanges::conversion_gain, 0.1, 1e6},
+    {"auto_exposure_target", nullptr, &TrialRanges::auto_exposure_target, 1.0, 254.0},
 };
 
 void throwIfBad(const std::vector<std::string>& bad, const std::string& what) {
@@ -236,6 +238,20 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
   d.odometry_radius_error_right = scale + asym;
   d.odometry_track_error = symmetric(rng, ranges.max_odometry_track_error);
   d.wheel_slip = ranges.wheel_slip.draw(rng);
+
+  // The sensor model (docs/design.md §7.1): drawn in every trial (last: the
+  // draws above do not depend on it), applied in a realistic one, where the
+  // noise drawn above is the sensor's read noise instead of a constant noise
+  // added to the image. The lens is not drawn: it is the teach's.
+  d.effects.sensor_noise.conversion_gain = ranges.conversion_gain.draw(rng);
+  d.effects.auto_exposure.target = ranges.auto_exposure_target.draw(rng);
+  d.effects.setSensorModel(ranges.sensor);
+  d.effects.vignetting.enabled = false;
+  if (ranges.sensor == SensorModel::kRealistic) {
+    d.effects.sensor_noise.read_sigma = d.effects.noise_sigma;
+    d.effects.noise_sigma = 0.0;
+    if (truth.sensor && truth.sensor->vignetting.enabled) d.effects.vignetting = truth.sensor->vignetting;
+  }
   return d;
 }
 
@@ -275,6 +291,9 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   fx.surface_gain_sigma = draw.effects.surface_gain_sigma;
   fx.noise_sigma = draw.effects.noise_sigma;
   fx.drop_probability = draw.effects.drop_probability;
+  fx.vignetting = draw.effects.vignetting;
+  fx.sensor_noise = draw.effects.sensor_noise;
+  fx.auto_exposure = draw.effects.auto_exposure;
   fx.occluders.insert(fx.occluders.end(), draw.effects.occluders.begin(), draw.effects.occluders.end());
   RobotOptions& robot = cfg.simulator.robot;
   robot.odometry_radius_error_left = draw.odometry_radius_error_left;
@@ -322,6 +341,8 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   r.summary = res.summary;
   r.stop_reason = toString(res.stop_reason);
   r.collided = res.collided;
+  r.exposure_gain_min = res.exposure_gain_min;
+  r.exposure_gain_max = res.exposure_gain_max;
   r.relocalizations = res.summary.relocalizations;
   r.mean_frame_ms = r.frames > 0 ? sum_ms / r.frames : 0.0;
   r.stopped_at_end = !have_command || (r.final_v == 0.0 && r.final_omega == 0.0);

@@ -143,6 +143,19 @@ void checkSafety(const std::string& out, int n, const std::vector<int>& indices 
     EXPECT_LE(std::abs(num(r, "du_px")), 5.0);
     EXPECT_GE(num(r, "gain"), 0.6);
     EXPECT_LE(num(r, "gain"), 1.4);
+    // The sensor model, and the auto-exposure within its gain range.
+    const std::string sensor = r.at("sensor");
+    EXPECT_TRUE(sensor == "realistic" || sensor == "ideal") << sensor;
+    if (sensor == "realistic") {
+      EXPECT_GE(num(r, "vignetting_strength"), 0.0);  // the teach's lens (docs/design.md §7.1)
+      EXPECT_LE(num(r, "vignetting_strength"), 1.0);
+      EXPECT_GE(num(r, "exposure_gain_min"), 0.25);
+      EXPECT_LE(num(r, "exposure_gain_max"), 8.0);
+      EXPECT_EQ(num(r, "noise_sigma"), 0.0);
+    } else {
+      EXPECT_EQ(num(r, "exposure_gain_min"), 1.0);
+      EXPECT_EQ(num(r, "exposure_gain_max"), 1.0);
+    }
   }
   const nlohmann::json s = readJson(out + "/summary.json");
   ASSERT_FALSE(s.is_null()) << "no summary.json";
@@ -206,6 +219,58 @@ TEST(Trials, BadInputsExitWith2AndLeaveTheOutput) {
     EXPECT_TRUE(fs::exists(out + "/keep.txt")) << args;
     EXPECT_FALSE(fs::exists(out + "/trials.csv")) << args;
   }
+  // A bad value in the teach's sensor record: exit 2, the file, field and value named.
+  const std::string gt = kWork + "/bad_sensor_gt";
+  fs::remove_all(gt);
+  fs::copy(memory + "_groundtruth", gt, fs::copy_options::recursive);
+  std::ofstream(gt + "/sensor.yaml", std::ios::trunc)
+      << "vignetting: {enabled: true, strength: .nan, rim_field_angle: 0.5}\n"
+         "sensor_noise: {enabled: true, read_sigma: 1.5, conversion_gain: 16}\n"
+         "auto_exposure: {enabled: true, target: 110, time_constant: 0.5, min_gain: 0.25, max_gain: 8}\n"
+         "noise_sigma: 0\n";
+  EXPECT_EQ(trials("--memory " + quote(memory) + " --groundtruth " + quote(gt), out), 2);
+  EXPECT_FALSE(fs::exists(out + "/trials.csv"));
+  std::ifstream in(out + ".stderr");
+  std::stringstream err;
+  err << in.rdbuf();
+  for (const std::string& part : {gt + "/sensor.yaml", std::string("'vignetting.strength'"), std::string("nan")})
+    EXPECT_NE(err.str().find(part), std::string::npos) << part << " not in: " << err.str();
+}
+
+// The lens of the trials is the teach's (docs/design.md §7.1): none on the
+// fixture's memory, taught with the ideal sensor (a note says so), the
+// recorded one when the record has a lens; the other draws are the same.
+TEST(Trials, LensFromTheTeachRecord) {
+  const std::string memory = kClDir + "/memory_perspective";
+  ASSERT_TRUE(fs::exists(memory + "_groundtruth/sensor.yaml")) << "the fixture's teach records its sensor";
+  const std::string args = "--memory " + quote(memory) + " --trials 1 --seed 7 --max-route-keys 10";
+  const std::string plain = kWork + "/lens_none", lens = kWork + "/lens_teach";
+  ASSERT_EQ(trials(args, plain), 0);
+  {
+    std::ifstream in(plain + ".stderr");
+    std::stringstream err;
+    err << in.rdbuf();
+    EXPECT_NE(err.str().find("note: the memory was taught with the ideal sensor"), std::string::npos) << err.str();
+  }
+  // The same ground truth, its record saying the teach's lens left 50 % of the falloff.
+  const std::string gt = kWork + "/lens_gt";
+  fs::remove_all(gt);
+  fs::copy(memory + "_groundtruth", gt, fs::copy_options::recursive);
+  std::ofstream(gt + "/sensor.yaml", std::ios::trunc)
+      << "vignetting: {enabled: true, strength: 0.5, rim_field_angle: 0.5}\n"
+         "sensor_noise: {enabled: true, read_sigma: 1.5, conversion_gain: 16}\n"
+         "auto_exposure: {enabled: true, target: 110, time_constant: 0.5, min_gain: 0.25, max_gain: 8}\n"
+         "noise_sigma: 0\n";
+  ASSERT_EQ(trials(args + " --groundtruth " + quote(gt), lens), 0);
+  const Csv a = readCsv(plain + "/trials.csv"), b = readCsv(lens + "/trials.csv");
+  ASSERT_EQ(a.rows.size(), 1u);
+  ASSERT_EQ(b.rows.size(), 1u);
+  EXPECT_EQ(num(a.rows[0], "vignetting_strength"), 0.0);
+  EXPECT_EQ(num(b.rows[0], "vignetting_strength"), 0.5);
+  EXPECT_EQ(readJson(lens + "/summary.json").value("vignetting_strength", -1.0), 0.5);
+  for (const char* col : {"anchor_key", "goal_key", "start_x_m", "focal_scale", "gain", "read_sigma",
+                          "conversion_gain_e_per_level", "auto_exposure_target", "wheel_slip_m_s_per_n"})
+    EXPECT_EQ(a.rows[0].at(col), b.rows[0].at(col)) << col;
 }
 
 // A crash is reported, not hidden: a fatal signal prints the app's name, the
@@ -235,6 +300,8 @@ TEST(Trials, FatalSignalPrintsTheCallStack) {
 // and 1.5 deg. The first VMNAV_ACCEPTANCE_TRIALS trials of seed 1 (default 8,
 // about 3 min with 2 jobs: every one must succeed); the full run of the issue is
 // VMNAV_ACCEPTANCE_TRIALS=50 (about 25 min), trial i being the same in both.
+// Measured with the ideal sensor (the set of the README), as are the
+// regressions below: they replay missions of that set.
 TEST(Trials, PerspectiveSuccessRate) {
   const std::string memory = kClDir + "/memory_perspective";
   ASSERT_TRUE(fs::exists(memory));
@@ -242,7 +309,10 @@ TEST(Trials, PerspectiveSuccessRate) {
   const int n = env ? std::atoi(env) : 8;
   ASSERT_GE(n, 1) << "VMNAV_ACCEPTANCE_TRIALS=" << env;
   const std::string out = kWork + "/acceptance_perspective";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials " + std::to_string(n) + " --jobs 2 --seed 1", out), 0);
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials " + std::to_string(n) +
+                       " --jobs 2 --seed 1 --sensor ideal",
+                   out),
+            0);
   checkSafety(out, n);
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_GE(s.value("success_rate", 0.0), 0.98) << n << " trials";
@@ -263,7 +333,9 @@ TEST(Trials, CatadioptricRegressions) {
   const std::string memory = kClDir + "/memory_catadioptric";
   ASSERT_TRUE(fs::exists(memory));
   const std::string out = kWork + "/regressions_catadioptric";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22,48 --jobs 2 --seed 1", out), 0);
+  ASSERT_EQ(
+      trials("--memory " + quote(memory) + " --trials 50 --only 8,16,22,48 --jobs 2 --seed 1 --sensor ideal", out),
+      0);
   checkSafety(out, 4, {8, 16, 22, 48});
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_EQ(s.value("successes", -1), 4);
@@ -281,7 +353,8 @@ TEST(Trials, PerspectiveRegressions) {
   const std::string memory = kClDir + "/memory_perspective";
   ASSERT_TRUE(fs::exists(memory));
   const std::string out = kWork + "/regressions_perspective";
-  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 24,27 --jobs 2 --seed 1", out), 0);
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 50 --only 24,27 --jobs 2 --seed 1 --sensor ideal", out),
+            0);
   checkSafety(out, 2, {24, 27});
   const nlohmann::json s = readJson(out + "/summary.json");
   EXPECT_EQ(s.value("successes", -1), 2);
