@@ -19,6 +19,15 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   gnuplot-nox graphviz doxygen
 )
+# ROS 1 (Noetic's core) from Debian 12's own packages, for the nodes in ros/
+# (built when found, VMNAV_BUILD_ROS); installed without recommends (which pull
+# in a desktop's worth of GUI tools).
+ros_packages=(
+  ros-core-dev librosbag-dev
+  libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libcv-bridge-dev libimage-transport-dev
+  python3-rospy python3-rostopic python3-std-msgs python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
+)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -26,13 +35,24 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}" >&2
+ros_missing=()
+for p in "${ros_packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    ros_missing+=("$p")
+  fi
+done
+if [ $(( ${#missing[@]} + ${#ros_missing[@]} )) -gt 0 ]; then
+  echo "setup: installing $(( ${#missing[@]} + ${#ros_missing[@]} )) missing package(s): ${missing[*]} ${ros_missing[*]}" >&2
   SUDO=""
   if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
-  $SUDO apt-get install -y -q "${missing[@]}"
+  if [ ${#missing[@]} -gt 0 ]; then
+    $SUDO apt-get install -y -q "${missing[@]}"
+  fi
+  if [ ${#ros_missing[@]} -gt 0 ]; then
+    $SUDO apt-get install -y -q --no-install-recommends "${ros_missing[@]}"
+  fi
 else
   echo "setup: all packages present" >&2
 fi
