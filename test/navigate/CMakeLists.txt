@@ -13,3 +13,4 @@ vmnav_add_test(NAME route_follower_test SOURCES route_follower_test.cpp LABELS u
 vmnav_add_test(NAME navigator_state_test SOURCES navigator_state_test.cpp LABELS unit)
 vmnav_add_test(NAME regain_view_test SOURCES regain_view_test.cpp LABELS unit)
 vmnav_add_test(NAME replay_goal_test SOURCES replay_goal_test.cpp LABELS unit)
+vmnav_add_test(NAME navigation_session_test SOURCES navigation_session_test.cpp LABELS unit)
