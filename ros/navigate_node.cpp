@@ -1,0 +1,302 @@
+// vmnav_navigate_node: the ROS 1 adapter of vmnav::NavigationSession
+// (include/vmnav/navigate/navigation_session.h). Everything but the ROS
+// plumbing (timeouts, goal, stop and restart, the safe stop, odometry matched
+// to the images, the status) is in that class; this file converts messages.
+//
+// Subscribes: image (sensor_msgs/Image through image_transport), odom
+// (nav_msgs/Odometry), camera_info (sensor_msgs/CameraInfo, once at start when
+// ~use_camera_info), ~goal (std_msgs/String, a goal as vmnav-navigate --goal).
+// Publishes: cmd_vel (geometry_msgs/Twist), ~status (std_msgs/String, one JSON
+// object per image and per change), ~target_image (sensor_msgs/Image mono8,
+// latched: the key image being reached).
+// Services: ~stop, ~restart (std_srvs/Trigger).
+// Parameters: see README.md, "On a ROS robot".
+//
+// Safe stop: a zero Twist on every input timeout, stop, failure, the end of the
+// mission, and on shutdown (SIGINT, SIGTERM; `rosnode kill` shuts ROS down
+// before the node can publish, so stop a node with a signal).
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <cv_bridge/cv_bridge.h>
+#include <geometry_msgs/Twist.h>
+#include <image_transport/image_transport.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <ros/topic.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+#include <std_msgs/String.h>
+#include <std_srvs/Trigger.h>
+
+#include <visp3/core/vpRotationMatrix.h>
+#include <visp3/core/vpTranslationVector.h>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/camera/pinhole_calibration.h"
+#include "vmnav/core/error.h"
+#include "vmnav/memory/memory_storage.h"
+#include "vmnav/navigate/goal.h"
+#include "vmnav/navigate/navigation_session.h"
+
+namespace {
+
+std::atomic<bool> g_shutdown{false};
+void onSignal(int) { g_shutdown = true; }
+
+/// The receive clock of the session: steady, in seconds.
+double steadyNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// A message's stamp (s), or the ROS time now when the driver leaves it zero.
+double stampOf(const std_msgs::Header& header) {
+  return header.stamp.isZero() ? ros::Time::now().toSec() : header.stamp.toSec();
+}
+
+/// Yaw (rad) of a quaternion, about z.
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+vmnav::PinholeCalibration calibrationOf(const sensor_msgs::CameraInfo& info) {
+  vmnav::PinholeCalibration c;
+  c.width = static_cast<int>(info.width);
+  c.height = static_cast<int>(info.height);
+  for (int i = 0; i < 9; ++i) c.K[i] = info.K[i];
+  c.distortion_model = info.distortion_model;
+  c.D = info.D;
+  c.binning_x = static_cast<int>(info.binning_x);
+  c.binning_y = static_cast<int>(info.binning_y);
+  c.roi_x_offset = static_cast<int>(info.roi.x_offset);
+  c.roi_y_offset = static_cast<int>(info.roi.y_offset);
+  c.roi_width = static_cast<int>(info.roi.width);
+  c.roi_height = static_cast<int>(info.roi.height);
+  return c;
+}
+
+/// ~rMc/translation (3, m) and ~rMc/rotation (9, row-major rRc), as in a vmnav
+/// camera YAML; false when neither is set.
+bool handEyeParam(const ros::NodeHandle& pnh, vpHomogeneousMatrix& rMc) {
+  std::vector<double> t, r;
+  const bool has_t = pnh.getParam("rMc/translation", t), has_r = pnh.getParam("rMc/rotation", r);
+  if (!has_t && !has_r) return false;
+  if (t.size() != 3 || r.size() != 9)
+    throw vmnav::InputError("~rMc", has_t && t.size() != 3 ? "translation" : "rotation",
+                            "needs translation: [x, y, z] (m) and rotation: 9 numbers (row-major rRc)");
+  vpRotationMatrix R;
+  for (int i = 0; i < 9; ++i) R[i / 3][i % 3] = r[i];
+  if (!R.isARotationMatrix(1e-6)) throw vmnav::InputError("~rMc", "rotation", "is not a rotation matrix");
+  rMc.buildFrom(vpTranslationVector(t[0], t[1], t[2]), R);
+  return true;
+}
+
+class NavigateNode {
+ public:
+  NavigateNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh), it_(nh) {
+    cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+    status_pub_ = pnh_.advertise<std_msgs::String>("status", 10, true);
+    target_pub_ = pnh_.advertise<sensor_msgs::Image>("target_image", 1, true);
+
+    std::string memory_dir, goal, camera;
+    if (!pnh_.getParam("memory", memory_dir) || memory_dir.empty())
+      throw vmnav::InputError("~memory", "", "required: the memory directory written by vmnav-teach");
+    pnh_.param<std::string>("goal", goal, "");
+    pnh_.param<std::string>("camera", camera, "");
+    memory_ = vmnav::loadMemory(memory_dir);
+    if (memory_.empty()) throw vmnav::InputError(memory_dir, "", "the memory has no key image");
+
+    // The camera: ~camera (a vmnav camera file or preset, with its rMc), else
+    // the memory's; its intrinsics replaced by camera_info when
+    // ~use_camera_info, its rMc by ~rMc when given.
+    vmnav::CameraRig rig = camera.empty() ? memory_.rig : vmnav::loadCameraRig(camera);
+    bool use_camera_info = false;
+    double camera_info_wait = 5.0;
+    pnh_.param("use_camera_info", use_camera_info, false);
+    pnh_.param("camera_info_wait", camera_info_wait, 5.0);
+    if (use_camera_info) {
+      const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera_info", nh_,
+                                                                            ros::Duration(camera_info_wait));
+      if (!info)
+        throw vmnav::InputError(nh_.resolveName("camera_info"), "",
+                                "no CameraInfo within ~camera_info_wait = " + std::to_string(camera_info_wait) + " s");
+      rig.camera = vmnav::cameraFromPinhole(calibrationOf(*info), nh_.resolveName("camera_info"));
+      rig.name = "camera_info";
+    }
+    handEyeParam(pnh_, rig.rMc);
+
+    vmnav::NavigationSessionOptions o;
+    pnh_.param("image_timeout", o.image_timeout, o.image_timeout);
+    pnh_.param("odometry_timeout", o.odometry_timeout, o.odometry_timeout);
+    pnh_.param("require_odometry", o.require_odometry, o.require_odometry);
+    pnh_.param("odometry_history", o.odometry_history, o.odometry_history);
+    pnh_.param("max_odometry_lag", o.max_odometry_lag, o.max_odometry_lag);
+    pnh_.param("stop_repeat", o.stop_repeat, o.stop_repeat);
+    double tick_rate = 20.0;
+    pnh_.param("tick_rate", tick_rate, tick_rate);
+    if (!(tick_rate > 0.0)) throw vmnav::InputError("~tick_rate", std::to_string(tick_rate), "must be > 0 Hz");
+    session_ = std::make_unique<vmnav::NavigationSession>(memory_, rig, vmnav::NavigatorOptions{}, o);
+
+    const int goal_id = goal.empty() ? vmnav::defaultReplayGoal(memory_, "", "~goal")
+                                     : vmnav::resolveGoal(memory_, goal, {}, "~goal");
+    bool start = true;
+    pnh_.param("start", start, true);
+    if (start) {
+      apply(session_->setGoal(goal_id, steadyNow()), "goal " + std::to_string(goal_id));
+    } else {
+      pending_goal_ = goal_id;
+    }
+
+    image_sub_ = it_.subscribe("image", 1, &NavigateNode::onImage, this, image_transport::TransportHints("raw", {}, pnh_));
+    odom_sub_ = nh_.subscribe("odom", 50, &NavigateNode::onOdometry, this, ros::TransportHints().tcpNoDelay());
+    goal_sub_ = pnh_.subscribe("goal", 1, &NavigateNode::onGoal, this);
+    stop_srv_ = pnh_.advertiseService("stop", &NavigateNode::onStop, this);
+    restart_srv_ = pnh_.advertiseService("restart", &NavigateNode::onRestart, this);
+    timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / tick_rate), &NavigateNode::onTick, this);
+    ROS_INFO("vmnav_navigate_node: memory %s (%zu key images), camera %s %dx%d, goal key image %d%s",
+             memory_dir.c_str(), memory_.keyImages().size(), rig.name.c_str(), rig.camera.width(),
+             rig.camera.height(), goal_id, start ? "" : " (waiting for ~restart)");
+  }
+
+  /// The safe stop on the way out: a zero Twist and a last status.
+  void shutdown() {
+    cmd_pub_.publish(geometry_msgs::Twist());
+    std_msgs::String s;
+    s.data = "{\"state\":\"shutdown\",\"reason\":\"shutdown\"}";
+    status_pub_.publish(s);
+  }
+
+ private:
+  /// Publishes what the session asks for, and the status.
+  void apply(const vmnav::SessionOutput& out, const std::string& event = {}) {
+    if (out.send) {
+      geometry_msgs::Twist t;
+      t.linear.x = out.command.v;
+      t.angular.z = out.command.omega;
+      cmd_pub_.publish(t);
+    }
+    const bool changed = out.state != last_state_ || out.reason != last_reason_;
+    if (changed && !out.reason.empty())
+      ROS_INFO("vmnav_navigate_node: %s (%s)", vmnav::toString(out.state).c_str(), out.reason.c_str());
+    if (changed || out.report) {
+      std_msgs::String s;
+      s.data = session_->statusJson();
+      if (!event.empty()) s.data.insert(s.data.size() - 1, ",\"node_event\":\"" + event + "\"");
+      status_pub_.publish(s);
+    }
+    last_state_ = out.state;
+    last_reason_ = out.reason;
+    if (out.report && out.report->target_key != target_key_ && out.report->target_key >= 0) {
+      target_key_ = out.report->target_key;
+      cv_bridge::CvImage img;
+      img.header.stamp = ros::Time::now();
+      img.encoding = sensor_msgs::image_encodings::MONO8;
+      img.image = memory_.keyImage(target_key_).image;
+      target_pub_.publish(img.toImageMsg());
+    }
+  }
+
+  void onImage(const sensor_msgs::ImageConstPtr& msg) {
+    const double now = steadyNow();
+    try {
+      const cv_bridge::CvImageConstPtr gray = cv_bridge::toCvShare(msg, sensor_msgs::image_encodings::MONO8);
+      vmnav::Frame frame;
+      frame.timestamp = stampOf(msg->header);
+      frame.image = gray->image;
+      apply(session_->onImage(now, frame));
+    } catch (const std::exception& e) {
+      apply(session_->fail(now, std::string("image: ") + e.what()));
+    }
+  }
+
+  void onOdometry(const nav_msgs::OdometryConstPtr& msg) {
+    const auto& p = msg->pose.pose;
+    session_->onOdometry(steadyNow(), vmnav::Odometry{stampOf(msg->header), {p.position.x, p.position.y, yawOf(p.orientation)}});
+  }
+
+  void onGoal(const std_msgs::StringConstPtr& msg) {
+    const double now = steadyNow();
+    try {
+      const int id = vmnav::resolveGoal(memory_, msg->data, {}, "~goal");
+      apply(session_->setGoal(id, now), "goal " + std::to_string(id));
+    } catch (const std::exception& e) {
+      ROS_ERROR("vmnav_navigate_node: %s", e.what());
+      apply(session_->fail(now, e.what()));
+    }
+  }
+
+  bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    const vmnav::SessionOutput out = session_->stop(steadyNow());
+    apply(out, "stop");
+    res.success = true;
+    res.message = out.send ? "stopped" : "no mission running (" + vmnav::toString(out.state) + ")";
+    return true;
+  }
+
+  bool onRestart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    const double now = steadyNow();
+    if (pending_goal_ >= 0) {
+      apply(session_->setGoal(pending_goal_, now), "goal " + std::to_string(pending_goal_));
+      pending_goal_ = -1;
+    } else {
+      apply(session_->restart(now), "restart");
+    }
+    res.success = session_->state() == vmnav::SessionState::kRunning;
+    res.message = vmnav::toString(session_->state()) + " to key image " + std::to_string(session_->goal());
+    return true;
+  }
+
+  void onTick(const ros::WallTimerEvent&) { apply(session_->tick(steadyNow())); }
+
+  ros::NodeHandle& nh_;
+  ros::NodeHandle& pnh_;
+  image_transport::ImageTransport it_;
+  image_transport::Subscriber image_sub_;
+  ros::Subscriber odom_sub_, goal_sub_;
+  ros::Publisher cmd_pub_, status_pub_, target_pub_;
+  ros::ServiceServer stop_srv_, restart_srv_;
+  ros::WallTimer timer_;
+  vmnav::VisualMemory memory_;
+  std::unique_ptr<vmnav::NavigationSession> session_;
+  vmnav::SessionState last_state_ = vmnav::SessionState::kIdle;
+  std::string last_reason_;
+  int target_key_ = -1;
+  int pending_goal_ = -1;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Our own signal handlers: the zero Twist must go out before ROS shuts down.
+  ros::init(argc, argv, "vmnav_navigate_node", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  ros::NodeHandle nh, pnh("~");
+  int rc = 0;
+  std::unique_ptr<NavigateNode> node;
+  try {
+    node = std::make_unique<NavigateNode>(nh, pnh);
+    ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
+    while (!g_shutdown && ros::ok()) queue.callAvailable(ros::WallDuration(0.02));
+  } catch (const std::exception& e) {
+    ROS_FATAL("vmnav_navigate_node: %s", e.what());
+    rc = 2;
+  }
+  if (node) {
+    node->shutdown();
+  } else {
+    ros::Publisher cmd = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    ros::WallDuration(0.3).sleep();  // let subscribers connect: a failure at start stops the base too
+    cmd.publish(geometry_msgs::Twist());
+  }
+  ros::WallDuration(0.2).sleep();  // let the zero Twist go out
+  ros::shutdown();
+  return rc;
+}

@@ -1,0 +1,148 @@
+"""vmnav_navigate_node's safe stop over a real master: while images and
+odometry flow it drives (status "running", non-zero Twists); when the image
+topic goes silent it publishes a zero Twist within 0.5 s; when it is shut down
+(SIGTERM) as well.
+
+    navigate_node_stop_test.py NODE MEMORY_TOOL WORK_DIR
+"""
+import os
+import subprocess
+import sys
+import threading
+import time
+
+from ros_harness import RosHarness
+
+BOUND = 0.5  # (s) zero Twist after the silence, after the signal
+
+
+def read_pgm(path):
+    data = open(path, "rb").read()
+    fields, pos = [], 0
+    while len(fields) < 4:  # magic, width, height, maxval
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        start = pos
+        while not data[pos:pos + 1].isspace():
+            pos += 1
+        fields.append(data[start:pos])
+    assert fields[0] == b"P5", path
+    return int(fields[1]), int(fields[2]), data[pos + 1:]
+
+
+def main():
+    node_exe, memory_tool, work = sys.argv[1:4]
+    failures = []
+
+    def check(ok, what):
+        print(("ok: " if ok else "FAIL: ") + what, flush=True)
+        if not ok:
+            failures.append(what)
+
+    with RosHarness(work) as ros:
+        subprocess.run([memory_tool, ros.work_dir], check=True)
+        width, height, pixels = read_pgm(os.path.join(ros.work_dir, "key_0.pgm"))
+
+        import rospy
+        from geometry_msgs.msg import Twist
+        from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import Image
+        from std_msgs.msg import String
+
+        rospy.init_node("vmnav_navigate_node_test", disable_signals=True)
+        twists, statuses, lock = [], [], threading.Lock()
+
+        def on_twist(msg):
+            with lock:
+                twists.append((time.monotonic(), msg.linear.x, msg.angular.z))
+
+        def on_status(msg):
+            with lock:
+                statuses.append((time.monotonic(), msg.data))
+
+        rospy.Subscriber("/cmd_vel", Twist, on_twist, tcp_nodelay=True)
+        rospy.Subscriber("/vmnav_navigate_node/status", String, on_status)
+        image_pub = rospy.Publisher("/image", Image, queue_size=1, tcp_nodelay=True)
+        odom_pub = rospy.Publisher("/odom", Odometry, queue_size=10, tcp_nodelay=True)
+
+        node = ros.start([node_exe, "_memory:=" + os.path.join(ros.work_dir, "memory"), "_goal:=P0:-1"],
+                         "vmnav_navigate_node")
+        # Publishers lose their first messages unless they wait for subscribers.
+        deadline = time.monotonic() + 60.0
+        while image_pub.get_num_connections() == 0 or odom_pub.get_num_connections() == 0:
+            if node.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError("the node did not subscribe (exit %s)" % node.poll())
+            time.sleep(0.05)
+
+        stop_odometry = threading.Event()
+
+        def odometry_loop():
+            while not stop_odometry.is_set():
+                o = Odometry()
+                o.header.stamp = rospy.Time.now()
+                o.header.frame_id = "odom"
+                o.pose.pose.orientation.w = 1.0
+                odom_pub.publish(o)
+                time.sleep(0.02)
+
+        threading.Thread(target=odometry_loop, daemon=True).start()
+
+        def images(seconds):
+            end = time.monotonic() + seconds
+            last = None
+            while time.monotonic() < end:
+                m = Image()
+                m.header.stamp = rospy.Time.now()
+                m.height, m.width, m.encoding, m.step, m.data = height, width, "mono8", width, pixels
+                image_pub.publish(m)
+                last = time.monotonic()
+                time.sleep(1.0 / 15)
+            return last
+
+        def twists_after(t):
+            with lock:
+                return [x for x in twists if x[0] > t]
+
+        def last_status():
+            with lock:
+                return statuses[-1][1] if statuses else ""
+
+        t0 = time.monotonic()
+        last_image = images(2.0)
+        time.sleep(0.05)
+        driving = twists_after(t0)
+        check(any(v != 0.0 for _, v, _ in driving), "non-zero Twists while images flow (%d Twists)" % len(driving))
+        check('"state":"running"' in last_status(), "running before the silence: " + last_status()[:200])
+
+        # The image topic goes silent; odometry goes on.
+        time.sleep(1.2)
+        after = twists_after(last_image)
+        zeros = [t for t, v, w in after if v == 0.0 and w == 0.0]
+        check(bool(zeros) and zeros[0] - last_image <= BOUND,
+              "zero Twist %.3f s after the last image (bound %.1f s)" % ((zeros[0] - last_image) if zeros else -1, BOUND))
+        late = [x for x in after if x[0] > last_image + BOUND]
+        check(all(v == 0.0 and w == 0.0 for _, v, w in late), "only zero Twists after that (%d)" % len(late))
+        check('"reason":"image_timeout"' in last_status(), "status names image_timeout: " + last_status()[:200])
+
+        # Images again: it drives again; then the node is shut down.
+        images(1.0)
+        resumed = '"state":"running"' in last_status()
+        check(resumed, "running again when images come back: " + last_status()[:200])
+        t_kill = time.monotonic()
+        rc = ros.stop(node)
+        time.sleep(0.3)
+        after = twists_after(t_kill)
+        zeros = [t for t, v, w in after if v == 0.0 and w == 0.0]
+        check(bool(zeros) and zeros[0] - t_kill <= BOUND,
+              "zero Twist %.3f s after SIGTERM (bound %.1f s)" % ((zeros[0] - t_kill) if zeros else -1, BOUND))
+        check(bool(after) and after[-1][1] == 0.0 and after[-1][2] == 0.0, "the last Twist is zero")
+        check(rc == 0, "the node exits 0 on SIGTERM (got %s)" % rc)
+        stop_odometry.set()
+        if failures:
+            sys.stderr.write(ros.log_of("vmnav_navigate_node")[-4000:])
+        rospy.signal_shutdown("done")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
