@@ -1,7 +1,8 @@
 """vmnav_navigate_node's safe stop over a real master: while images and
 odometry flow it drives (status "running", non-zero Twists); when the image
-topic goes silent it publishes a zero Twist within 0.5 s; when it is shut down
-(SIGTERM) as well.
+topic goes silent it publishes a zero Twist within 0.5 s; ~stop stops it and
+~restart starts a new mission; when it is shut down (SIGTERM) it publishes a
+zero Twist within 0.5 s as well.
 
     navigate_node_stop_test.py NODE MEMORY_TOOL WORK_DIR
 """
@@ -128,6 +129,27 @@ def main():
         images(1.0)
         resumed = '"state":"running"' in last_status()
         check(resumed, "running again when images come back: " + last_status()[:200])
+        # ~stop: a zero Twist at once, and nothing but zeros while images flow;
+        # ~restart: a new mission that drives again.
+        from std_srvs.srv import Trigger
+        rospy.wait_for_service("/vmnav_navigate_node/stop", 10.0)
+        t_stop = time.monotonic()
+        reply = rospy.ServiceProxy("/vmnav_navigate_node/stop", Trigger)()
+        check(reply.success and reply.message == "stopped", "~stop answers: %s" % reply.message)
+        images(1.0)
+        after = twists_after(t_stop)
+        check(bool(after) and after[0][0] - t_stop <= BOUND and all(v == 0.0 and w == 0.0 for _, v, w in after),
+              "after ~stop, only zero Twists (%d), the first %.3f s after the call"
+              % (len(after), (after[0][0] - t_stop) if after else -1))
+        check('"state":"stopped"' in last_status(), "status stopped: " + last_status()[:200])
+        t_restart = time.monotonic()
+        reply = rospy.ServiceProxy("/vmnav_navigate_node/restart", Trigger)()
+        check(reply.success, "~restart answers: %s" % reply.message)
+        images(1.5)
+        check(any(v != 0.0 for _, v, _ in twists_after(t_restart)), "it drives again after ~restart")
+        check('"state":"running"' in last_status() and '"frames":' in last_status(),
+              "running after ~restart: " + last_status()[:200])
+
         t_kill = time.monotonic()
         rc = ros.stop(node)
         time.sleep(0.3)
