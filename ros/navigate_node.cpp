@@ -154,15 +154,19 @@ class NavigateNode {
       pending_goal_ = goal_id;
     }
 
-    image_sub_ = it_.subscribe("image", 1, &NavigateNode::onImage, this, image_transport::TransportHints("raw", {}, pnh_));
+    // Queue of one image: a frame that waited behind a slow step is dropped for a fresher one.
+    image_sub_ = it_.subscribe("image", 1, &NavigateNode::onImage, this,
+                               image_transport::TransportHints("raw", ros::TransportHints().tcpNoDelay(), pnh_));
     odom_sub_ = nh_.subscribe("odom", 50, &NavigateNode::onOdometry, this, ros::TransportHints().tcpNoDelay());
     goal_sub_ = pnh_.subscribe("goal", 1, &NavigateNode::onGoal, this);
     stop_srv_ = pnh_.advertiseService("stop", &NavigateNode::onStop, this);
     restart_srv_ = pnh_.advertiseService("restart", &NavigateNode::onRestart, this);
     timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / tick_rate), &NavigateNode::onTick, this);
-    ROS_INFO("vmnav_navigate_node: memory %s (%zu key images), camera %s %dx%d, goal key image %d%s",
+    ROS_INFO("vmnav_navigate_node: memory %s (%zu key images), camera %s %dx%d at (%.3f, %.3f, %.3f) m on the "
+             "robot, goal key image %d%s",
              memory_dir.c_str(), memory_.keyImages().size(), rig.name.c_str(), rig.camera.width(),
-             rig.camera.height(), goal_id, start ? "" : " (waiting for ~restart)");
+             rig.camera.height(), rig.rMc[0][3], rig.rMc[1][3], rig.rMc[2][3], goal_id,
+             start ? "" : " (waiting for ~restart)");
   }
 
   /// The safe stop on the way out: a zero Twist and a last status.
@@ -218,7 +222,8 @@ class NavigateNode {
 
   void onOdometry(const nav_msgs::OdometryConstPtr& msg) {
     const auto& p = msg->pose.pose;
-    session_->onOdometry(steadyNow(), vmnav::Odometry{stampOf(msg->header), {p.position.x, p.position.y, yawOf(p.orientation)}});
+    session_->onOdometry(steadyNow(),
+                         vmnav::Odometry{stampOf(msg->header), {p.position.x, p.position.y, yawOf(p.orientation)}});
   }
 
   void onGoal(const std_msgs::StringConstPtr& msg) {

@@ -24,8 +24,11 @@ struct PinholeCalibration {
   std::vector<double> D;        ///< distortion coefficients (dimensionless), in that order
   int binning_x = 0;            ///< 0 or 1: no binning (others are refused)
   int binning_y = 0;            ///< 0 or 1: no binning
-  /// Region of interest (px): all zero, or the full image (others are refused).
-  int roi_x_offset = 0, roi_y_offset = 0, roi_width = 0, roi_height = 0;
+  // Region of interest (px): all zero, or the full image (others are refused).
+  int roi_x_offset = 0;  ///< (px) left edge of the region of interest
+  int roi_y_offset = 0;  ///< (px) top edge of the region of interest
+  int roi_width = 0;     ///< (px) 0, or the image width
+  int roi_height = 0;    ///< (px) 0, or the image height
 };
 
 /// The CentralCamera (xi = 0) of a pinhole calibration: focal lengths, skew and
