@@ -18,8 +18,10 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <exception>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -82,11 +84,28 @@ vmnav::PinholeCalibration calibrationOf(const sensor_msgs::CameraInfo& info) {
   return c;
 }
 
+/// A list of numbers parameter: a YAML list (rosparam, launch files), or a
+/// string of numbers ("[0.1, 0, 0.3]": what `_name:=[...]` on the command line
+/// gives). False when not set; throws InputError when it is not numbers.
+bool numbersParam(const ros::NodeHandle& pnh, const std::string& name, std::vector<double>& values) {
+  if (pnh.getParam(name, values)) return true;
+  std::string text;
+  if (!pnh.getParam(name, text)) return false;
+  for (char& c : text)
+    if (c == '[' || c == ']' || c == ',') c = ' ';
+  std::istringstream in(text);
+  values.clear();
+  double v = 0.0;
+  while (in >> v) values.push_back(v);
+  if (!in.eof()) throw vmnav::InputError("~" + name, text, "expected a list of numbers");
+  return true;
+}
+
 /// ~rMc/translation (3, m) and ~rMc/rotation (9, row-major rRc), as in a vmnav
 /// camera YAML; false when neither is set.
 bool handEyeParam(const ros::NodeHandle& pnh, vpHomogeneousMatrix& rMc) {
   std::vector<double> t, r;
-  const bool has_t = pnh.getParam("rMc/translation", t), has_r = pnh.getParam("rMc/rotation", r);
+  const bool has_t = numbersParam(pnh, "rMc/translation", t), has_r = numbersParam(pnh, "rMc/rotation", r);
   if (!has_t && !has_r) return false;
   if (t.size() != 3 || r.size() != 9)
     throw vmnav::InputError("~rMc", has_t && t.size() != 3 ? "translation" : "rotation",
@@ -178,13 +197,22 @@ class NavigateNode {
   }
 
  private:
-  /// Publishes what the session asks for, and the status.
-  void apply(const vmnav::SessionOutput& out, const std::string& event = {}) {
+  /// Publishes what the session asks for, and the status. `received` (steady
+  /// clock, s): when the image callback began, for the node's latency.
+  void apply(const vmnav::SessionOutput& out, const std::string& event = {}, double received = -1.0) {
     if (out.send) {
       geometry_msgs::Twist t;
       t.linear.x = out.command.v;
       t.angular.z = out.command.omega;
       cmd_pub_.publish(t);
+    }
+    // Image received -> Twist sent (ms), and the navigator's part of it.
+    std::string timing;
+    if (received >= 0.0 && out.report) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, ",\"node_ms\":%.3f,\"frame_ms\":%.3f", 1e3 * (steadyNow() - received),
+                    out.report->frame_ms);
+      timing = buf;
     }
     const bool changed = out.state != last_state_ || out.reason != last_reason_;
     if (changed && !out.reason.empty())
@@ -193,6 +221,7 @@ class NavigateNode {
       std_msgs::String s;
       s.data = session_->statusJson();
       if (!event.empty()) s.data.insert(s.data.size() - 1, ",\"node_event\":\"" + event + "\"");
+      if (!timing.empty()) s.data.insert(s.data.size() - 1, timing);
       status_pub_.publish(s);
     }
     last_state_ = out.state;
@@ -214,7 +243,7 @@ class NavigateNode {
       vmnav::Frame frame;
       frame.timestamp = stampOf(msg->header);
       frame.image = gray->image;
-      apply(session_->onImage(now, frame));
+      apply(session_->onImage(now, frame), {}, now);
     } catch (const std::exception& e) {
       apply(session_->fail(now, std::string("image: ") + e.what()));
     }

@@ -2,10 +2,12 @@
 odometry flow it drives (status "running", non-zero Twists); when the image
 topic goes silent it publishes a zero Twist within 0.5 s; ~stop stops it and
 ~restart starts a new mission; when it is shut down (SIGTERM) it publishes a
-zero Twist within 0.5 s as well.
+zero Twist within 0.5 s as well. The camera comes from a CameraInfo and ~rMc;
+the node's time per image over Navigator::step is printed and bounded (1 ms).
 
     navigate_node_stop_test.py NODE MEMORY_TOOL WORK_DIR
 """
+import json
 import os
 import subprocess
 import sys
@@ -66,7 +68,18 @@ def main():
         image_pub = rospy.Publisher("/image", Image, queue_size=1, tcp_nodelay=True)
         odom_pub = rospy.Publisher("/odom", Odometry, queue_size=10, tcp_nodelay=True)
 
-        node = ros.start([node_exe, "_memory:=" + os.path.join(ros.work_dir, "memory"), "_goal:=P0:-1"],
+        # The intrinsics from a (latched) CameraInfo, rMc from parameters.
+        from sensor_msgs.msg import CameraInfo
+        info_pub = rospy.Publisher("/camera_info", CameraInfo, queue_size=1, latch=True)
+        info = CameraInfo()
+        info.width, info.height = width, height
+        info.K = [421.5, 0.0, 319.5, 0.0, 421.5, 239.5, 0.0, 0.0, 1.0]
+        info.distortion_model, info.D = "plumb_bob", [0.0] * 5
+        info_pub.publish(info)
+
+        node = ros.start([node_exe, "_memory:=" + os.path.join(ros.work_dir, "memory"), "_goal:=P0:-1",
+                          "_use_camera_info:=true", "_rMc/translation:=[0.12, 0.0, 0.30]",
+                          "_rMc/rotation:=[0, 0, 1, -1, 0, 0, 0, -1, 0]"],
                          "vmnav_navigate_node")
         # Publishers lose their first messages unless they wait for subscribers.
         deadline = time.monotonic() + 60.0
@@ -108,12 +121,27 @@ def main():
             with lock:
                 return statuses[-1][1] if statuses else ""
 
+        deadline = time.monotonic() + 5.0
+        while "goal key image" not in ros.log_of("vmnav_navigate_node") and time.monotonic() < deadline:
+            time.sleep(0.05)
+        started = ros.log_of("vmnav_navigate_node")
+        check("camera camera_info 640x480 at (0.120, 0.000, 0.300) m" in started,
+              "camera from camera_info, rMc from ~rMc: " + started.strip()[:300])
         t0 = time.monotonic()
         last_image = images(2.0)
         time.sleep(0.05)
         driving = twists_after(t0)
         check(any(v != 0.0 for _, v, _ in driving), "non-zero Twists while images flow (%d Twists)" % len(driving))
         check('"state":"running"' in last_status(), "running before the silence: " + last_status()[:200])
+
+        # The node's own time per image over the navigator's step (median).
+        with lock:
+            steps = [json.loads(d) for _, d in statuses if '"node_ms"' in d]
+        extra = sorted(x["node_ms"] - x["frame_ms"] for x in steps)
+        if extra:
+            print("node latency over Navigator::step: median %.3f ms, max %.3f ms over %d images"
+                  % (extra[len(extra) // 2], extra[-1], len(extra)), flush=True)
+        check(bool(extra) and extra[len(extra) // 2] < 1.0, "the node adds less than 1 ms per image (median)")
 
         # The image topic goes silent; odometry goes on.
         time.sleep(1.2)
