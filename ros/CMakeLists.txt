@@ -25,16 +25,18 @@ set(CATKIN_INSTALL_INTO_PREFIX_ROOT FALSE)
 set(CATKIN_ENABLE_TESTING OFF)
 
 set(VMNAV_ROS_PACKAGES roscpp std_msgs std_srvs sensor_msgs nav_msgs geometry_msgs cv_bridge image_transport)
+# In dependency order, up to the first missing one (the later configs require
+# the earlier packages).
 set(missing)
 foreach(p IN LISTS VMNAV_ROS_PACKAGES)
   find_package(${p} QUIET CONFIG)
   if(NOT ${p}_FOUND)
-    list(APPEND missing ${p})
+    set(missing ${p})
+    break()
   endif()
 endforeach()
 if(missing)
-  string(REPLACE ";" ", " missing "${missing}")
-  message(STATUS "vmnav: ROS 1 not found (missing CMake config of: ${missing}); the nodes in ros/ "
+  message(STATUS "vmnav: ROS 1 not found (no CMake config of ${missing}); the nodes in ros/ "
                  "are not built (scripts/setup.sh installs ROS 1 from Debian 12's packages)")
   set(VMNAV_ROS_BUILT OFF PARENT_SCOPE)
   return()
