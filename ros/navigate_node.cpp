@@ -19,6 +19,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <memory>
 #include <sstream>
@@ -56,6 +57,13 @@ void onSignal(int) { g_shutdown = true; }
 /// The receive clock of the session: steady, in seconds.
 double steadyNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// CPU time of the calling thread (s).
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 /// A message's stamp (s), or the ROS time now when the driver leaves it zero.
@@ -116,6 +124,15 @@ bool handEyeParam(const ros::NodeHandle& pnh, vpHomogeneousMatrix& rMc) {
   rMc.buildFrom(vpTranslationVector(t[0], t[1], t[2]), R);
   return true;
 }
+
+/// Times of one image callback (s): `received` (steady clock) when it began;
+/// `cpu_node`, the thread CPU time spent so far outside the session's step;
+/// `cpu_mark`, the thread CPU clock when the step returned.
+struct ImageTiming {
+  double received = -1.0;
+  double cpu_node = 0.0;
+  double cpu_mark = 0.0;
+};
 
 class NavigateNode {
  public:
@@ -197,22 +214,25 @@ class NavigateNode {
   }
 
  private:
-  /// Publishes what the session asks for, and the status. `received` (steady
-  /// clock, s): when the image callback began, for the node's latency.
-  void apply(const vmnav::SessionOutput& out, const std::string& event = {}, double received = -1.0) {
+  /// Publishes what the session asks for, and the status (with the node's
+  /// times of an image's step, when `timing.received` >= 0).
+  void apply(const vmnav::SessionOutput& out, const std::string& event = {}, const ImageTiming& timing = {}) {
     if (out.send) {
       geometry_msgs::Twist t;
       t.linear.x = out.command.v;
       t.angular.z = out.command.omega;
       cmd_pub_.publish(t);
     }
-    // Image received -> Twist sent (ms), and the navigator's part of it.
-    std::string timing;
-    if (received >= 0.0 && out.report) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, ",\"node_ms\":%.3f,\"frame_ms\":%.3f", 1e3 * (steadyNow() - received),
-                    out.report->frame_ms);
-      timing = buf;
+    // Image received -> Twist sent (ms, wall), the navigator's step in it
+    // (frame_ms), and the node's own CPU time (node_cpu_ms: conversion and
+    // publication, free of the preemptions a loaded machine adds to the wall).
+    std::string times;
+    if (timing.received >= 0.0 && out.report) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, ",\"node_ms\":%.3f,\"frame_ms\":%.3f,\"node_cpu_ms\":%.3f",
+                    1e3 * (steadyNow() - timing.received), out.report->frame_ms,
+                    1e3 * (timing.cpu_node + threadCpu() - timing.cpu_mark));
+      times = buf;
     }
     const bool changed = out.state != last_state_ || out.reason != last_reason_;
     if (changed && !out.reason.empty())
@@ -221,7 +241,7 @@ class NavigateNode {
       std_msgs::String s;
       s.data = session_->statusJson();
       if (!event.empty()) s.data.insert(s.data.size() - 1, ",\"node_event\":\"" + event + "\"");
-      if (!timing.empty()) s.data.insert(s.data.size() - 1, timing);
+      if (!times.empty()) s.data.insert(s.data.size() - 1, times);
       status_pub_.publish(s);
     }
     last_state_ = out.state;
@@ -238,12 +258,18 @@ class NavigateNode {
 
   void onImage(const sensor_msgs::ImageConstPtr& msg) {
     const double now = steadyNow();
+    ImageTiming timing;
+    timing.received = now;
+    const double cpu0 = threadCpu();
     try {
       const cv_bridge::CvImageConstPtr gray = cv_bridge::toCvShare(msg, sensor_msgs::image_encodings::MONO8);
       vmnav::Frame frame;
       frame.timestamp = stampOf(msg->header);
       frame.image = gray->image;
-      apply(session_->onImage(now, frame), {}, now);
+      timing.cpu_node = threadCpu() - cpu0;
+      const vmnav::SessionOutput out = session_->onImage(now, frame);
+      timing.cpu_mark = threadCpu();
+      apply(out, {}, timing);
     } catch (const std::exception& e) {
       apply(session_->fail(now, std::string("image: ") + e.what()));
     }
