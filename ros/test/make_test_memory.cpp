@@ -4,6 +4,7 @@
 //   vmnav_ros_test_memory OUT_DIR        writes OUT_DIR/memory/, OUT_DIR/key_*.pgm
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
       keys[i].dk = 5.0 - 0.6 * static_cast<double>(i);
       keys[i].dk_estimated = true;
       if (i > 0) keys[i].odo_from_previous = {0.6, 0.0, 0.0};
-      if (!cv::imwrite(out + "/key_" + std::to_string(i) + ".pgm", img)) throw std::runtime_error("cannot write " + out);
+      const std::string pgm = out + "/key_" + std::to_string(i) + ".pgm";
+      if (!cv::imwrite(pgm, img)) throw std::runtime_error("cannot write " + pgm);
     }
     vmnav::VisualMemory memory(rig);
     memory.addPath("P0", keys);

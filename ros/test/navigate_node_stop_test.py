@@ -158,7 +158,8 @@ def main():
         after = twists_after(last_image)
         zeros = [t for t, v, w in after if v == 0.0 and w == 0.0]
         check(bool(zeros) and zeros[0] - last_image <= BOUND,
-              "zero Twist %.3f s after the last image (bound %.1f s)" % ((zeros[0] - last_image) if zeros else -1, BOUND))
+              "zero Twist %.3f s after the last image (bound %.1f s)"
+              % ((zeros[0] - last_image) if zeros else -1, BOUND))
         late = [x for x in after if x[0] > last_image + BOUND]
         check(all(v == 0.0 and w == 0.0 for _, v, w in late), "only zero Twists after that (%d)" % len(late))
         check('"reason":"image_timeout"' in last_status(), "status names image_timeout: " + last_status()[:200])
