@@ -1,5 +1,7 @@
 #include "vmnav/eval/trials.h"
 
+#include "core/option_errors_internal.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,17 +55,15 @@ double routeLength(const VisualMemory& memory, const Route& route) {
   return len;
 }
 
-void checkRange(std::vector<std::string>& bad, const std::string& name, const UniformRange& r, double lo,
-                double hi) {
-  if (!(std::isfinite(r.min) && std::isfinite(r.max) && r.min <= r.max && r.min >= lo && r.max <= hi))
-    bad.push_back(name + " = [" + formatValue(r.min) + ", " + formatValue(r.max) + "] (must be within [" +
-                  formatValue(lo) + ", " + formatValue(hi) + "], min <= max)");
+void checkRange(internal::OptionErrors& e, const char* name, const UniformRange& r, double lo, double hi) {
+  e.require(std::isfinite(r.min) && std::isfinite(r.max) && r.min <= r.max && r.min >= lo && r.max <= hi, name,
+            "[" + formatValue(r.min) + ", " + formatValue(r.max) + "]",
+            "must be within [" + formatValue(lo) + ", " + formatValue(hi) + "], min <= max");
 }
 
-void checkValue(std::vector<std::string>& bad, const std::string& name, double v, double lo, double hi) {
-  if (!(std::isfinite(v) && v >= lo && v <= hi))
-    bad.push_back(name + " = " + formatValue(v) + " (must be within [" + formatValue(lo) + ", " + formatValue(hi) +
-                  "])");
+void checkValue(internal::OptionErrors& e, const char* name, double v, double lo, double hi) {
+  e.require(std::isfinite(v) && v >= lo && v <= hi, name, formatValue(v),
+            "must be within [" + formatValue(lo) + ", " + formatValue(hi) + "]");
 }
 
 /// A field of TrialRanges that a trial draws from, and its admissible bounds:
@@ -101,44 +101,38 @@ constexpr DrawnField kDrawnFields[] = {
     {"auto_exposure_target", nullptr, &TrialRanges::auto_exposure_target, 1.0, 254.0},
 };
 
-void throwIfBad(const std::vector<std::string>& bad, const std::string& what) {
-  if (bad.empty()) return;
-  std::string msg;
-  for (std::size_t i = 0; i < bad.size(); ++i) msg += (i ? "; " : "") + bad[i];
-  throw InputError(what + ": " + msg);  // options: no file, every bad field named
-}
 
 }  // namespace
 
 double UniformRange::draw(std::mt19937_64& rng) const { return min + (max - min) * unit(rng); }
 
 void TrialRanges::validate() const {
-  std::vector<std::string> bad;
+  internal::OptionErrors e("trial ranges");
   for (const DrawnField& f : kDrawnFields) {
-    if (f.value) checkValue(bad, f.name, this->*f.value, f.lo, f.hi);
-    else checkRange(bad, f.name, this->*f.range, f.lo, f.hi);
+    if (f.value) checkValue(e, f.name, this->*f.value, f.lo, f.hi);
+    else checkRange(e, f.name, this->*f.range, f.lo, f.hi);
   }
-  if (min_route_keys < 1) bad.push_back("min_route_keys = " + std::to_string(min_route_keys) + " (must be >= 1)");
-  if (max_route_keys != 0 && max_route_keys < min_route_keys)
-    bad.push_back("max_route_keys = " + std::to_string(max_route_keys) + " (must be 0 or >= min_route_keys)");
-  throwIfBad(bad, "trial ranges");
+  e.require(min_route_keys >= 1, "min_route_keys", min_route_keys, "must be >= 1");
+  e.require(max_route_keys == 0 || max_route_keys >= min_route_keys, "max_route_keys", max_route_keys,
+            "must be 0 or >= min_route_keys");
+  e.throwIfAny();
 }
 
 void TrialsOptions::validate() const {
-  std::vector<std::string> bad;
-  if (trials < 1) bad.push_back("trials = " + std::to_string(trials) + " (must be >= 1)");
-  if (jobs < 1 || jobs > 256) bad.push_back("jobs = " + std::to_string(jobs) + " (must be in [1, 256])");
+  internal::OptionErrors e("trials options");
+  e.require(trials >= 1, "trials", trials, "must be >= 1");
+  e.require(jobs >= 1 && jobs <= 256, "jobs", jobs, "must be in [1, 256]");
   for (int i : only)
-    if (i < 0 || i >= trials)
-      bad.push_back("only: trial index " + std::to_string(i) + " (must be in [0, " + std::to_string(trials) + "))");
-  checkValue(bad, "position_tolerance", position_tolerance, 0.0, 10.0);
-  checkValue(bad, "heading_tolerance", heading_tolerance, 0.0, M_PI);
-  checkValue(bad, "timeout_factor", timeout_factor, 1.0, 100.0);
-  checkValue(bad, "timeout_margin", timeout_margin, 0.0, 1e5);
-  throwIfBad(bad, "trials options");
-  ranges.validate();
-  navigator.validate();
-  simulator.validate();
+    e.require(i >= 0 && i < trials, "only", std::to_string(i), "must be in [0, " + std::to_string(trials) + ")");
+  checkValue(e, "position_tolerance", position_tolerance, 0.0, 10.0);
+  checkValue(e, "heading_tolerance", heading_tolerance, 0.0, M_PI);
+  checkValue(e, "timeout_factor", timeout_factor, 1.0, 100.0);
+  checkValue(e, "timeout_margin", timeout_margin, 0.0, 1e5);
+  // The nested options are checked too, so that every bad field is named at once.
+  e.nested("ranges", ranges);
+  e.nested("navigator", navigator);
+  e.nested("simulator", simulator);
+  e.throwIfAny();
 }
 
 std::uint64_t trialSeed(std::uint64_t seed, int index) {
