@@ -23,6 +23,14 @@ std::unique_ptr<SteeringLaw> makeRouteLaw(const NavigatorOptions& o) {
   return std::make_unique<ChainedFormLaw>(o.control);
 }
 
+// The turn onto the start key image's heading: the goal's in-place turn law,
+// ending at the start heading's tolerance.
+InPlaceTurnOptions startTurnOptions(const NavigatorOptions& o) {
+  InPlaceTurnOptions t = o.align;
+  t.tolerance = std::min(o.start_heading.turn_tolerance, 0.49);
+  return t;
+}
+
 ChainedFormControllerOptions withConvergence(ChainedFormControllerOptions c, double l) {
   c.convergence_distance = l;
   return c;
@@ -57,6 +65,8 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
       law(makeRouteLaw(o)),
       retreat(withConvergence(o.control, o.goal.retreat_convergence_distance), o.goal.retreat_distance),
       turn(o.align),
+      start_heading(o.start_heading),
+      start_turn(startTurnOptions(o)),
       regain(o.regain) {
   source = s ? std::move(s) : makeSource(o, r.camera);
   localizer = std::make_unique<Localizer>(m, o.localizer);
@@ -146,61 +156,6 @@ void Navigator::Impl::stopWith(StopReason reason, NavigationStepReport& report, 
   last_command = stopCommand();
 }
 
-bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry, NavigationStepReport& report) {
-  report.command = stopCommand();
-  if (lost_since < 0) lost_since = frame.timestamp;
-  if (!report.dropped_frame && localizeAndPlan(frame.image, report)) {
-    if (phase == NavigationPhase::kRelocalizing) report.event = "replanned: " + report.event;
-    phase = NavigationPhase::kFollowing;
-    lost_since = -1;
-    last_estimate_time = frame.timestamp;
-    follower.startTravel(odometry);
-    return true;
-  }
-  if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout) {
-    const std::string limit = "no key image found for " + formatValue(options.relocalize_timeout) + " s";
-    if (phase == NavigationPhase::kLocalizing) {
-      stopWith(StopReason::kNotLocalized, report, limit);
-    } else if (!report.dropped_frame && deferToGoalEstimate(frame.image, limit, report)) {
-      return false;
-    } else {
-      stopWith(StopReason::kLost, report, limit);
-      appendDecision(report, "relocalization_limit");
-    }
-  }
-  return false;
-}
-
-bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, NavigationStepReport& report) {
-  const LocalizationResult loc = localizer->localize(image);
-  if (!loc.found) {
-    report.event = "localization: no key image found";
-    return false;
-  }
-  RouteStart start = chooseRouteStart(memory, loc, goal, options.route_start);
-  if (!start.route.found) {
-    stopWith(StopReason::kUnreachableGoal, report,
-             "no route from key image " + std::to_string(loc.key_id) + " to goal " + std::to_string(goal) + ": " +
-                 start.route.reason);
-    return false;
-  }
-  follower.setRoute(std::move(start.route));
-  reckoning.clear();
-  std::ostringstream os;
-  os << "localized at key image " << loc.key_id << " (score " << loc.score << ")";
-  if (start.changed)
-    os << ", route from key image " << start.key_id << " (" << start.alternatives + 1
-       << " near-equal candidates, the cheapest route)";
-  os << ", route of " << follower.route().size() << " key images";
-  report.event = os.str();
-  report.route_planned = true;
-  setTarget(0);
-  localized_on_goal = follower.finalTarget();
-  goal_estimate_fresh = false;
-  law->reset();
-  return true;
-}
-
 ControlOutput Navigator::Impl::approachCommand(const PlanarState& state, double dt) {
   const bool final_target = finalTarget();
   // A retreat from the goal and the approach after it follow the straight line
@@ -221,6 +176,10 @@ void Navigator::Impl::followStep(const Frame& frame, const Odometry& odometry, d
   odometry_now = odometry;
   if (phase == NavigationPhase::kRegaining) {
     regainStep(frame, odometry, dt, report);
+    return;
+  }
+  if (phase == NavigationPhase::kTurning) {
+    turnStep(frame, odometry, dt, report);
     return;
   }
   if (report.dropped_frame) {
