@@ -39,8 +39,4 @@ bool StartHeading::needsTurn(const Odometry& odometry) const {
   return valid_ && options_.turn_threshold > 0 && std::abs(carried(odometry)) > options_.turn_threshold;
 }
 
-bool StartHeading::disagrees(double theta, const Odometry& odometry) const {
-  return valid_ && std::abs(wrapAngle(theta - carried(odometry))) > options_.max_gap;
-}
-
 }  // namespace vmnav

@@ -23,6 +23,7 @@
 #include "vmnav/core/error.h"
 #include "vmnav/navigate/navigation_session.h"
 #include "vmnav/tracking/feature_detector.h"
+#include "synthetic_path.h"
 
 using namespace vmnav;
 
@@ -32,96 +33,22 @@ constexpr int kKeys = 4;          // key images 0.6 m apart along x, heading 0
 constexpr double kSpacing = 0.6;  // (m)
 constexpr double kDt = 1.0 / 30;  // (s) camera period
 
-vpHomogeneousMatrix poseOf(const PlanarPose& p) {
-  vpHomogeneousMatrix M;
-  M.buildFrom(vpTranslationVector(p.x, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.yaw)));
-  return M;
-}
-
-Eigen::Vector3d transform(const vpHomogeneousMatrix& M, const Eigen::Vector3d& X) {
-  const vpColVector p = M * vpColVector(std::vector<double>{X.x(), X.y(), X.z(), 1.0});
-  return {p[0], p[1], p[2]};
-}
-
-/// A wall of points at x = 6 m, floor points, and the key poses by id.
-struct Scene {
-  std::vector<Eigen::Vector3d> points;
-  std::map<int, PlanarPose> key_pose;
-  Scene() {
-    for (double y = -3.0; y <= 3.0; y += 0.2)
-      for (double z = 0.05; z <= 2.0; z += 0.15) points.emplace_back(6.0, y, z);
-    for (double x = 0.0; x <= 6.0; x += 0.25)
-      for (double y = -1.5; y <= 1.5; y += 0.25) points.emplace_back(x, y, 0.0);
-  }
-};
-
-/// Pairs between the target key image and the robot's true view; throws in
-/// update() when `fail` is set (a tracker's failure).
-class SyntheticSource : public CorrespondenceSource {
- public:
-  SyntheticSource(const Scene& scene, const CameraRig& rig, const PlanarPose& robot, const bool& fail)
-      : scene_(scene), rig_(rig), robot_(robot), fail_(fail) {}
-  void setTarget(const TrackingTarget& target) override { key_ = target.key_id; }
-  CorrespondenceResult update(const cv::Mat&) override {
-    if (fail_) throw std::runtime_error("tracker failure");
-    CorrespondenceResult r;
-    const vpHomogeneousMatrix kMw = (poseOf(scene_.key_pose.at(key_)) * rig_.rMc).inverse();
-    const vpHomogeneousMatrix cMw = (poseOf(robot_) * rig_.rMc).inverse();
-    for (const Eigen::Vector3d& X : scene_.points) {
-      const Eigen::Vector3d Xk = transform(kMw, X), Xc = transform(cMw, X);
-      const auto pk = rig_.camera.project(Xk), pc = rig_.camera.project(Xc);
-      if (!pk || !pc) continue;
-      r.pairs.key_px.emplace_back(static_cast<float>(pk->x()), static_cast<float>(pk->y()));
-      r.pairs.cur_px.emplace_back(static_cast<float>(pc->x()), static_cast<float>(pc->y()));
-      r.pairs.key_rays.push_back(Xk.normalized());
-      r.pairs.cur_rays.push_back(Xc.normalized());
-    }
-    r.lost = r.pairs.size() < 8;
-    return r;
-  }
-
- private:
-  const Scene& scene_;
-  CameraRig rig_;
-  const PlanarPose& robot_;
-  const bool& fail_;
-  int key_ = -1;
-};
-
 /// The robot, the memory, the session and the two input streams. `now` is
 /// both the receive and the stamp clock unless a test shifts the stamps.
 struct Rig {
   CameraRig rig = loadCameraRig("perspective");
-  Scene scene;
+  test::Scene scene;
   VisualMemory memory;
   std::map<int, cv::Mat> images;
   PlanarPose robot{-0.1, 0.05, 0.05};
-  bool fail = false;
+  test::SourceFaults faults;  // fail: the tracker throws
   double now = 0.0;
   std::unique_ptr<NavigationSession> session;
 
   explicit Rig(const NavigationSessionOptions& options = {}) {
-    std::vector<KeyImage> keys(kKeys);
-    for (int i = 0; i < kKeys; ++i) {
-      cv::Mat img(rig.camera.height(), rig.camera.width(), CV_8UC1);
-      cv::RNG rng(200 + i);
-      rng.fill(img, cv::RNG::UNIFORM, 0, 255);
-      cv::GaussianBlur(img, img, cv::Size(5, 5), 1.5);
-      keys[i].image = img;
-      keys[i].features = detectFeatures(img, rig.camera.fieldOfViewMask());
-      keys[i].dk = 6.0 - (kSpacing * i + rig.rMc[0][3]);
-      keys[i].dk_estimated = true;
-      if (i > 0) keys[i].odo_from_previous = {kSpacing, 0.0, 0.0};
-    }
-    memory.rig = rig;
-    const int path = memory.addPath("P0", keys);
-    for (int i = 0; i < kKeys; ++i) {
-      const int id = memory.path(path).key_ids[i];
-      scene.key_pose[id] = {kSpacing * i, 0.0, 0.0};
-      images[id] = memory.keyImage(id).image;
-    }
+    test::addStraightPath(rig, kKeys, kSpacing, 200, memory, scene, images);
     session = std::make_unique<NavigationSession>(memory, rig, NavigatorOptions{}, options, [this] {
-      return std::make_unique<SyntheticSource>(scene, rig, robot, fail);
+      return std::make_unique<test::SyntheticSource>(scene, rig, robot, faults);
     });
   }
   int key(int index) const { return memory.path(0).key_ids[index]; }
@@ -356,14 +283,14 @@ TEST(NavigationSession, EveryFailureStopsTheRobot) {
   // The tracker throws.
   r.session->restart(r.now);
   for (int i = 0; i < 5; ++i) r.frame();
-  r.fail = true;
+  r.faults.fail = true;
   const SessionOutput failed = r.frame();
   EXPECT_TRUE(failed.send);
   EXPECT_TRUE(isZero(failed.command));
   EXPECT_EQ(failed.reason, "error: tracker failure");
   EXPECT_NE(r.session->statusJson().find("\"state\":\"error\""), std::string::npos);
   // The caller's own failure.
-  r.fail = false;
+  r.faults.fail = false;
   r.session->restart(r.now);
   for (int i = 0; i < 5; ++i) r.frame();
   const SessionOutput own = r.session->fail(r.now, "cannot convert the image");

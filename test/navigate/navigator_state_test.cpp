@@ -27,6 +27,7 @@
 #include "vmnav/memory/localizer.h"
 #include "vmnav/navigate/navigator.h"
 #include "vmnav/tracking/feature_detector.h"
+#include "synthetic_path.h"
 
 using namespace vmnav;
 
@@ -36,74 +37,14 @@ constexpr int kKeys = 5;           // key images 0.6 m apart along x, heading 0
 constexpr double kSpacing = 0.6;   // (m)
 constexpr double kDt = 1.0 / 30;   // (s)
 
-vpHomogeneousMatrix poseOf(const PlanarPose& p) {
-  vpHomogeneousMatrix M;
-  M.buildFrom(vpTranslationVector(p.x, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.yaw)));
-  return M;
-}
-
-/// The world: a wall of points at x = 6 m and floor points; the key poses.
-struct Scene {
-  std::vector<Eigen::Vector3d> points;
-  std::map<int, PlanarPose> key_pose;  // by key id
-  Scene() {
-    for (double y = -3.0; y <= 3.0; y += 0.2)
-      for (double z = 0.05; z <= 2.0; z += 0.15) points.emplace_back(6.0, y, z);
-    for (double x = 0.0; x <= 6.0; x += 0.25)
-      for (double y = -1.5; y <= 1.5; y += 0.25) points.emplace_back(x, y, 0.0);
-  }
-};
-
-/// Pairs between the target key image and the robot's true view.
-class SyntheticSource : public CorrespondenceSource {
- public:
-  SyntheticSource(const Scene& scene, const CameraRig& rig, const PlanarPose& robot, const bool& blind,
-                  const std::function<bool(const PlanarPose&)>& blind_at)
-      : scene_(scene), rig_(rig), robot_(robot), blind_(blind), blind_at_(blind_at) {}
-  void setTarget(const TrackingTarget& target) override { key_ = target.key_id; }
-  CorrespondenceResult update(const cv::Mat&) override {
-    CorrespondenceResult r;
-    if (blind_ || (blind_at_ && blind_at_(robot_))) {
-      r.lost = true;
-      return r;
-    }
-    const vpHomogeneousMatrix kMw = (poseOf(scene_.key_pose.at(key_)) * rig_.rMc).inverse();
-    const vpHomogeneousMatrix cMw = (poseOf(robot_) * rig_.rMc).inverse();
-    for (const Eigen::Vector3d& X : scene_.points) {
-      const Eigen::Vector3d Xk = transform(kMw, X), Xc = transform(cMw, X);
-      const auto pk = rig_.camera.project(Xk), pc = rig_.camera.project(Xc);
-      if (!pk || !pc) continue;
-      r.pairs.key_px.emplace_back(static_cast<float>(pk->x()), static_cast<float>(pk->y()));
-      r.pairs.cur_px.emplace_back(static_cast<float>(pc->x()), static_cast<float>(pc->y()));
-      r.pairs.key_rays.push_back(Xk.normalized());
-      r.pairs.cur_rays.push_back(Xc.normalized());
-    }
-    r.lost = r.pairs.size() < 8;
-    return r;
-  }
-
- private:
-  static Eigen::Vector3d transform(const vpHomogeneousMatrix& M, const Eigen::Vector3d& X) {
-    const vpColVector p = M * vpColVector(std::vector<double>{X.x(), X.y(), X.z(), 1.0});
-    return {p[0], p[1], p[2]};
-  }
-  const Scene& scene_;
-  CameraRig rig_;
-  const PlanarPose& robot_;
-  const bool& blind_;
-  const std::function<bool(const PlanarPose&)>& blind_at_;
-  int key_ = -1;
-};
-
 /// A mission: the memory, the navigator, the robot, and what happened.
 struct Mission {
   CameraRig rig;
-  Scene scene;
+  test::Scene scene;
   VisualMemory memory;
   std::map<int, cv::Mat> images;  // key images by id
   PlanarPose robot;
-  bool blind = false;    // the source sees nothing
-  std::function<bool(const PlanarPose&)> blind_at;  // the source sees nothing from these poses
+  test::SourceFaults faults;  // blind, blind_at: the source sees nothing (from these poses)
   /// The image of a robot pose (null: the nearest key image, see step()).
   std::function<cv::Mat(const PlanarPose&)> view;
   bool wheels = true;    // the robot moves when commanded
@@ -114,28 +55,10 @@ struct Mission {
 
   explicit Mission(const NavigatorOptions& options, const std::string& camera = "perspective")
       : rig(loadCameraRig(camera)) {
-    std::vector<KeyImage> keys(kKeys);
-    for (int i = 0; i < kKeys; ++i) {
-      cv::Mat img(rig.camera.height(), rig.camera.width(), CV_8UC1);
-      cv::RNG rng(100 + i);
-      rng.fill(img, cv::RNG::UNIFORM, 0, 255);
-      cv::GaussianBlur(img, img, cv::Size(5, 5), 1.5);
-      keys[i].image = img;
-      keys[i].features = detectFeatures(img, rig.camera.fieldOfViewMask());
-      keys[i].dk = 6.0 - (kSpacing * i + rig.rMc[0][3]);  // distance of the wall (m)
-      keys[i].dk_estimated = true;
-      if (i > 0) keys[i].odo_from_previous = {kSpacing, 0.0, 0.0};
-    }
-    memory.rig = rig;
-    const int path = memory.addPath("P0", keys);
-    for (int i = 0; i < kKeys; ++i) {
-      const int id = memory.path(path).key_ids[i];
-      scene.key_pose[id] = {kSpacing * i, 0.0, 0.0};
-      images[id] = memory.keyImage(id).image;
-    }
+    test::addStraightPath(rig, kKeys, kSpacing, 100, memory, scene, images);
     noise = cv::Mat(rig.camera.height(), rig.camera.width(), CV_8UC1, cv::Scalar(128));
     nav = std::make_unique<Navigator>(memory, rig, options,
-                                      std::make_unique<SyntheticSource>(scene, rig, robot, blind, blind_at));
+                                      std::make_unique<test::SyntheticSource>(scene, rig, robot, faults));
   }
   int key(int index) const { return memory.path(0).key_ids[index]; }
   /// One frame. Its image is what the localizer and the goal's floor check see:
@@ -143,7 +66,7 @@ struct Mission {
   const NavigationStepReport& step(bool noisy = false) {
     const int nearest = std::clamp(static_cast<int>(std::lround(robot.x / kSpacing)), 0, kKeys - 1);
     const cv::Mat seen = view ? view(robot) : images.at(key(nearest));
-    Frame f{static_cast<int>(log.size()), t, noisy || blind ? noise : seen};
+    Frame f{static_cast<int>(log.size()), t, noisy || faults.blind ? noise : seen};
     NavigationStepReport r = nav->step(f, Odometry{t, robot});
     if (wheels) robot = integrateUnicycle(robot, r.command, kDt);
     t += kDt;
@@ -243,9 +166,9 @@ TEST(NavigatorStates, DeadReckonsThenRelocalizesAfterALongLoss) {
   m.robot = {-0.1, 0.0, 0.0};
   m.nav->setGoal(m.key(4));
   m.run(2.0);
-  m.blind = true;
+  m.faults.blind = true;
   for (int i = 0; i < 90; ++i) m.step();  // 3 s without any correspondence
-  m.blind = false;
+  m.faults.blind = false;
   m.run(60.0);
   bool dead_reckoning = false;
   for (const auto& r : m.log) dead_reckoning |= r.event.rfind("dead reckoning", 0) == 0;
@@ -277,7 +200,7 @@ TEST(NavigatorStates, LostOnTheGoalItMovesToRegainAViewAndReachesTheGoal) {
   // The estimates vanish within 5 cm of the goal pose, until the robot has left
   // that zone once after losing them.
   bool lost_once = false, left = false;
-  m.blind_at = [&](const PlanarPose& p) {
+  m.faults.blind_at = [&](const PlanarPose& p) {
     const bool near = std::hypot(p.x - goal_x, p.y) < 0.05;
     if (lost_once && !near) left = true;
     return near && !left;
@@ -318,7 +241,7 @@ TEST(NavigatorStates, ARegainThatFailsIsBoundedAndTheLimitDefersToTheLastEstimat
   m.nav->setGoal(m.key(4));
   // Estimates vanish for good within 2 cm of the goal: the robot stops there on
   // dead reckoning, with the last estimate on the goal.
-  m.blind_at = [&](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02 || m.blind; };
+  m.faults.blind_at = [&](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02 || m.faults.blind; };
   PlanarPose stop;
   bool stopped = false;
   double farthest = 0.0;
@@ -327,7 +250,7 @@ TEST(NavigatorStates, ARegainThatFailsIsBoundedAndTheLimitDefersToTheLastEstimat
     if (!stopped && r.phase == NavigationPhase::kRegaining) {
       stopped = true;
       stop = m.robot;
-      m.blind = true;  // and nothing is recognized any more: the camera sees noise
+      m.faults.blind = true;  // and nothing is recognized any more: the camera sees noise
     }
     if (stopped) farthest = std::max(farthest, std::hypot(m.robot.x - stop.x, m.robot.y - stop.y));
     EXPECT_TRUE(std::isfinite(r.command.v) && std::isfinite(r.command.omega));
@@ -356,7 +279,7 @@ TEST(NavigatorStates, TheRelocalizationLimitDecidesWhenTheLastEstimateIsOffTheGo
   m.robot = {goal_x - 0.45, 0.0, 0.0};
   m.nav->setGoal(m.key(4));
   m.run(1.0);
-  m.blind = true;
+  m.faults.blind = true;
   m.run(400.0);
   ASSERT_TRUE(m.nav->finished());
   // Nothing recognized: the localizer never put the robot on the goal, so it
@@ -372,7 +295,7 @@ TEST(NavigatorStates, WithoutRegainingTheRobotHoldsStillAndRelocalizes) {
   setAddition(o, Addition::kRegainView, false);
   Mission m(o);
   const double goal_x = kSpacing * 4;
-  m.blind_at = [&](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02; };
+  m.faults.blind_at = [&](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.02; };
   m.robot = {goal_x - 0.4, 0.0, 0.0};
   m.nav->setGoal(m.key(4));
   m.run(20.0);

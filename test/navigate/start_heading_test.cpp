@@ -35,23 +35,21 @@ TEST(StartHeading, TheCarriedHeadingFollowsTheWheelsYaw) {
   }
 }
 
-TEST(StartHeading, TurnsWhenLargeAndGatesTheFirstEstimates) {
+// (The gate on the first estimates, heading against estimate, is the estimate
+// gate's: estimate_gate_test, "heading prior".)
+TEST(StartHeading, TurnsWhenLarge) {
   StartHeading h;  // turn above 0.5 rad, gap 0.3 rad
   EXPECT_FALSE(h.valid());
   EXPECT_FALSE(h.needsTurn(odometryAt(0, 0, 0)));
-  EXPECT_FALSE(h.disagrees(3.0, odometryAt(0, 0, 0)));  // nothing to compare with
   h.measured(2.8, odometryAt(1.0, 2.0, 0.3));
   EXPECT_TRUE(h.needsTurn(odometryAt(1.0, 2.0, 0.3)));
   // Turning clockwise by 2.5 rad brings the robot to 0.3 rad off the key image.
   const Odometry turned = odometryAt(1.0, 2.0, 0.3 - 2.5);
   EXPECT_NEAR(h.carried(turned), 0.3, 1e-12);
   EXPECT_FALSE(h.needsTurn(turned));
-  EXPECT_FALSE(h.disagrees(0.2, turned));
-  EXPECT_TRUE(h.disagrees(0.7, turned));
-  EXPECT_TRUE(h.disagrees(-0.1, turned));
   h.clear();
   EXPECT_FALSE(h.valid());
-  EXPECT_FALSE(h.disagrees(-0.1, turned));
+  EXPECT_FALSE(h.needsTurn(odometryAt(1.0, 2.0, 0.3)));
 }
 
 TEST(StartHeading, SwitchedOffOrUnmeasurableItIsNeverValid) {
@@ -68,7 +66,8 @@ TEST(StartHeading, SwitchedOffOrUnmeasurableItIsNeverValid) {
   StartHeading g(no_turn);
   g.measured(3.0, odometryAt(0, 0, 0));
   EXPECT_FALSE(g.needsTurn(odometryAt(0, 0, 0)));
-  EXPECT_TRUE(g.disagrees(0.0, odometryAt(0, 0, 0)));
+  EXPECT_TRUE(g.valid());  // its heading still gates the first estimates
+  EXPECT_NEAR(g.carried(odometryAt(0, 0, 0)), 3.0, 1e-12);
 }
 
 TEST(StartHeading, BadOptionsAreNamed) {

@@ -59,8 +59,6 @@ class StartHeading {
   double carried(const Odometry& odometry) const;
   /// The robot must turn in place before following: valid and |heading| above turn_threshold.
   bool needsTurn(const Odometry& odometry) const;
-  /// `theta` (rad) disagrees with the carried heading by more than max_gap.
-  bool disagrees(double theta, const Odometry& odometry) const;
   /// The options in use.
   const StartHeadingOptions& options() const { return options_; }
 
