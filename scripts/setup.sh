@@ -29,6 +29,9 @@ ros_packages=(
   python3-rospy python3-rostopic python3-std-msgs python3-std-srvs python3-sensor-msgs python3-nav-msgs
   python3-geometry-msgs
 )
+# Slurm on one node, for the cluster test of the trial campaigns
+# (test/cluster/, scripts/slurm/); also without recommends.
+ros_packages+=(slurm-wlm munge)
 
 missing=()
 for p in "${packages[@]}"; do

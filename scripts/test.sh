@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs setup (install what is missing, configure, build), then every ctest
-# suite (labels unit, closed_loop, trials, package, docs, and ros when ROS 1 is built).
+# suite (labels unit, closed_loop, trials, package, docs, cluster when Slurm is
+# installed, and ros when ROS 1 is built).
 #   scripts/test.sh                 all labels
 #   scripts/test.sh -L unit         any extra ctest arguments
 set -euo pipefail

@@ -18,6 +18,7 @@
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/output_dir.h"
 #include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/trial_shards.h"
 #include "vmnav/eval/trials.h"
 #include "vmnav/eval/trials_report.h"
 #include "vmnav/memory/memory_storage.h"
@@ -36,6 +37,8 @@ struct Args {
   std::string out = "out/trials";
   std::string only;
   std::string sensor = "realistic";
+  std::string shard;        // "K/N", empty: the whole run
+  bool hand_eye_error = false;
   int trials = 50;
   int jobs = 1;
   bool pipelined = false;
@@ -43,6 +46,9 @@ struct Args {
   std::uint64_t seed = 1;
   bool logs = false;
   app::MethodArgs method;
+  // vmnav-trials merge DIR... --out DIR
+  std::vector<std::string> merge_dirs;
+  std::string merge_out = "out/trials";
 };
 
 std::vector<int> parseIndices(const std::string& text) {
@@ -101,6 +107,39 @@ void printSummary(const TrialsSummary& s, const std::string& out) {
             << "  outputs: " << out << "/{trials.csv,summary.json,final_errors.png}\n";
 }
 
+/// Writes trials.csv, summary.json, the run record and the plot into `out`, commits it, prints the summary.
+void writeOutputs(OutputDir& out, const std::vector<std::string>& rows, const std::vector<TrialResult>& results,
+                  const TrialsSummary& summary, const TrialsOptions& opt, const TrialRunInfo& info,
+                  const std::string& final_dir) {
+  writeTrialsCsvRows(out.file("trials.csv"), rows);
+  {
+    std::ofstream js(out.file("summary.json"));
+    js << summary.toJson() << "\n";
+    if (!js) throw InputError(out.file("summary.json"), "", "write error");
+  }
+  writeTrialRunRecord(out.file("shard.json"), info, results);
+  std::string plot_error;
+  std::ostringstream title;
+  title << std::fixed << std::setprecision(0) << "vmnav-trials: " << summary.successes << "/" << summary.trials
+        << " within " << opt.position_tolerance * 100 << " cm and " << std::setprecision(1)
+        << opt.heading_tolerance * 180 / M_PI << " deg (" << summary.camera << ", seed " << opt.seed << ", "
+        << toString(opt.ranges.sensor) << " sensor"
+        << (info.shard.count > 1 ? ", shard " + info.shard.toString() : std::string()) << ")";
+  const bool plotted = writeFinalErrorsPlot(out.path(), results, opt, title.str(), &plot_error);
+  out.commit();
+  printSummary(summary, final_dir);
+  if (!plotted) std::cerr << "vmnav-trials: warning: " << plot_error << "\n";
+}
+
+/// vmnav-trials merge: the run records of the shards -> the outputs of one run.
+int runMerge(const Args& a) {
+  const MergedTrials m = mergeTrialRuns(a.merge_dirs);
+  OutputDir out(a.merge_out);
+  writeOutputs(out, m.csv_rows, m.results, m.summary, m.options, m.info, a.merge_out);
+  std::cerr << "vmnav-trials: merged " << a.merge_dirs.size() << " shard(s), " << m.results.size() << " trials\n";
+  return m.summary.ran == m.summary.trials ? 0 : 1;
+}
+
 int run(int argc, char** argv) {
   Args a;
   CLI::App cli{"vmnav-trials: randomized navigation missions in the simulator (start offsets, goals, camera\n"
@@ -134,7 +173,22 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   a.method.add(cli);
   cli.add_flag("--logs", a.logs, "also write each trial's log.csv and summary.json to <out>/trials/trial_NNNN");
+  cli.add_option("--shard", a.shard,
+                 "run only shard K of N: the trials i with i mod N == K (of all, or of --only); merge the N "
+                 "outputs with 'vmnav-trials merge' (docs/trials.md, \"Shards and clusters\")");
+  cli.add_flag("--hand-eye-error", a.hand_eye_error,
+               "also draw the navigator's hand-eye error per trial: camera height +-1 cm, tilt and yaw +-1 deg "
+               "(default: its rMc exact)");
+  CLI::App* merge = cli.add_subcommand(
+      "merge", "merge the outputs of the shards of one run (--shard K/N) into the outputs of a single run");
+  merge->add_option("dirs", a.merge_dirs, "the shards' output directories (each holds shard.json)")
+      ->required()
+      ->expected(-1);
+  merge->add_option("--out", a.merge_out, "output directory: trials.csv, summary.json, final_errors.png")
+      ->capture_default_str();
+  cli.require_subcommand(0, 1);
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
+  if (merge->parsed()) return runMerge(a);
 
   // Load and check every input before anything is written.
   TrialsOptions opt;
@@ -144,9 +198,17 @@ int run(int argc, char** argv) {
   opt.seed = a.seed;
   opt.ranges.max_route_keys = a.max_route_keys;
   opt.ranges.sensor = parseSensorModel(a.sensor, "--sensor");
+  opt.ranges.setHandEyeError(a.hand_eye_error);
   opt.navigator = a.method.options();
   if (!a.only.empty()) opt.only = parseIndices(a.only);
   opt.validate();
+  TrialRunInfo info;
+  info.trials = opt.trials;
+  info.only = opt.only;
+  if (!a.shard.empty()) {
+    info.shard = parseTrialShard(a.shard, "--shard");
+    opt.only = shardTrialIndices(opt, info.shard);
+  }
   VisualMemory memory = loadMemory(a.memory);
   CameraRig rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
   if (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height())
@@ -181,22 +243,18 @@ int run(int argc, char** argv) {
   TrialsSummary summary = summarizeTrials(results, opt, wall);
   summary.camera = rig.name;
   summary.method = opt.navigator.method;
-  writeTrialsCsv(out.file("trials.csv"), results);
-  {
-    std::ofstream js(out.file("summary.json"));
-    js << summary.toJson() << "\n";
-    if (!js) throw InputError(out.file("summary.json"), "", "write error");
-  }
-  std::string plot_error;
-  std::ostringstream title;
-  title << std::fixed << std::setprecision(0) << "vmnav-trials: " << summary.successes << "/" << summary.trials
-        << " within " << opt.position_tolerance * 100 << " cm and " << std::setprecision(1)
-        << opt.heading_tolerance * 180 / M_PI << " deg (" << rig.name << ", seed " << opt.seed << ", "
-        << toString(opt.ranges.sensor) << " sensor)";
-  const bool plotted = writeFinalErrorsPlot(out.path(), results, opt, title.str(), &plot_error);
-  out.commit();
-  printSummary(summary, a.out);
-  if (!plotted) std::cerr << "vmnav-trials: warning: " << plot_error << "\n";
+  info.seed = opt.seed;
+  info.camera = summary.camera;
+  info.method = summary.method;
+  info.sensor = toString(opt.ranges.sensor);
+  info.pipelined = opt.pipelined;
+  info.position_tolerance = opt.position_tolerance;
+  info.heading_tolerance = opt.heading_tolerance;
+  info.jobs = opt.jobs;
+  info.wall_time_s = wall;
+  std::vector<std::string> rows;
+  for (const TrialResult& r : results) rows.push_back(trialsCsvRow(r));
+  writeOutputs(out, rows, results, summary, opt, info, a.out);
   return summary.ran == summary.trials ? 0 : 1;
 }
 

@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include <visp3/core/vpRxyzVector.h>
+
 #include "vmnav/core/parallel_for.h"
 
 #include "vmnav/core/error.h"
@@ -99,12 +101,21 @@ constexpr DrawnField kDrawnFields[] = {
     {"wheel_slip", nullptr, &TrialRanges::wheel_slip, 0.0, 1.0},
     {"conversion_gain", nullptr, &TrialRanges::conversion_gain, 0.1, 1e6},
     {"auto_exposure_target", nullptr, &TrialRanges::auto_exposure_target, 1.0, 254.0},
+    {"max_camera_height_error", &TrialRanges::max_camera_height_error, nullptr, 0.0, 0.5},
+    {"max_camera_tilt_error", &TrialRanges::max_camera_tilt_error, nullptr, 0.0, 0.5},
+    {"max_camera_yaw_error", &TrialRanges::max_camera_yaw_error, nullptr, 0.0, 0.5},
 };
 
 
 }  // namespace
 
 double UniformRange::draw(std::mt19937_64& rng) const { return min + (max - min) * unit(rng); }
+
+void TrialRanges::setHandEyeError(bool on) {
+  max_camera_height_error = on ? 0.01 : 0.0;
+  max_camera_tilt_error = on ? M_PI / 180.0 : 0.0;
+  max_camera_yaw_error = on ? M_PI / 180.0 : 0.0;
+}
 
 void TrialRanges::validate() const {
   internal::OptionErrors e("trial ranges");
@@ -246,12 +257,26 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
     d.effects.noise_sigma = 0.0;
     if (truth.sensor && truth.sensor->vignetting.enabled) d.effects.vignetting = truth.sensor->vignetting;
   }
+
+  // The hand-eye error of the navigator's rig, last: every draw above is the
+  // same with it and without it.
+  d.camera_height_error_m = symmetric(rng, ranges.max_camera_height_error);
+  d.camera_tilt_error_rad = symmetric(rng, ranges.max_camera_tilt_error);
+  d.camera_yaw_error_rad = symmetric(rng, ranges.max_camera_yaw_error);
   return d;
 }
 
 CameraRig perturbedRig(const CameraRig& rig, const TrialDraw& draw) {
   CameraRig out = rig;
   out.camera = rig.camera.perturbed(draw.focal_scale, draw.focal_scale, draw.du_px, draw.dv_px, draw.xi_scale);
+  if (draw.camera_height_error_m != 0.0 || draw.camera_tilt_error_rad != 0.0 || draw.camera_yaw_error_rad != 0.0) {
+    // Rotations about the robot's axes through the camera centre, then the height.
+    const vpRotationMatrix rRr(vpRxyzVector(0.0, draw.camera_tilt_error_rad, draw.camera_yaw_error_rad));
+    const vpRotationMatrix rRc = rRr * rig.rMc.getRotationMatrix();
+    vpTranslationVector rtc = rig.rMc.getTranslationVector();
+    rtc[2] += draw.camera_height_error_m;
+    out.rMc = vpHomogeneousMatrix(rtc, rRc);
+  }
   out.name = rig.name + " (perturbed)";
   return out;
 }

@@ -43,6 +43,7 @@ const char* kColumns[] = {
     "occluder_t_start_s", "occluder_t_end_s", "occluder_x_m", "occluder_y_m", "odometry_radius_error_left",
     "odometry_radius_error_right", "odometry_track_error", "wheel_slip_m_s_per_n", "sensor",
     "vignetting_strength", "read_sigma", "conversion_gain_e_per_level", "auto_exposure_target",
+    "camera_height_error_m", "camera_tilt_error_deg", "camera_yaw_error_deg",
     "mission_timeout_s", "outcome", "failure_reason", "stop_reason", "navigator_reached", "collided",
     "final_position_error_m", "final_heading_error_deg", "final_longitudinal_error_m", "final_lateral_error_m",
     "max_lateral_error_m", "rms_lateral_error_m", "max_held_lateral_offset_m", "distance_m", "mission_time_s",
@@ -169,7 +170,9 @@ std::string trialsCsvRow(const TrialResult& r) {
      << (fx.vignetting.enabled ? fx.vignetting.strength : 0.0) << ','
      << (fx.sensor_noise.enabled ? fx.sensor_noise.read_sigma : 0.0) << ','
      << (fx.sensor_noise.enabled ? fx.sensor_noise.conversion_gain : 0.0) << ','
-     << (fx.auto_exposure.enabled ? fx.auto_exposure.target : 0.0) << ',' << r.mission_timeout_s << ','
+     << (fx.auto_exposure.enabled ? fx.auto_exposure.target : 0.0) << ',' << d.camera_height_error_m << ','
+     << d.camera_tilt_error_rad * kRadToDeg << ',' << d.camera_yaw_error_rad * kRadToDeg << ','
+     << r.mission_timeout_s << ','
      << (r.success ? "success" : r.ran ? "failure" : "error") << ',' << cell(r.failure_reason) << ','
      << cell(r.stop_reason) << ',' << (r.stop_reason == toString(StopReason::kGoalReached) ? 1 : 0) << ','
      << (r.collided ? 1 : 0) << ',' << m.final_position_error_m << ',' << m.final_heading_error_deg << ','
@@ -184,10 +187,16 @@ std::string trialsCsvRow(const TrialResult& r) {
 }
 
 void writeTrialsCsv(const std::string& path, const std::vector<TrialResult>& results) {
+  std::vector<std::string> rows;
+  for (const TrialResult& r : results) rows.push_back(trialsCsvRow(r));
+  writeTrialsCsvRows(path, rows);
+}
+
+void writeTrialsCsvRows(const std::string& path, const std::vector<std::string>& rows) {
   std::ofstream out(path);
   if (!out) throw InputError(path, "", "cannot write");
   out << trialsCsvHeader() << '\n';
-  for (const TrialResult& r : results) out << trialsCsvRow(r) << '\n';
+  for (const std::string& r : rows) out << r << '\n';
   out.close();
   if (!out) throw InputError(path, "", "write error");
 }

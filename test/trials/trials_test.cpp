@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -271,6 +272,76 @@ TEST(Trials, LensFromTheTeachRecord) {
   for (const char* col : {"anchor_key", "goal_key", "start_x_m", "focal_scale", "gain", "read_sigma",
                           "conversion_gain_e_per_level", "auto_exposure_target", "wheel_slip_m_s_per_n"})
     EXPECT_EQ(a.rows[0].at(col), b.rows[0].at(col)) << col;
+}
+
+/// summary.json without the run's resources and timings (wall_time_s, jobs, frame_ms).
+nlohmann::json withoutTimings(nlohmann::json j) {
+  for (const char* k : {"wall_time_s", "jobs", "frame_ms"}) j.erase(k);
+  return j;
+}
+
+// Shards and their merge (docs/trials.md, "Shards and clusters"): the trials
+// run as shards 0/2 and 1/2 and merged give the trials.csv and summary.json of
+// one run of the same trials, field by field (timings aside); the hand-eye
+// error is drawn last (every other column the same with it) and changes only
+// the navigator's rig; a merge of shards that are not one run, incomplete or
+// doubled, exits 2 and writes nothing.
+TEST(Trials, ShardsMergeToTheSingleRun) {
+  const std::string memory = kClDir + "/memory_perspective";
+  const std::string args = "--memory " + quote(memory) + " --trials 3 --seed 7 --max-route-keys 10 --hand-eye-error";
+  const std::string whole = kWork + "/shard_whole", s0 = kWork + "/shard_0", s1 = kWork + "/shard_1",
+                    merged = kWork + "/shard_merged";
+  ASSERT_EQ(trials(args + " --jobs 2", whole), 0);
+  ASSERT_EQ(trials(args + " --shard 0/2", s0), 0);
+  ASSERT_EQ(trials(args + " --shard 1/2", s1), 0);
+  checkSafety(s0, 2, {0, 2});
+  checkSafety(s1, 1, {1});
+  fs::remove_all(merged);
+  const std::string merge = std::string(VMNAV_TRIALS_BIN) + " merge ";
+  auto run = [](const std::string& cmd) {
+    const int rc = std::system((cmd + " > /dev/null 2> " + quote(kWork + "/merge.stderr")).c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  ASSERT_EQ(run(merge + quote(s1) + " " + quote(s0) + " --out " + quote(merged)), 0);
+  const Csv cw = readCsv(whole + "/trials.csv"), cm = readCsv(merged + "/trials.csv");
+  ASSERT_EQ(cw.header, cm.header);
+  ASSERT_EQ(cm.rows.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(reproducible(cw, i), reproducible(cm, i)) << "row " << i;
+  const nlohmann::json jw = readJson(whole + "/summary.json"), jm = readJson(merged + "/summary.json");
+  EXPECT_EQ(withoutTimings(jw), withoutTimings(jm)) << jw.dump(1) << "\n" << jm.dump(1);
+  EXPECT_EQ(jm["frame_ms"]["count"], jw["frame_ms"]["count"]) << "every frame of every shard";
+  for (const char* f : {"final_errors.png", "shard.json"}) EXPECT_TRUE(fs::exists(merged + "/" + f)) << f;
+  // The hand-eye error: drawn within its bounds, and last.
+  bool any = false;
+  for (const Row& r : cw.rows) {
+    EXPECT_LE(std::abs(num(r, "camera_height_error_m")), 0.01);
+    EXPECT_LE(std::abs(num(r, "camera_tilt_error_deg")), 1.0);
+    EXPECT_LE(std::abs(num(r, "camera_yaw_error_deg")), 1.0);
+    any = any || num(r, "camera_height_error_m") != 0.0;
+  }
+  EXPECT_TRUE(any);
+  std::cout << "[figures] merged " << jm["successes"] << "/" << jm["trials"] << ", shards' frames "
+            << jm["frame_ms"]["count"] << std::endl;
+
+  // Merges that must be refused, the output left as it was.
+  const std::string other = kWork + "/shard_other";
+  ASSERT_EQ(trials("--memory " + quote(memory) + " --trials 3 --seed 8 --max-route-keys 10 --shard 1/2", other), 0);
+  for (const std::string& dirs : {quote(s0),                                      // shard 1/2 missing
+                                  quote(s0) + " " + quote(s0),                    // shard 0/2 twice
+                                  quote(s0) + " " + quote(other),                 // another seed
+                                  quote(s0) + " " + quote(kWork + "/missing")}) { // no record
+    EXPECT_EQ(run(merge + dirs + " --out " + quote(merged)), 2) << dirs;
+    EXPECT_TRUE(fs::exists(merged + "/trials.csv")) << dirs;
+    std::ifstream in(kWork + "/merge.stderr");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string err = ss.str();
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+  // A shard with nothing to run, and a malformed shard.
+  EXPECT_EQ(trials("--memory " + quote(memory) + " --trials 2 --shard 2/3", kWork + "/shard_empty"), 2);
+  EXPECT_EQ(trials("--memory " + quote(memory) + " --trials 2 --shard 3/3", kWork + "/shard_bad"), 2);
+  EXPECT_EQ(trials("--memory " + quote(memory) + " --trials 2 --shard x", kWork + "/shard_bad"), 2);
 }
 
 // A crash is reported, not hidden: a fatal signal prints the app's name, the

@@ -69,6 +69,17 @@ struct TrialRanges {
   SensorModel sensor = SensorModel::kRealistic;
   UniformRange conversion_gain{8.0, 32.0};        ///< SensorNoiseOptions::conversion_gain (e-/gray level)
   UniformRange auto_exposure_target{100.0, 120.0};  ///< AutoExposureOptions::target (gray levels)
+  /// The hand-eye error of the navigator's rig (docs/design.md §8, "Hand-eye
+  /// error"): its camera raised by ±this (m), turned about the robot's y axis
+  /// (tilt) and z axis (yaw) through the camera centre by ±these (rad). 0 by
+  /// default (exact `rMc`); handEyeError() gives the trials' ±1 cm, ±1°, ±1°.
+  /// Drawn in every trial after everything else, so that the other draws do not
+  /// depend on it.
+  double max_camera_height_error = 0.0;
+  double max_camera_tilt_error = 0.0;  ///< (rad), see max_camera_height_error
+  double max_camera_yaw_error = 0.0;   ///< (rad), see max_camera_height_error
+  /// Sets the three hand-eye bounds above to ±1 cm, ±1° and ±1° (on) or to 0 (off).
+  void setHandEyeError(bool on);
   /// Prefer a goal on another visual path than the start's (the mission crosses paths).
   bool prefer_other_path = true;
   int min_route_keys = 3;  ///< the planned route from the anchor has at least this many key images
@@ -104,6 +115,9 @@ struct TrialDraw {
   double odometry_radius_error_right = 0.0;  ///< RobotOptions field of the same name
   double odometry_track_error = 0.0;         ///< RobotOptions field of the same name
   double wheel_slip = 0.0;                   ///< RobotOptions field of the same name (m/s per N)
+  double camera_height_error_m = 0.0;        ///< navigator's camera higher than the true one by this (m)
+  double camera_tilt_error_rad = 0.0;        ///< turned about the robot's y axis by this (rad)
+  double camera_yaw_error_rad = 0.0;         ///< turned about the robot's z axis by this (rad)
 };
 
 /// The seed of trial `index` of a run with base seed `seed` (a 64-bit mix of both).
@@ -120,7 +134,9 @@ std::uint64_t trialSeed(std::uint64_t seed, int index);
 TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const TeachGroundTruth& truth,
                     const CameraRig& rig, std::uint64_t seed, int index);
 
-/// The navigator's camera of a trial: `rig` with the drawn calibration error.
+/// The navigator's camera of a trial: `rig` with the drawn calibration error
+/// (intrinsics) and hand-eye error (`rMc`: height, then the rotations about the
+/// robot's z and y axes through the camera centre).
 CameraRig perturbedRig(const CameraRig& rig, const TrialDraw& draw);
 
 /// What the trials run on. All pointers are required and must outlive the run.

@@ -66,6 +66,9 @@ std::string trialsCsvHeader();
 std::string trialsCsvRow(const TrialResult& result);
 /// Writes `path`: the header and one row per result. Throws InputError when it cannot.
 void writeTrialsCsv(const std::string& path, const std::vector<TrialResult>& results);
+/// Writes `path`: the header and `rows` (trialsCsvRow() lines, e.g. of a merged
+/// run). Throws InputError when it cannot.
+void writeTrialsCsvRows(const std::string& path, const std::vector<std::string>& rows);
 
 /// Writes `dir/final_errors.dat` and `dir/final_errors.gp` and renders
 /// `dir/final_errors.png`: final heading vs position error of every trial (log
