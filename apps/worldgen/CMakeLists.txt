@@ -1,0 +1,1 @@
+vmnav_add_app(vmnav-worldgen SOURCES main.cpp SIM)
