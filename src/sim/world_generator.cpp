@@ -127,8 +127,8 @@ bool drawOnce(const WorldGeneratorOptions& o, internal::GenRng& rng, GeneratedWo
   }
   g.size = hi - lo;
   World& w = b.world;
-  w.floor.min = w.ceiling.min = lo - Eigen::Vector2d(0.5, 0.5);
-  w.floor.max = w.ceiling.max = hi + Eigen::Vector2d(0.5, 0.5);
+  w.floor.min = w.ceiling.min = Eigen::Vector2d(internal::mm(lo.x() - 0.5), internal::mm(lo.y() - 0.5));
+  w.floor.max = w.ceiling.max = Eigen::Vector2d(internal::mm(hi.x() + 0.5), internal::mm(hi.y() + 0.5));
   w.floor.material.texture = b.tex.floor;
   const bool flat = o.style == WorldStyle::kFlat;
   w.floor.material.tile_width = o.style == WorldStyle::kOffice ? 0.5 : flat ? 1.52 : 1.0;

@@ -25,7 +25,8 @@ class GenRng {
   }
   /// In [lo, hi], rounded to a multiple of `step` (m).
   double stepped(double lo, double hi, double step) {
-    return std::round(uniform(lo, hi) / step) * step;
+    const double inv = std::round(1.0 / step);
+    return std::round(uniform(lo, hi) * inv) / inv;
   }
   /// In [lo, hi] (inclusive).
   int integer(int lo, int hi) {
@@ -42,7 +43,11 @@ class GenRng {
 
 /// `v` rounded to `step` (m): every coordinate the generator writes is a
 /// multiple of 1 mm, so that the written file loads back equal.
-inline double mm(double v, double step = 0.001) { return std::round(v / step) * step; }
+/// The result is the double nearest to the decimal it prints as.
+inline double mm(double v, double step = 0.001) {
+  const double inv = std::round(1.0 / step);
+  return std::round(v * inv) / inv;
+}
 /// Degrees to radians as loadWorld converts them.
 inline double deg(double d) { return d * (M_PI / 180.0); }
 
@@ -111,9 +116,10 @@ void furnish(WorldStyle style, GenRng& rng, SceneBuilder& b, const std::vector<P
 std::vector<TaughtPath> splitTour(const std::vector<Eigen::Vector2d>& tour, const std::vector<std::size_t>& cuts,
                                   double turn_radius);
 
-/// A point on the lane between two turn points `a` and `b` (the middle, to 1 cm).
+/// A point on the lane (y = a.y()) between two turn points `a` and `b` on it:
+/// the middle, x to 1 cm.
 inline Eigen::Vector2d laneCut(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return {mm((a.x() + b.x()) / 2, 0.01), mm((a.y() + b.y()) / 2, 0.01)};
+  return {mm((a.x() + b.x()) / 2, 0.01), mm(a.y())};
 }
 
 /// Samples of every path's reference curve, every `spacing` metres.

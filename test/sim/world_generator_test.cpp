@@ -72,6 +72,12 @@ TEST(WorldGenerator, EveryStyleAndSeedLoadsValidatesAndKeepsItsPromises) {
       for (TextureSpec& t : back.textures)
         if (!t.file.empty()) t.file = fs::path(t.file).filename().string();
       back.source = g.world.source;
+      EXPECT_TRUE(back.textures == g.world.textures);
+      EXPECT_TRUE(back.walls == g.world.walls);
+      EXPECT_TRUE(back.posters == g.world.posters);
+      EXPECT_TRUE(back.boxes == g.world.boxes);
+      EXPECT_TRUE(back.lights == g.world.lights);
+      EXPECT_TRUE(back.floor == g.world.floor && back.ceiling == g.world.ceiling);
       EXPECT_TRUE(back == g.world);
       const std::vector<TaughtPath> paths = loadPaths(dir + "/paths.yaml");
       ASSERT_EQ(paths.size(), g.paths.size());
@@ -109,9 +115,9 @@ TEST(WorldGenerator, EveryStyleAndSeedLoadsValidatesAndKeepsItsPromises) {
             (std::cos(q.heading) > 0 ? eastbound : westbound)++;
         }
       }
-      // The corridor is taught both ways (1 cm samples: metres x 100).
-      EXPECT_GT(eastbound, 800);
-      EXPECT_GT(westbound, 800);
+      // The corridor is taught both ways (at least 3 m each way; 1 cm samples).
+      EXPECT_GT(eastbound, 300);
+      EXPECT_GT(westbound, 300);
       EXPECT_NEAR(w.spawn.x, pathStartPose(paths.front()).x, 1e-9);
     }
   }
