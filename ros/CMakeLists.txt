@@ -60,6 +60,29 @@ target_include_directories(vmnav_navigate_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUD
 target_link_libraries(vmnav_navigate_node PRIVATE vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
 install(TARGETS vmnav_navigate_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
 
+# Bag reading and writing (rosbag::View, rosbag::Bag): a library of its own, so
+# that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate link it
+# (their --bag and --record-bag options, VMNAV_WITH_ROSBAG); built without it,
+# those options exit with 2, saying so.
+find_package(rosbag QUIET CONFIG)
+if(rosbag_FOUND)
+  add_library(vmnav_ros_bag STATIC bag_run.cpp bag_run_writer.cpp drive_bag_recorder.cpp)
+  target_compile_options(vmnav_ros_bag PRIVATE ${VMNAV_WARNINGS})
+  target_include_directories(vmnav_ros_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(vmnav_ros_bag SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
+  target_link_libraries(vmnav_ros_bag PUBLIC vmnav::vmnav PRIVATE ${rosbag_LIBRARIES} ${VMNAV_ROS_LIBRARIES})
+  foreach(app vmnav-teach vmnav-navigate)
+    if(TARGET ${app})
+      target_link_libraries(${app} PRIVATE vmnav_ros_bag)
+      target_compile_definitions(${app} PRIVATE VMNAV_WITH_ROSBAG=1)
+    endif()
+  endforeach()
+  set(VMNAV_ROS_BAG_BUILT ON)
+else()
+  message(STATUS "vmnav: rosbag not found: vmnav-teach and vmnav-navigate are built without --bag")
+  set(VMNAV_ROS_BAG_BUILT OFF)
+endif()
+
 if(BUILD_TESTING)
   add_subdirectory(test)
 endif()

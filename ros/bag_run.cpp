@@ -111,7 +111,6 @@ struct BagRun::Impl {
   int count = 0;
   int index = 0;
   std::optional<OdometryTrack> odometry;
-  std::optional<PinholeCalibration> camera_info;
 };
 
 BagRun::BagRun(const std::string& path, const BagRunOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -125,25 +124,6 @@ BagRun::BagRun(const std::string& path, const BagRunOptions& options) : impl_(st
   if (!options.odometry_topic.empty())
     d.odometry.emplace(readPoses(d.bag, path, "--odom-topic", options.odometry_topic),
                        path + " " + options.odometry_topic);
-  if (!options.camera_info_topic.empty()) {
-    checkTopic(d.bag, path, "--camera-info-topic", options.camera_info_topic, {kCameraInfoType});
-    rosbag::View view(d.bag, rosbag::TopicQuery(options.camera_info_topic));
-    sensor_msgs::CameraInfo::ConstPtr info = view.begin()->instantiate<sensor_msgs::CameraInfo>();
-    if (!info) throw InputError(path, "--camera-info-topic", "first message is not a " + std::string(kCameraInfoType));
-    PinholeCalibration c;
-    c.width = static_cast<int>(info->width);
-    c.height = static_cast<int>(info->height);
-    std::copy(info->K.begin(), info->K.end(), c.K.begin());
-    c.distortion_model = info->distortion_model;
-    c.D = info->D;
-    c.binning_x = static_cast<int>(info->binning_x);
-    c.binning_y = static_cast<int>(info->binning_y);
-    c.roi_x_offset = static_cast<int>(info->roi.x_offset);
-    c.roi_y_offset = static_cast<int>(info->roi.y_offset);
-    c.roi_width = static_cast<int>(info->roi.width);
-    c.roi_height = static_cast<int>(info->roi.height);
-    d.camera_info = c;
-  }
   d.images = std::make_unique<rosbag::View>(d.bag, rosbag::TopicQuery(options.image_topic));
   d.count = static_cast<int>(d.images->size());
   d.it = d.images->begin();
@@ -191,12 +171,37 @@ std::optional<Frame> BagRun::next() {
 const std::string& BagRun::path() const { return impl_->path; }
 int BagRun::imageCount() const { return impl_->count; }
 const std::optional<OdometryTrack>& BagRun::odometry() const { return impl_->odometry; }
-const std::optional<PinholeCalibration>& BagRun::cameraInfo() const { return impl_->camera_info; }
 
 std::vector<Odometry> readBagPoses(const std::string& path, const std::string& topic, const std::string& option) {
   rosbag::Bag bag;
   openBag(bag, path);
   return readPoses(bag, path, option, topic);
+}
+
+}  // namespace vmnav
+
+namespace vmnav {
+
+PinholeCalibration readBagCameraInfo(const std::string& path, const std::string& topic) {
+  rosbag::Bag bag;
+  openBag(bag, path);
+  checkTopic(bag, path, "--camera-info-topic", topic, {kCameraInfoType});
+  rosbag::View view(bag, rosbag::TopicQuery(topic));
+  sensor_msgs::CameraInfo::ConstPtr info = view.begin()->instantiate<sensor_msgs::CameraInfo>();
+  if (!info) throw InputError(path, "--camera-info-topic", "first message is not a " + std::string(kCameraInfoType));
+  PinholeCalibration c;
+  c.width = static_cast<int>(info->width);
+  c.height = static_cast<int>(info->height);
+  std::copy(info->K.begin(), info->K.end(), c.K.begin());
+  c.distortion_model = info->distortion_model;
+  c.D = info->D;
+  c.binning_x = static_cast<int>(info->binning_x);
+  c.binning_y = static_cast<int>(info->binning_y);
+  c.roi_x_offset = static_cast<int>(info->roi.x_offset);
+  c.roi_y_offset = static_cast<int>(info->roi.y_offset);
+  c.roi_width = static_cast<int>(info->roi.width);
+  c.roi_height = static_cast<int>(info->roi.height);
+  return c;
 }
 
 }  // namespace vmnav

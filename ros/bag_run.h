@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A robot run recorded in a ROS 1 bag: its camera images as an ImageSource,
-/// its odometry as an OdometryTrack, its camera_info. The header holds nothing
+/// its odometry as an OdometryTrack, its camera_info, other poses. The header holds nothing
 /// of ROS: the apps include it when vmnav is built with ROS (VMNAV_WITH_ROSBAG).
 
 #include <memory>
@@ -24,8 +24,6 @@ struct BagRunOptions {
   /// The wheel odometry: nav_msgs/Odometry (x, y and the yaw of `pose.pose`, on
   /// the images' clock). Empty: the run has no odometry.
   std::string odometry_topic;
-  /// The intrinsics: sensor_msgs/CameraInfo, its first message. Empty: none read.
-  std::string camera_info_topic;
   int expected_width = 0;   ///< when > 0, every image must have this width (px)
   int expected_height = 0;  ///< when > 0, every image must have this height (px)
   /// Throws InputError naming every bad field.
@@ -35,7 +33,7 @@ struct BagRunOptions {
 /// Reads a run from a bag with rosbag::View. Every message is stamped with its
 /// header's stamp, or its record time in the bag when the stamp is zero (unset);
 /// images come in the bag's time order. The constructor checks the bag and the
-/// topics, and reads the odometry and the camera_info; it throws InputError,
+/// topics, and reads the odometry; it throws InputError,
 /// naming the bag, the topic option and the value, on a bag that cannot be
 /// opened, a topic the bag does not hold (the message lists those it holds), a
 /// topic of another type, a topic without messages, odometry stamps that do not
@@ -57,8 +55,6 @@ class BagRun : public ImageSource {
   int imageCount() const;
   /// The odometry, when `odometry_topic` was given.
   const std::optional<OdometryTrack>& odometry() const;
-  /// The first camera_info, when `camera_info_topic` was given.
-  const std::optional<PinholeCalibration>& cameraInfo() const;
 
  private:
   struct Impl;
@@ -71,5 +67,10 @@ class BagRun : public ImageSource {
 /// option in error messages; throws InputError as BagRun does.
 std::vector<Odometry> readBagPoses(const std::string& path, const std::string& topic,
                                    const std::string& option = "--odom-topic");
+
+/// The first message of the sensor_msgs/CameraInfo topic `topic` of bag `path`
+/// (for cameraFromPinhole()); throws InputError as BagRun does, naming
+/// `--camera-info-topic`.
+PinholeCalibration readBagCameraInfo(const std::string& path, const std::string& topic);
 
 }  // namespace vmnav

@@ -9,10 +9,13 @@
 #include <iostream>
 
 #include "common/app_util.h"
+#include "common/bag_option.h"
 #include "common/method_options.h"
 #include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
+#include "vmnav/camera/pinhole_calibration.h"
 #include "vmnav/robot/image_sequence.h"
+#include "vmnav/robot/run_replay.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/eval/mission_log.h"
@@ -40,6 +43,7 @@ struct Args {
   std::string sensor = "ideal";
   app::MethodArgs method;
   std::string images;
+  app::BagArgs bag;
   std::string groundtruth;  // empty: <memory>_groundtruth when it exists
   std::uint64_t seed = 1;
   bool video = false;
@@ -73,14 +77,10 @@ void printSummary(const MissionSummary& s, const std::string& out) {
   if (!out.empty()) std::cout << "  outputs: " << out << "/{summary.json,log.csv,errors.png,trajectory.png}\n";
 }
 
-int runOffline(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
-               int goal) {
-  ImageSequenceOptions sopt;
-  sopt.rate = a.rate;
-  sopt.expected_width = nav_rig.camera.width();
-  sopt.expected_height = nav_rig.camera.height();
-  ImageSequenceSource source(a.images, sopt);
-  RecordingDrive drive;
+/// Replays `frames` (with `odometry`, may be nullptr; `count`: frames in it, for the progress).
+int runReplay(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
+              int goal, ImageSource& frames, const OdometryTrack* odometry, std::size_t count) {
+  RunReplay drive(frames, odometry);  // the frames, and the odometry at each one's time
   Navigator navigator(memory, nav_rig, nopt);
   navigator.setGoal(goal);
   OutputDir out(a.out);
@@ -90,11 +90,11 @@ int runOffline(const Args& a, const VisualMemory& memory, const CameraRig& nav_r
   MissionEvaluator eval(memory, nullptr);
   app::Progress progress(app::stderrIsTerminal());
   const auto t0 = std::chrono::steady_clock::now();
-  runMission(source, drive, navigator, [&](const Frame& f, const NavigationStepReport& r) {
+  runMission(drive, drive, navigator, [&](const Frame& f, const NavigationStepReport& r) {
     log.write(r, {});
     cmds << r.timestamp << ',' << r.frame_index << ',' << r.command.v << ',' << r.command.omega << '\n';
     eval.add(r, std::nullopt, drive.odometry());
-    progress.show("frame " + std::to_string(f.index) + "/" + std::to_string(source.files().size()) + "  " +
+    progress.show("frame " + std::to_string(f.index) + "/" + std::to_string(count) + "  " +
                   toString(r.phase) + "  target " + std::to_string(r.target_key));
   });
   progress.done();
@@ -107,6 +107,34 @@ int runOffline(const Args& a, const VisualMemory& memory, const CameraRig& nav_r
   printSummary(s, a.out);
   std::cout << "  commands it would have sent: " << a.out << "/commands.csv\n";
   return s.success ? 0 : 1;
+}
+
+int runOffline(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
+               int goal) {
+  ImageSequenceOptions sopt;
+  sopt.rate = a.rate;
+  sopt.expected_width = nav_rig.camera.width();
+  sopt.expected_height = nav_rig.camera.height();
+  ImageSequenceSource source(a.images, sopt);
+  return runReplay(a, memory, nav_rig, nopt, goal, source, nullptr, source.files().size());
+}
+
+int runBag(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
+           int goal) {
+  a.bag.requireSupport();
+#ifdef VMNAV_WITH_ROSBAG
+  BagRunOptions bopt;
+  bopt.image_topic = a.bag.image_topic;
+  bopt.odometry_topic = a.bag.odom_topic;
+  bopt.expected_width = nav_rig.camera.width();
+  bopt.expected_height = nav_rig.camera.height();
+  BagRun run(a.bag.bags.front(), bopt);
+  const OdometryTrack* track = run.odometry() ? &*run.odometry() : nullptr;
+  return runReplay(a, memory, nav_rig, nopt, goal, run, track, static_cast<std::size_t>(run.imageCount()));
+#else
+  (void)memory, (void)nav_rig, (void)nopt, (void)goal;
+  return 2;
+#endif
 }
 
 int run(int argc, char** argv) {
@@ -131,6 +159,9 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   a.method.add(cli);
   cli.add_option("--images", a.images, "replay this recorded image directory instead of simulating");
+  a.bag.add(cli, false,
+            "replay this ROS 1 bag of a robot run instead of simulating, as --images does: images of "
+            "--image-topic, and with --odom-topic its odometry for dead reckoning");
   cli.add_option("--groundtruth", a.groundtruth, "teach ground truth directory (evaluation only)");
   cli.add_flag("--no-groundtruth", a.no_groundtruth, "ignore the teach ground truth");
   cli.add_flag("--pipelined", a.pipelined,
@@ -154,9 +185,21 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
+  if (a.bag.given() && !a.images.empty()) throw InputError("--bag", "", "give --images or --bag, not both");
+  if (!a.bag.given() && (!a.bag.odom_topic.empty() || !a.bag.camera_info_topic.empty()))
+    throw InputError("--odom-topic/--camera-info-topic", "", "need --bag");
+  a.bag.requireSupport();
+  const bool replay = !a.images.empty() || a.bag.given();
+  const std::string replayed = a.bag.given() ? app::BagArgs::pathName(a.bag.bags.front()) : a.images;
+
   // Load and validate every input before anything is written.
   VisualMemory memory = loadMemory(a.memory);
   CameraRig nav_rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
+#ifdef VMNAV_WITH_ROSBAG
+  if (!a.bag.camera_info_topic.empty())
+    nav_rig.camera = cameraFromPinhole(readBagCameraInfo(a.bag.bags.front(), a.bag.camera_info_topic),
+                                       a.bag.bags.front() + " " + a.bag.camera_info_topic);
+#endif
   if (nav_rig.camera.width() != memory.rig.camera.width() || nav_rig.camera.height() != memory.rig.camera.height())
     throw InputError(a.camera, "", "camera image size differs from the memory's key images");
   NavigatorOptions nopt = a.method.options();
@@ -172,12 +215,13 @@ int run(int argc, char** argv) {
   // The world is only read in simulation; check it before the goal so that a bad
   // world file is reported as such.
   std::optional<World> world_file;
-  if (a.images.empty()) world_file = a.world.load();
-  const int goal = !a.goal.empty()     ? resolveGoal(memory, a.goal)
-                   : a.images.empty() ? resolveGoal(memory, "P1:2")
-                                      : defaultReplayGoal(memory, a.images);
+  if (!replay) world_file = a.world.load();
+  const int goal = !a.goal.empty() ? resolveGoal(memory, a.goal)
+                   : !replay       ? resolveGoal(memory, "P1:2")
+                                   : defaultReplayGoal(memory, replayed);
 
   if (!a.images.empty()) return runOffline(a, memory, nav_rig, nopt, goal);
+  if (a.bag.given()) return runBag(a, memory, nav_rig, nopt, goal);
 
   const World& world = *world_file;
   std::optional<TeachGroundTruth> truth;

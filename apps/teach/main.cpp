@@ -9,8 +9,10 @@
 #include <optional>
 
 #include "common/app_util.h"
+#include "common/bag_option.h"
 #include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
+#include "vmnav/camera/pinhole_calibration.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/robot/image_sequence.h"
 #include "vmnav/robot/odometry_track.h"
@@ -21,7 +23,12 @@
 #include "vmnav/memory/memory_storage.h"
 #include "vmnav/sim/paths.h"
 #include "vmnav/sim/world.h"
+#include "vmnav/teach/stream_recording.h"
 #include "vmnav/teach/teach_pipeline.h"
+
+#ifdef VMNAV_WITH_ROSBAG
+#include "drive_bag_recorder.h"
+#endif
 
 namespace fs = std::filesystem;
 using namespace vmnav;
@@ -36,6 +43,10 @@ struct Args {
   std::string tracker = "features";
   std::string images;
   std::string odometry;  // TUM file; empty: no odometry
+  app::BagArgs bag;
+  std::vector<std::string> path_names;  // with --bag: one per bag; empty: the bags' names
+  std::string truth_topic;  // with --bag: ground-truth poses (evaluation only)
+  std::string record_bag;   // simulator: also write the drive to <dir>/<path>.bag
   std::string sensor = "ideal";
   std::vector<std::string> only;
   std::uint64_t seed = 1;
@@ -54,7 +65,35 @@ void saveOutputs(const VisualMemory& memory, const std::string& out) {
     std::cerr << "vmnav-teach: warning: " << err << "\n";
 }
 
-int runOffline(const Args& a, const CameraRig& rig, TeachOptions topt) {
+/// Warns about the frames of `name` outside the odometry's span, or throws when all are.
+void checkOdometrySpan(const StreamRecordingStats& st, const std::string& name, const std::string& source,
+                       const OdometryTrack& track, const std::string& odometry_source) {
+  if (st.outside_odometry == 0) return;
+  const std::string span = "the odometry's time span [" + formatValue(track.start()) + ", " +
+                           formatValue(track.end()) + "] s of " + odometry_source;
+  if (st.outside_odometry == st.frames) throw InputError(source, "", "no image time lies in " + span);
+  std::cerr << "vmnav-teach: warning: " << name << ": skipped " << st.outside_odometry << " of " << st.frames
+            << " images outside " << span << "\n";
+}
+
+/// Builds the memory of the recorded paths and writes it (with the ground truth when given).
+int finishOffline(const Args& a, const CameraRig& rig, TeachOptions topt, const std::vector<RecordedPath>& recorded,
+                  bool with_odometry, const std::vector<std::vector<StampedPose>>& truth = {}) {
+  // Without odometry, plane distances take the nominal value and Hypothesis 1 cannot be checked.
+  if (!with_odometry) topt.max_curvature = 0.0;
+  TeachReport report;
+  VisualMemory memory = buildMemory(rig, recorded, topt, &report);
+  saveOutputs(memory, a.out);
+  std::cout << report.text() << "memory written to " << a.out << "\n";
+  if (!truth.empty()) {
+    const std::string gt = groundTruthDirFor(a.out);
+    saveTeachGroundTruth(teachGroundTruthOf(memory, recorded, truth), gt);
+    std::cout << "ground truth (evaluation only): " << gt << "\n";
+  }
+  return 0;
+}
+
+int runOffline(const Args& a, const CameraRig& rig, const TeachOptions& topt) {
   // One path per sub-directory (in name order), or the directory itself as one path.
   std::vector<std::string> dirs;
   std::error_code ec;
@@ -74,41 +113,63 @@ int runOffline(const Args& a, const CameraRig& rig, TeachOptions topt) {
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     ImageSequenceSource source(dirs[i], sopt);
     const std::string name = fs::path(dirs[i]).filename().string();
-    PathRecorder rec(rig, topt, name);
     app::Progress progress(app::stderrIsTerminal());
-    int outside = 0;  // images outside the odometry's time span, skipped
-    while (auto f = source.next()) {
-      Odometry odometry{f->timestamp, {0, 0, 0}};
-      if (oTrack) {
-        const std::optional<Odometry> at = oTrack->at(f->timestamp);
-        if (!at) {
-          ++outside;
-          continue;
-        }
-        odometry = *at;
-      }
-      rec.addFrame(*f, odometry);
-      progress.show(name + ": frame " + std::to_string(f->index + 1) + "/" + std::to_string(source.files().size()) +
-                    ", " + std::to_string(rec.keyImageCount()) + " key images");
-    }
+    StreamRecordingStats st;
+    recorded.push_back(recordStream(source, oTrack ? &*oTrack : nullptr, rig, topt, name, &st, [&](int n, int keys) {
+      progress.show(name + ": frame " + std::to_string(n) + "/" + std::to_string(source.files().size()) + ", " +
+                    std::to_string(keys) + " key images");
+    }));
     progress.done();
-    if (outside > 0) {
-      const std::string span = "the odometry's time span [" + formatValue(oTrack->start()) + ", " +
-                               formatValue(oTrack->end()) + "] s of " + a.odometry;
-      if (outside == static_cast<int>(source.files().size()))
-        throw InputError(dirs[i], "", "no image time lies in " + span);
-      std::cerr << "vmnav-teach: warning: " << name << ": skipped " << outside << " of " << source.files().size()
-                << " images outside " << span << "\n";
-    }
-    recorded.push_back(rec.finish());
+    if (oTrack) checkOdometrySpan(st, name, dirs[i], *oTrack, a.odometry);
   }
-  // Without odometry, plane distances take the nominal value and Hypothesis 1 cannot be checked.
-  if (!oTrack) topt.max_curvature = 0.0;
-  TeachReport report;
-  VisualMemory memory = buildMemory(rig, recorded, topt, &report);
-  saveOutputs(memory, a.out);
-  std::cout << report.text() << "memory written to " << a.out << "\n";
-  return 0;
+  return finishOffline(a, rig, topt, recorded, oTrack.has_value());
+}
+
+/// One path per bag, as --images with --odometry (docs/design.md §5).
+int runBags(const Args& a, CameraRig rig, const TeachOptions& topt) {
+  a.bag.requireSupport();
+#ifdef VMNAV_WITH_ROSBAG
+  if (!a.path_names.empty() && a.path_names.size() != a.bag.bags.size())
+    throw InputError("--path-name", "", "given " + std::to_string(a.path_names.size()) + " times for " +
+                                            std::to_string(a.bag.bags.size()) + " bags: give one per bag, or none");
+  if (!a.bag.camera_info_topic.empty())
+    rig.camera = cameraFromPinhole(readBagCameraInfo(a.bag.bags.front(), a.bag.camera_info_topic),
+                                   a.bag.bags.front() + " " + a.bag.camera_info_topic);
+  BagRunOptions bopt;
+  bopt.image_topic = a.bag.image_topic;
+  bopt.odometry_topic = a.bag.odom_topic;
+  bopt.expected_width = rig.camera.width();
+  bopt.expected_height = rig.camera.height();
+  // Every bag and topic checked before any image is read.
+  std::vector<std::unique_ptr<BagRun>> runs;
+  std::vector<std::vector<StampedPose>> truth;
+  for (const std::string& b : a.bag.bags) {
+    runs.push_back(std::make_unique<BagRun>(b, bopt));
+    if (a.truth_topic.empty()) continue;
+    truth.emplace_back();
+    for (const Odometry& o : readBagPoses(b, a.truth_topic, "--truth-topic"))
+      truth.back().push_back({o.timestamp, toHomogeneous(o.oPr)});
+  }
+  std::vector<RecordedPath> recorded;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    BagRun& run = *runs[i];
+    const std::string name = a.path_names.empty() ? app::BagArgs::pathName(run.path()) : a.path_names[i];
+    app::Progress progress(app::stderrIsTerminal());
+    StreamRecordingStats st;
+    const OdometryTrack* track = run.odometry() ? &*run.odometry() : nullptr;
+    recorded.push_back(recordStream(run, track, rig, topt, name, &st, [&](int n, int keys) {
+      progress.show(name + ": image " + std::to_string(n) + "/" + std::to_string(run.imageCount()) + ", " +
+                    std::to_string(keys) + " key images");
+    }));
+    progress.done();
+    if (track) checkOdometrySpan(st, name, run.path(), *track, run.path() + " " + a.bag.odom_topic);
+  }
+  return finishOffline(a, rig, topt, recorded, !a.bag.odom_topic.empty(), truth);
+#else
+  (void)rig;
+  (void)topt;
+  return 2;
+#endif
 }
 
 int run(int argc, char** argv) {
@@ -134,6 +195,18 @@ int run(int argc, char** argv) {
                  "with --images: the recorded odometry, a TUM file (timestamp x y z qx qy qz qw per line) on the "
                  "images' clock; gives the key images their odometry and metric plane distances. Images outside "
                  "its time span are skipped with a warning");
+  a.bag.add(cli, true,
+            "build the memory from this ROS 1 bag of a robot run, one path per bag (repeatable), as --images "
+            "with --odometry does from the same data: images of --image-topic, odometry of --odom-topic");
+  cli.add_option("--path-name", a.path_names, "with --bag: the name of each bag's path, in order (repeatable); "
+                                              "default: the bag's file name without .bag");
+  cli.add_option("--truth-topic", a.truth_topic,
+                 "with --bag: a nav_msgs/Odometry topic of true poses in the world (evaluation only, e.g. the "
+                 "simulator's, or motion capture), written to <out>_groundtruth");
+  cli.add_option("--record-bag", a.record_bag,
+                 "in the simulator: also write the drive to <dir>/<path>.bag, one ROS 1 bag per path (images "
+                 "mono8 on /camera/image_raw, the simulated odometry on /odom, /camera/camera_info, the true pose "
+                 "on /ground_truth; stamps are the simulated time + 1 s)");
   cli.add_option("--seed", a.seed, "seed of every random effect")->capture_default_str();
   cli.add_option("--speed", a.speed, "driving speed (m/s); 0: the path file's, else 0.2")->capture_default_str();
   cli.add_option("--rate", a.rate, "camera frame rate (Hz)")->capture_default_str();
@@ -147,6 +220,16 @@ int run(int argc, char** argv) {
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
   if (!a.odometry.empty() && a.images.empty())
     throw InputError("--odometry", "", "needs --images (the simulator has its own odometry)");
+  if (a.bag.given() && !a.images.empty()) throw InputError("--bag", "", "give --images or --bag, not both");
+  if (!a.bag.given() && (!a.path_names.empty() || !a.truth_topic.empty() || !a.bag.odom_topic.empty() ||
+                         !a.bag.camera_info_topic.empty()))
+    throw InputError("--path-name/--truth-topic/--odom-topic/--camera-info-topic", "", "need --bag");
+  if (!a.record_bag.empty() && (a.bag.given() || !a.images.empty()))
+    throw InputError("--record-bag", "", "records the simulator's drive: not with --images or --bag");
+  if (!a.record_bag.empty() && !app::kWithRosbag)
+    throw InputError("--record-bag", "", "vmnav was built without ROS 1 (rosbag): rebuild with ROS 1 installed "
+                                         "(scripts/setup.sh) and VMNAV_BUILD_ROS=ON");
+  a.bag.requireSupport();
 
   const CameraRig rig = loadCameraRig(a.camera);
   TeachOptions topt;
@@ -154,6 +237,7 @@ int run(int argc, char** argv) {
   topt.homography.seed = a.seed;
   topt.validate();
   if (!a.images.empty()) return runOffline(a, rig, topt);
+  if (a.bag.given()) return runBags(a, rig, topt);
 
   const World world = a.world.load();
   std::vector<TaughtPath> paths = loadPaths(resolveDataFile(a.paths, "paths", ".yaml"));
@@ -188,8 +272,25 @@ int run(int argc, char** argv) {
        << " key images";
     progress.show(os.str());
   };
+#ifdef VMNAV_WITH_ROSBAG
+  std::optional<DriveBagRecorder> bags;
+  if (!a.record_bag.empty()) {
+    std::vector<std::string> names;
+    for (const TaughtPath& p : cfg.paths) names.push_back(p.name);
+    bags.emplace(a.record_bag, names, rig.camera);
+    cfg.on_frame = [&](std::size_t path, const Frame& f, const Odometry& o, const Pose2D& wPr) {
+      bags->add(path, f, o, wPr);
+    };
+  }
+#endif
   SimTeachResult res = runSimTeach(cfg);
   progress.done();
+#ifdef VMNAV_WITH_ROSBAG
+  if (bags) {
+    bags->finish();
+    for (const std::string& f : bags->files()) std::cout << "drive recorded to " << f << "\n";
+  }
+#endif
 
   saveOutputs(res.memory, a.out);
   const std::string gt = groundTruthDirFor(a.out);

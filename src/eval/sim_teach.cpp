@@ -35,7 +35,9 @@ SimTeachResult runSimTeach(const SimTeachConfig& cfg) {
       std::optional<Frame> frame = source.next();
       if (!frame) break;
       traj.push_back({frame->timestamp, sim.wMr()});
-      recorder.addFrame(*frame, drive.odometry());
+      const Odometry odometry = drive.odometry();
+      recorder.addFrame(*frame, odometry);
+      if (cfg.on_frame) cfg.on_frame(pi, *frame, odometry, toPose2D(traj.back().wMr));
       const Pose2D wPr = sim.groundTruthPose();
       if (driver.finished(wPr)) {
         done = true;
@@ -56,28 +58,40 @@ SimTeachResult runSimTeach(const SimTeachConfig& cfg) {
     dense.push_back(std::move(traj));
   }
   result.memory = buildMemory(cfg.rig, result.recorded, cfg.teach, &result.report);
-  // Ground truth: the dense trajectories and the true pose of each key image.
-  const auto& paths = result.memory.paths();
-  for (std::size_t pi = 0; pi < paths.size() && pi < result.recorded.size(); ++pi) {
+  const std::string world = result.truth.world;
+  const std::optional<TeachSensorRecord> sensor = result.truth.sensor;
+  result.truth = teachGroundTruthOf(result.memory, result.recorded, dense);
+  result.truth.world = world;
+  result.truth.sensor = sensor;
+  return result;
+}
+
+TeachGroundTruth teachGroundTruthOf(const VisualMemory& memory, const std::vector<RecordedPath>& recorded,
+                                    const std::vector<std::vector<StampedPose>>& dense) {
+  TeachGroundTruth truth;
+  // The dense trajectories and the true pose of each key image.
+  const auto& paths = memory.paths();
+  for (std::size_t pi = 0; pi < paths.size() && pi < recorded.size() && pi < dense.size(); ++pi) {
     const VisualPath& vp = paths[pi];
-    result.truth.trajectories[vp.id] = dense[pi];
+    const auto& d = dense[pi];
+    if (d.empty()) continue;
+    truth.trajectories[vp.id] = d;
     for (std::size_t k = 0; k < vp.key_ids.size(); ++k) {
-      const RecordedKeyImage& rk = result.recorded[pi].keys.at(k);
+      const RecordedKeyImage& rk = recorded[pi].keys.at(k);
       KeyImageTruth t;
       t.key_id = vp.key_ids[k];
       t.path_id = vp.id;
       t.index = static_cast<int>(k);
       t.timestamp = rk.timestamp;
-      // The frame's pose: dense[] has one entry per frame, in order of timestamps.
-      const auto& d = dense[pi];
+      // The frame's pose: the first pose at or after its time (one per frame in the simulator).
       auto it = std::lower_bound(d.begin(), d.end(), rk.timestamp - 1e-9,
                                  [](const StampedPose& p, double ts) { return p.timestamp < ts; });
       if (it == d.end()) it = std::prev(d.end());
       t.wPr = toPose2D(it->wMr);
-      result.truth.key_images[t.key_id] = t;
+      truth.key_images[t.key_id] = t;
     }
   }
-  return result;
+  return truth;
 }
 
 bool writeTeachTopView(const std::string& dir, const World& world, const VisualMemory& memory,

@@ -28,6 +28,10 @@ struct SimTeachConfig {
   double max_path_time = 600.0;       ///< give up on a path after this simulated time (s)
   /// Progress: path name, fraction of its length driven, key images so far.
   std::function<void(const std::string&, double, int)> on_progress;
+  /// Every frame as the teach records it (e.g. to write the drive to a bag): the
+  /// path's index in `paths`, the frame, the simulated wheel odometry fed with it,
+  /// and the true robot pose then (m, m, rad; evaluation only).
+  std::function<void(std::size_t, const Frame&, const Odometry&, const Pose2D&)> on_frame;
 };
 
 /// What a simulated teach session gives.
@@ -42,6 +46,14 @@ struct SimTeachResult {
 /// Drives every path and builds the memory. Throws InputError on bad input, and
 /// when the driver cannot finish a path (collision, time limit).
 SimTeachResult runSimTeach(const SimTeachConfig& config);
+
+/// The ground truth of a teach from the robot's true poses along each path:
+/// `dense[i]` (time order) is recorded path `recorded[i]`'s trajectory, which
+/// became path `memory.paths()[i]`; each key image gets the first pose at or
+/// after its time (the last one after the end). A path without poses gets
+/// neither trajectory nor key image poses. `world` and `sensor` are left empty.
+TeachGroundTruth teachGroundTruthOf(const VisualMemory& memory, const std::vector<RecordedPath>& recorded,
+                                    const std::vector<std::vector<StampedPose>>& dense);
 
 /// Writes the top view of the taught paths with every key image pose
 /// (`<dir>/topview.png` and its gnuplot script). Returns false with `error` set
