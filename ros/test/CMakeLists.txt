@@ -12,3 +12,28 @@ add_test(NAME ros_navigate_node_stop
 # beside the closed-loop tests that load both cores.
 set_tests_properties(ros_navigate_node_stop PROPERTIES LABELS ros TIMEOUT 180 RUN_SERIAL TRUE
   ENVIRONMENT "VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Teaching from a bag (teach_from_bag_test.py): the default world's teach drive
+# recorded to one bag per path by the in-process teach itself (vmnav-teach
+# --record-bag, the closed-loop fixture's command), taught again with --bag and
+# compared; the default mission in the simulator on the bag-taught memory; an
+# offline replay of a bag; bad inputs. No rosmaster.
+if(VMNAV_ROS_BAG_BUILT AND TARGET vmnav-teach AND TARGET vmnav-navigate)
+  set(bag_work ${CMAKE_CURRENT_BINARY_DIR}/bag_work)
+  set(bag_steps record:ros_bag_record_teach_drive teach:ros_bag_teach navigate:ros_bag_navigate_default_mission
+                replay:ros_bag_replay bad:ros_bag_bad_inputs)
+  foreach(s IN LISTS bag_steps)
+    string(REPLACE ":" ";" parts ${s})
+    list(GET parts 0 step)
+    list(GET parts 1 name)
+    add_test(NAME ${name}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teach_from_bag_test.py ${step}
+              $<TARGET_FILE:vmnav-teach> $<TARGET_FILE:vmnav-navigate> ${bag_work})
+    set_tests_properties(${name} PROPERTIES LABELS ros TIMEOUT 900
+      ENVIRONMENT "VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR}")
+  endforeach()
+  set_tests_properties(ros_bag_record_teach_drive PROPERTIES FIXTURES_SETUP ros_bags)
+  set_tests_properties(ros_bag_teach PROPERTIES FIXTURES_REQUIRED ros_bags FIXTURES_SETUP ros_bag_memory)
+  set_tests_properties(ros_bag_navigate_default_mission ros_bag_replay ros_bag_bad_inputs PROPERTIES
+    FIXTURES_REQUIRED "ros_bags;ros_bag_memory")
+endif()
