@@ -186,6 +186,8 @@ int run(int argc, char** argv) {
   if (int rc = app::parseOptions(cli, argc, argv); rc >= 0) return rc;
 
   if (a.bag.given() && !a.images.empty()) throw InputError("--bag", "", "give --images or --bag, not both");
+  if (a.bag.bags.size() > 1) throw InputError("--bag", "", "a replay reads one bag, given " +
+                                                         std::to_string(a.bag.bags.size()));
   if (!a.bag.given() && (!a.bag.odom_topic.empty() || !a.bag.camera_info_topic.empty()))
     throw InputError("--odom-topic/--camera-info-topic", "", "need --bag");
   a.bag.requireSupport();
