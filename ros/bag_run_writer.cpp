@@ -63,6 +63,7 @@ BagRunWriter::BagRunWriter(const std::string& path, const BagRunTopics& topics) 
   impl_->topics = topics;
   try {
     impl_->bag.open(impl_->part, rosbag::bagmode::Write);
+    impl_->bag.setCompression(rosbag::compression::LZ4);
   } catch (const std::exception& e) {
     throw InputError(path, "", std::string("cannot write the bag: ") + e.what());
   }

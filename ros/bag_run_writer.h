@@ -24,8 +24,8 @@ struct BagRunTopics {
   void validate() const;
 };
 
-/// Writes one run to `<path>.part`, renamed to `path` by close(): a bag that is
-/// there is complete. Every message's header stamp and its record time in the
+/// Writes one run to `<path>.part` (LZ4-compressed chunks), renamed to `path` by
+/// close(): a bag that is there is complete. Every message's header stamp and its record time in the
 /// bag are the time given (s, > 0: a zero stamp reads as unset).
 class BagRunWriter {
  public:

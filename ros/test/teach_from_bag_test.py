@@ -41,7 +41,7 @@ def check(cond, msg):
 
 def load_memory(d):
     with open(os.path.join(d, "memory.yaml")) as f:
-        m = yaml.safe_load(f)
+        m = yaml.safe_load(f)["vmnav_memory"]
     keys = {k["id"]: k for k in m["key_images"]}
     return {p["name"]: [keys[i] for i in p["key_ids"]] for p in m["paths"]}
 
