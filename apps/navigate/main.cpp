@@ -119,8 +119,9 @@ int runOffline(const Args& a, const VisualMemory& memory, const CameraRig& nav_r
   return runReplay(a, memory, nav_rig, nopt, goal, source, nullptr, source.files().size());
 }
 
-int runBag(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
-           int goal) {
+/// Replays the bag: opened and checked before the goal is resolved (by default
+/// the path named like the bag's file).
+int runBag(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt) {
   a.bag.requireSupport();
 #ifdef VMNAV_WITH_ROSBAG
   BagRunOptions bopt;
@@ -129,10 +130,12 @@ int runBag(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, 
   bopt.expected_width = nav_rig.camera.width();
   bopt.expected_height = nav_rig.camera.height();
   BagRun run(a.bag.bags.front(), bopt);
+  const int goal = !a.goal.empty() ? resolveGoal(memory, a.goal)
+                                   : defaultReplayGoal(memory, app::BagArgs::pathName(run.path()));
   const OdometryTrack* track = run.odometry() ? &*run.odometry() : nullptr;
   return runReplay(a, memory, nav_rig, nopt, goal, run, track, static_cast<std::size_t>(run.imageCount()));
 #else
-  (void)memory, (void)nav_rig, (void)nopt, (void)goal;
+  (void)memory, (void)nav_rig, (void)nopt;
   return 2;
 #endif
 }
@@ -192,7 +195,6 @@ int run(int argc, char** argv) {
     throw InputError("--odom-topic/--camera-info-topic", "", "need --bag");
   a.bag.requireSupport();
   const bool replay = !a.images.empty() || a.bag.given();
-  const std::string replayed = a.bag.given() ? app::BagArgs::pathName(a.bag.bags.front()) : a.images;
 
   // Load and validate every input before anything is written.
   VisualMemory memory = loadMemory(a.memory);
@@ -218,12 +220,12 @@ int run(int argc, char** argv) {
   // world file is reported as such.
   std::optional<World> world_file;
   if (!replay) world_file = a.world.load();
+  if (a.bag.given()) return runBag(a, memory, nav_rig, nopt);
   const int goal = !a.goal.empty() ? resolveGoal(memory, a.goal)
                    : !replay       ? resolveGoal(memory, "P1:2")
-                                   : defaultReplayGoal(memory, replayed);
+                                   : defaultReplayGoal(memory, a.images);
 
   if (!a.images.empty()) return runOffline(a, memory, nav_rig, nopt, goal);
-  if (a.bag.given()) return runBag(a, memory, nav_rig, nopt, goal);
 
   const World& world = *world_file;
   std::optional<TeachGroundTruth> truth;
