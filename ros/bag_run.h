@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// A robot run recorded in a ROS 1 bag: its camera images as an ImageSource,
-/// its odometry as an OdometryTrack, its camera_info, other poses. The header holds nothing
-/// of ROS: the apps include it when vmnav is built with ROS (VMNAV_WITH_ROSBAG).
+/// its odometry as an OdometryTrack, its camera_info, other poses. The header
+/// holds nothing of ROS: the apps include it when vmnav is built with ROS
+/// (VMNAV_WITH_ROSBAG).
 
 #include <memory>
 #include <optional>
