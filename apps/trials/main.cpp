@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "common/app_util.h"
@@ -17,6 +18,7 @@
 #include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/output_dir.h"
+#include "vmnav/eval/generated_world_trials.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/trial_shards.h"
 #include "vmnav/eval/trials.h"
@@ -38,6 +40,8 @@ struct Args {
   std::string only;
   std::string sensor = "realistic";
   std::string shard;        // "K/N", empty: the whole run
+  std::string worlds;       // "generated:STYLE", empty: the one world of --world and --memory
+  std::string teach_sensor = "ideal";  // with --worlds: the teach's sensor
   bool hand_eye_error = false;
   int trials = 50;
   int jobs = 1;
@@ -63,8 +67,14 @@ std::vector<int> parseIndices(const std::string& text) {
 
 std::string progressLine(const TrialResult& r, int finished, int total) {
   std::ostringstream os;
-  os << std::fixed << std::setprecision(1) << "trial " << r.draw.index << " [" << finished << "/" << total << "] "
-     << r.draw.anchor_label << " -> " << r.draw.goal_label << ": ";
+  os << std::fixed << std::setprecision(1) << "trial " << r.draw.index << " [" << finished << "/" << total << "] ";
+  if (!r.world.name.empty())
+    os << r.world.name << " (" << r.world.key_images << " key images, " << std::setprecision(2)
+       << r.world.verified_share * 100 << std::setprecision(1) << " % verified, " << r.world.junctions
+       << " junctions, " << r.world.wrong_junctions << " wrong"
+       << (r.world.taught ? (r.world.strongly_connected ? ", strongly connected" : ", NOT strongly connected") : "")
+       << ") ";
+  os << r.draw.anchor_label << " -> " << r.draw.goal_label << ": ";
   if (!r.ran) {
     os << "ERROR " << r.error;
     return os.str();
@@ -176,6 +186,14 @@ int run(int argc, char** argv) {
   cli.add_option("--shard", a.shard,
                  "run only shard K of N: the trials i with i mod N == K (of all, or of --only); merge the N "
                  "outputs with 'vmnav-trials merge' (docs/trials.md, \"Shards and clusters\")");
+  cli.add_option("--worlds", a.worlds,
+                 "generated:STYLE (office, corridor, lab, flat): every trial generates its own world of that style "
+                 "(vmnav-worldgen), teaches it with --camera (default perspective) and navigates it; --memory, "
+                 "--world and --groundtruth are then not used (docs/trials.md, \"Generated worlds\")");
+  cli.add_option("--teach-sensor", a.teach_sensor,
+                 "with --worlds: the sensor of each trial's teach, ideal or realistic (the trials' realistic "
+                 "sensor repeats the teach's lens)")
+      ->capture_default_str();
   cli.add_flag("--hand-eye-error", a.hand_eye_error,
                "also draw the navigator's hand-eye error per trial: camera height +-1 cm, tilt and yaw +-1 deg "
                "(default: its rMc exact)");
@@ -209,36 +227,54 @@ int run(int argc, char** argv) {
     info.shard = parseTrialShard(a.shard, "--shard");
     opt.only = shardTrialIndices(opt, info.shard);
   }
-  VisualMemory memory = loadMemory(a.memory);
-  CameraRig rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
-  if (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height())
-    throw InputError(a.camera, "", "camera image size differs from the memory's key images");
-  const World world = a.world.load();
-  const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
-  if (!fs::exists(gt))
-    throw InputError(gt, "", "ground truth directory not found (the trials need it to place the robot and judge "
-                             "the outcome)");
-  const TeachGroundTruth truth = loadTeachGroundTruth(gt);
-  if (opt.ranges.sensor == SensorModel::kRealistic && !(truth.sensor && truth.sensor->vignetting.enabled))
-    std::cerr << "vmnav-trials: note: "
-              << (truth.sensor ? "the memory was taught with the ideal sensor"
-                               : "no sensor record in " + gt + " (taught before the record existed)")
-              << ": no vignetting, the lens being the teach's (docs/design.md §7.1)\n";
-  TrialInputs in;
-  in.world = &world;
-  in.memory = &memory;
-  in.truth = &truth;
-  in.rig = rig;
-
-  // runTrials() draws every trial before running any: bad inputs throw before a
-  // result is written, and OutputDir leaves an existing <out> untouched.
-  OutputDir out(a.out);
-  if (a.logs) opt.trial_dir_root = out.file("trials");
+  auto progress = [](const TrialResult& r, int finished, int total) {
+    std::cerr << progressLine(r, finished, total) << std::endl;
+  };
+  std::vector<TrialResult> results;
+  CameraRig rig;
+  std::optional<OutputDir> out;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<TrialResult> results =
-      runTrials(in, opt, [](const TrialResult& r, int finished, int total) {
-        std::cerr << progressLine(r, finished, total) << std::endl;
-      });
+  if (!a.worlds.empty()) {
+    const std::string prefix = "generated:";
+    if (a.worlds.rfind(prefix, 0) != 0)
+      throw InputError("--worlds", "", "expected generated:STYLE (office, corridor, lab, flat), got '" + a.worlds + "'");
+    GeneratedWorldTrialsOptions wopt;
+    wopt.style = parseWorldStyle(a.worlds.substr(prefix.size()), "--worlds");
+    wopt.rig = rig = loadCameraRig(a.camera.empty() ? "perspective" : a.camera);
+    wopt.teach_sensor = parseSensorModel(a.teach_sensor, "--teach-sensor");
+    wopt.validate();
+    info.world = "generated:" + worldStyleName(wopt.style);
+    out.emplace(a.out);
+    if (a.logs) opt.trial_dir_root = wopt.world_dir_root = out->file("trials");
+    results = runGeneratedWorldTrials(wopt, opt, progress);
+  } else {
+    VisualMemory memory = loadMemory(a.memory);
+    rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
+    if (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height())
+      throw InputError(a.camera, "", "camera image size differs from the memory's key images");
+    const World world = a.world.load();
+    const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
+    if (!fs::exists(gt))
+      throw InputError(gt, "", "ground truth directory not found (the trials need it to place the robot and judge "
+                               "the outcome)");
+    const TeachGroundTruth truth = loadTeachGroundTruth(gt);
+    if (opt.ranges.sensor == SensorModel::kRealistic && !(truth.sensor && truth.sensor->vignetting.enabled))
+      std::cerr << "vmnav-trials: note: "
+                << (truth.sensor ? "the memory was taught with the ideal sensor"
+                                 : "no sensor record in " + gt + " (taught before the record existed)")
+                << ": no vignetting, the lens being the teach's (docs/design.md §7.1)\n";
+    TrialInputs in;
+    in.world = &world;
+    in.memory = &memory;
+    in.truth = &truth;
+    in.rig = rig;
+    info.world = world.name.empty() ? world.source : world.name;
+    // runTrials() draws every trial before running any: bad inputs throw before a
+    // result is written, and OutputDir leaves an existing <out> untouched.
+    out.emplace(a.out);
+    if (a.logs) opt.trial_dir_root = out->file("trials");
+    results = runTrials(in, opt, progress);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   TrialsSummary summary = summarizeTrials(results, opt, wall);
   summary.camera = rig.name;
@@ -254,7 +290,7 @@ int run(int argc, char** argv) {
   info.wall_time_s = wall;
   std::vector<std::string> rows;
   for (const TrialResult& r : results) rows.push_back(trialsCsvRow(r));
-  writeOutputs(out, rows, results, summary, opt, info, a.out);
+  writeOutputs(*out, rows, results, summary, opt, info, a.out);
   return summary.ran == summary.trials ? 0 : 1;
 }
 

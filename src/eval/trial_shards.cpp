@@ -43,6 +43,7 @@ nlohmann::json infoJson(const TrialRunInfo& info) {
           {"trials", info.trials},
           {"only", info.only},
           {"seed", info.seed},
+          {"world", info.world},
           {"camera", info.camera},
           {"method", info.method},
           {"sensor", info.sensor},
@@ -59,6 +60,7 @@ TrialRunInfo infoFromJson(const nlohmann::json& j, const std::string& file) {
   info.trials = field<int>(j, "trials", file);
   info.only = field<std::vector<int>>(j, "only", file);
   info.seed = field<std::uint64_t>(j, "seed", file);
+  info.world = field<std::string>(j, "world", file);
   info.camera = field<std::string>(j, "camera", file);
   info.method = field<std::string>(j, "method", file);
   info.sensor = field<std::string>(j, "sensor", file);
@@ -135,6 +137,7 @@ std::string differingField(const TrialRunInfo& a, const TrialRunInfo& b) {
   if (a.trials != b.trials) return "trials";
   if (a.only != b.only) return "only";
   if (a.seed != b.seed) return "seed";
+  if (a.world != b.world) return "world";
   if (a.camera != b.camera) return "camera";
   if (a.method != b.method) return "method";
   if (a.sensor != b.sensor) return "sensor";
@@ -169,9 +172,7 @@ TrialShard parseTrialShard(const std::string& text, const std::string& field_nam
 
 std::vector<int> shardTrialIndices(const TrialsOptions& options, const TrialShard& shard) {
   shard.validate();
-  std::set<int> selected(options.only.begin(), options.only.end());
-  if (selected.empty())
-    for (int i = 0; i < options.trials; ++i) selected.insert(i);
+  const std::vector<int> selected = selectedTrials(options);
   std::vector<int> out;
   for (int i : selected)
     if (shard.contains(i)) out.push_back(i);

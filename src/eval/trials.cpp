@@ -260,9 +260,15 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
 
   // The hand-eye error of the navigator's rig, last: every draw above is the
   // same with it and without it.
-  d.camera_height_error_m = symmetric(rng, ranges.max_camera_height_error);
-  d.camera_tilt_error_rad = symmetric(rng, ranges.max_camera_tilt_error);
-  d.camera_yaw_error_rad = symmetric(rng, ranges.max_camera_yaw_error);
+  // (A zero bound gives +0, not -0: trials.csv is the same with the error off
+  // as before it existed.)
+  auto draw = [&](double bound) {
+    const double v = symmetric(rng, bound);
+    return v == 0.0 ? 0.0 : v;
+  };
+  d.camera_height_error_m = draw(ranges.max_camera_height_error);
+  d.camera_tilt_error_rad = draw(ranges.max_camera_tilt_error);
+  d.camera_yaw_error_rad = draw(ranges.max_camera_yaw_error);
   return d;
 }
 
@@ -385,13 +391,7 @@ std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOption
     throw InputError(inputs.rig.source.empty() ? inputs.rig.name : inputs.rig.source, "",
                      "camera image size " + std::to_string(cam.width()) + "x" + std::to_string(cam.height()) +
                          " differs from the memory's key images");
-  std::vector<int> indices;
-  if (options.only.empty()) {
-    for (int i = 0; i < options.trials; ++i) indices.push_back(i);
-  } else {
-    const std::set<int> s(options.only.begin(), options.only.end());
-    indices.assign(s.begin(), s.end());
-  }
+  const std::vector<int> indices = selectedTrials(options);
   // Every draw first: bad inputs fail before any mission runs.
   std::vector<TrialDraw> draws;
   for (int i : indices) {
@@ -402,32 +402,51 @@ std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOption
     so.validate();
   }
 
-  std::vector<TrialResult> results(draws.size());
-  std::mutex mutex;
-  int finished = 0;
-  auto run = [&](std::size_t i) {
-    TrialResult r;
+  return runTrialsInParallel(draws.size(), options.jobs, [&](std::size_t i) {
     try {
-      r = runTrial(inputs, options, draws[i]);
+      return runTrial(inputs, options, draws[i]);
     } catch (const std::exception& e) {
+      TrialResult r;
       r.draw = draws[i];
       r.ran = false;
       r.error = e.what();
       r.failure_reason = "error";
       r.stop_reason = "none";
+      return r;
     }
+  }, progress);
+}
+
+std::vector<int> selectedTrials(const TrialsOptions& options) {
+  std::vector<int> indices;
+  if (options.only.empty()) {
+    for (int i = 0; i < options.trials; ++i) indices.push_back(i);
+  } else {
+    const std::set<int> s(options.only.begin(), options.only.end());
+    indices.assign(s.begin(), s.end());
+  }
+  return indices;
+}
+
+std::vector<TrialResult> runTrialsInParallel(std::size_t count, int jobs,
+                                             const std::function<TrialResult(std::size_t)>& run_one,
+                                             const TrialProgressCallback& progress) {
+  std::vector<TrialResult> results(count);
+  std::mutex mutex;
+  int finished = 0;
+  parallelFor(count, static_cast<unsigned>(std::max(1, jobs)), [&](std::size_t i) {
+    TrialResult r = run_one(i);
     std::lock_guard<std::mutex> lock(mutex);
     results[i] = std::move(r);
     ++finished;
     if (progress) {
       try {
-        progress(results[i], finished, static_cast<int>(draws.size()));
+        progress(results[i], finished, static_cast<int>(count));
       } catch (...) {
         // A failing progress display must not stop the trials.
       }
     }
-  };
-  parallelFor(draws.size(), static_cast<unsigned>(std::max(1, options.jobs)), run);
+  });
   return results;
 }
 

@@ -49,7 +49,8 @@ const char* kColumns[] = {
     "max_lateral_error_m", "rms_lateral_error_m", "max_held_lateral_offset_m", "distance_m", "mission_time_s",
     "relocalizations", "frames", "dropped_frames", "exposure_gain_min", "exposure_gain_max", "final_v_mps",
     "final_omega_radps", "stopped_at_end", "max_abs_v_mps", "max_abs_omega_radps", "non_finite_commands",
-    "commands_over_limits", "error",
+    "commands_over_limits", "error", "world", "world_key_images", "world_key_images_per_m",
+    "world_verified_share", "world_junctions", "world_wrong_junctions", "world_strongly_connected",
     // Timings last: they vary from run to run, everything before them does not.
     "mean_frame_ms", "max_frame_ms", "wall_time_s"};
 
@@ -181,7 +182,16 @@ std::string trialsCsvRow(const TrialResult& r) {
      << r.frames << ',' << r.dropped_frames << ',' << r.exposure_gain_min << ',' << r.exposure_gain_max << ','
      << r.final_v << ',' << r.final_omega << ','
      << (r.stopped_at_end ? 1 : 0) << ',' << m.max_abs_v << ',' << m.max_abs_omega << ',' << r.non_finite_commands
-     << ',' << r.commands_over_limits << ',' << cell(r.error) << ',' << std::setprecision(4) << r.mean_frame_ms
+     << ',' << r.commands_over_limits << ',' << cell(r.error) << ',';
+  const TrialWorld& w = r.world;
+  if (w.name.empty()) {
+    os << ",,,,,,";
+  } else {
+    os << cell(w.name) << ',' << w.key_images << ','
+       << (w.taught_length_m > 0 ? w.key_images / w.taught_length_m : 0.0) << ',' << w.verified_share << ','
+       << w.junctions << ',' << w.wrong_junctions << ',' << (w.strongly_connected ? 1 : 0);
+  }
+  os << ',' << std::setprecision(4) << r.mean_frame_ms
      << ',' << r.max_frame_ms << ',' << r.wall_time_s;
   return os.str();
 }

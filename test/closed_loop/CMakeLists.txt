@@ -60,16 +60,3 @@ foreach(c ${cl_cases})
     set_tests_properties(closed_loop_${name} PROPERTIES DISABLED ON)
   endif()
 endforeach()
-
-# A generated world taught end to end (the smallest style, the catadioptric
-# camera, which stores few key images): vmnav-worldgen writes the flat of seed
-# 1, vmnav-teach teaches it, vmnav-memory validate must report a strongly
-# connected memory (share/worlds/README.md, "Generated worlds").
-if(TARGET vmnav-worldgen)
-  set(wg_dir ${cl_dir}/worldgen_flat_1)
-  add_test(NAME closed_loop_worldgen_teach
-    COMMAND ${CMAKE_COMMAND} -E env VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR} sh -c
-      "'$<TARGET_FILE:vmnav-worldgen>' --seed 1 --style flat --out '${wg_dir}' && '$<TARGET_FILE:vmnav-teach>' --world '${wg_dir}/world.yaml' --paths '${wg_dir}/paths.yaml' --camera catadioptric --out '${wg_dir}_memory' && '$<TARGET_FILE:vmnav-memory>' validate '${wg_dir}_memory'")
-  set_tests_properties(closed_loop_worldgen_teach PROPERTIES LABELS closed_loop TIMEOUT 1200
-    PASS_REGULAR_EXPRESSION "junctions, strongly connected")
-endif()

@@ -13,9 +13,11 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <visp3/core/vpRxyzVector.h>
 
 #include "vmnav/core/error.h"
 #include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/junction_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/eval/mission_log.h"
 #include "vmnav/eval/sim_teach.h"
@@ -573,4 +575,93 @@ TEST(TeachSensorRecord, SimulatedTeachRecordsItsSensor) {
   const SimTeachResult ideal = runSimTeach(cfg);
   ASSERT_TRUE(ideal.truth.sensor);
   EXPECT_FALSE(ideal.truth.sensor->vignetting.enabled);
+}
+
+// The hand-eye error (docs/design.md §8): drawn last, within its bounds, and
+// applied to the navigator's rig only as a height change of the camera centre
+// and a rotation about the robot's y and z axes through it.
+TEST(Trials, HandEyeErrorDrawnLastAndAppliedAboutTheCameraCentre) {
+  TwoPaths m;
+  CameraRig rig = loadCameraRig("perspective");
+  TrialRanges off, on;
+  on.setHandEyeError(true);
+  EXPECT_EQ(on.max_camera_height_error, 0.01);
+  EXPECT_NEAR(on.max_camera_tilt_error, M_PI / 180, 1e-15);
+  bool moved = false;
+  for (int index = 0; index < 20; ++index) {
+    SCOPED_TRACE("trial " + std::to_string(index));
+    const TrialDraw a = drawTrial(off, m.memory, m.truth, rig, 3, index);
+    TrialDraw b = drawTrial(on, m.memory, m.truth, rig, 3, index);
+    EXPECT_EQ(a.camera_height_error_m, 0.0);
+    EXPECT_LE(std::abs(b.camera_height_error_m), 0.01);
+    EXPECT_LE(std::abs(b.camera_tilt_error_rad), M_PI / 180);
+    EXPECT_LE(std::abs(b.camera_yaw_error_rad), M_PI / 180);
+    moved = moved || b.camera_height_error_m != 0.0;
+    const CameraRig ra = perturbedRig(rig, a), rb = perturbedRig(rig, b);
+    // Without it the mounting is exact.
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) EXPECT_EQ(ra.rMc[r][c], rig.rMc[r][c]);
+    // With it: the centre moved up or down only, the axes turned by the drawn angles.
+    EXPECT_NEAR(rb.rMc[0][3], rig.rMc[0][3], 1e-12);
+    EXPECT_NEAR(rb.rMc[1][3], rig.rMc[1][3], 1e-12);
+    EXPECT_NEAR(rb.rMc[2][3], rig.rMc[2][3] + b.camera_height_error_m, 1e-12);
+    const vpRotationMatrix turn = rb.rMc.getRotationMatrix() * rig.rMc.getRotationMatrix().inverse();
+    const vpRxyzVector xyz(turn);
+    EXPECT_NEAR(xyz[0], 0.0, 1e-12);
+    EXPECT_NEAR(xyz[1], b.camera_tilt_error_rad, 1e-12);
+    EXPECT_NEAR(xyz[2], b.camera_yaw_error_rad, 1e-12);
+    // Every other draw is the same with it and without it.
+    b.camera_height_error_m = b.camera_tilt_error_rad = b.camera_yaw_error_rad = 0.0;
+    TrialResult x, y;
+    x.draw = a;
+    y.draw = b;
+    EXPECT_EQ(trialsCsvRow(x), trialsCsvRow(y));
+  }
+  EXPECT_TRUE(moved);
+}
+
+// Junctions against the truth (docs/design.md §8): over seeded random key
+// poses, a junction is wrong exactly when its key images were taught farther
+// apart than 3 m or more than 60 deg apart in heading; the true pose of `from`
+// in `to`'s frame maps back to the world offset.
+TEST(JunctionTruth, WrongExactlyBeyondTheBoundsAndTruePoseInTheTargetFrame) {
+  std::mt19937_64 rng(17);
+  auto u = [&](double a, double b) { return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  for (int trial = 0; trial < 200; ++trial) {
+    VisualMemory memory;
+    memory.addPath("P0", std::vector<KeyImage>(2));
+    memory.addPath("P1", std::vector<KeyImage>(2));
+    const int from = memory.paths()[0].key_ids[1], to = memory.paths()[1].key_ids[0];
+    memory.addJunction(from, to);
+    TeachGroundTruth truth;
+    const Pose2D g{u(-10, 10), u(-10, 10), u(-M_PI, M_PI)};
+    const double d = u(0.0, 6.0), dir = u(-M_PI, M_PI), dh = u(-2.0, 2.0);
+    const Pose2D f{g.x + d * std::cos(dir), g.y + d * std::sin(dir), std::remainder(g.yaw + dh, 2 * M_PI)};
+    truth.key_images[from] = {from, 0, 1, 0.0, f};
+    truth.key_images[to] = {to, 1, 0, 0.0, g};
+    const std::vector<JunctionTruth> c = checkJunctions(memory, truth);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_TRUE(c[0].known);
+    EXPECT_EQ(c[0].label, "P0[1] -> P1[0]");
+    EXPECT_NEAR(c[0].distance_m, d, 1e-9);
+    EXPECT_NEAR(c[0].heading_rad, dh, 1e-9);
+    EXPECT_EQ(c[0].wrong, d > 3.0 || std::abs(dh) > M_PI / 3) << d << " " << dh;
+    EXPECT_NEAR(g.x + std::cos(g.yaw) * c[0].true_s - std::sin(g.yaw) * c[0].true_y, f.x, 1e-9);
+    EXPECT_NEAR(g.y + std::sin(g.yaw) * c[0].true_s + std::cos(g.yaw) * c[0].true_y, f.y, 1e-9);
+    EXPECT_EQ(countWrongJunctions(c), c[0].wrong ? 1 : 0);
+    truth.key_images.erase(to);  // an end without a true pose: unknown, not wrong
+    const std::vector<JunctionTruth> unknown = checkJunctions(memory, truth);
+    EXPECT_FALSE(unknown[0].known);
+    EXPECT_FALSE(unknown[0].wrong);
+  }
+  JunctionTruthOptions bad;
+  bad.max_distance = 0.0;
+  bad.max_heading = 4.0;
+  try {
+    bad.validate();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_distance = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("max_heading = 4"), std::string::npos) << e.what();
+  }
 }

@@ -47,6 +47,7 @@ set(trials_cases
   "fatal_signal:Trials.FatalSignalPrintsTheCallStack:teach_perspective:120"
   "lens:Trials.LensFromTheTeachRecord:teach_perspective:600"
   "shards:Trials.ShardsMergeToTheSingleRun:teach_perspective:900"
+  "generated_world:Trials.GeneratedWorldTaughtAndNavigated:teach_perspective:1800"
   "acceptance_perspective:Trials.PerspectiveSuccessRate:teach_perspective:5400"
   "regressions_catadioptric:Trials.CatadioptricRegressions:teach_catadioptric:1200"
   "regressions_perspective:Trials.PerspectiveRegressions:teach_perspective:600")

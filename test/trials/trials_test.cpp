@@ -344,6 +344,40 @@ TEST(Trials, ShardsMergeToTheSingleRun) {
   EXPECT_EQ(trials("--memory " + quote(memory) + " --trials 2 --shard x", kWork + "/shard_bad"), 2);
 }
 
+// A generated world per trial (docs/trials.md, "Generated worlds"): the trial
+// generates a flat from its own seed, teaches it with the catadioptric camera,
+// checks the memory against the ground truth and runs one mission in it. The
+// memory must be strongly connected, with no wrong junction and at most 10 key
+// images per metre; the mission must end safely (checkSafety). Its outcome is
+// printed, not asserted: the acceptance over many worlds is a campaign (README,
+// "Realistic interiors"). The same command twice gives the same world and row.
+TEST(Trials, GeneratedWorldTaughtAndNavigated) {
+  const std::string out = kWork + "/generated_flat";
+  const std::string args = "--worlds generated:flat --camera catadioptric --trials 1 --seed 2 --logs";
+  ASSERT_EQ(trials(args, out), 0);
+  checkSafety(out, 1);
+  const Csv csv = readCsv(out + "/trials.csv");
+  ASSERT_EQ(csv.rows.size(), 1u);
+  const Row& r = csv.rows[0];
+  EXPECT_EQ(r.at("world").rfind("generated:flat:", 0), 0u) << r.at("world");
+  EXPECT_EQ(num(r, "world_strongly_connected"), 1.0);
+  EXPECT_EQ(num(r, "world_wrong_junctions"), 0.0);
+  EXPECT_GE(num(r, "world_junctions"), 3.0);  // a closed chain of 4 or 5 paths
+  EXPECT_GT(num(r, "world_key_images_per_m"), 0.0);
+  EXPECT_LE(num(r, "world_key_images_per_m"), 10.0);
+  for (const char* f : {"world.yaml", "paths.yaml", "teach.txt", "log.csv"})
+    EXPECT_TRUE(fs::exists(out + "/trials/trial_0000/" + f)) << f;
+  std::cout << "[figures] " << r.at("world") << ": " << r.at("world_key_images") << " key images ("
+            << r.at("world_key_images_per_m") << " per m), verified share " << r.at("world_verified_share")
+            << ", junctions " << r.at("world_junctions") << " (wrong " << r.at("world_wrong_junctions")
+            << "); mission " << r.at("anchor") << " -> " << r.at("goal") << ": " << r.at("outcome") << " "
+            << r.at("failure_reason") << ", final " << num(r, "final_position_error_m") * 100 << " cm "
+            << r.at("final_heading_error_deg") << " deg" << std::endl;
+  // A style that does not exist, and a spec that is not generated:STYLE.
+  EXPECT_EQ(trials("--worlds generated:castle --trials 1", kWork + "/generated_bad"), 2);
+  EXPECT_EQ(trials("--worlds office --trials 1", kWork + "/generated_bad"), 2);
+}
+
 // A crash is reported, not hidden: a fatal signal prints the app's name, the
 // signal and a call stack with function names on stderr, and the exit status
 // still tells the signal (128 + 11 from the shell).

@@ -42,6 +42,7 @@ struct TrialRunInfo {
   int trials = 0;              ///< TrialsOptions::trials of the run (all shards)
   std::vector<int> only;       ///< TrialsOptions::only of the run (empty: all), before sharding
   std::uint64_t seed = 0;      ///< base seed
+  std::string world;           ///< the world's name, or "generated:STYLE" (a world per trial)
   std::string camera;          ///< the true camera's name
   std::string method;          ///< the navigation method
   std::string sensor;          ///< "ideal" or "realistic"

@@ -172,9 +172,25 @@ struct TrialsOptions {
   void validate() const;
 };
 
+/// The world a trial ran in, when it was generated and taught for the trial
+/// (generated_world_trials.h); empty for the trials of one taught memory.
+struct TrialWorld {
+  std::string name;             ///< "generated:STYLE:SEED" ("" : the run's one world)
+  bool taught = false;          ///< the teach finished (else the mission did not run)
+  int key_images = 0;           ///< key images stored
+  double taught_length_m = 0.0; ///< taught path length, from odometry (m)
+  /// Share of key images with enough verified correspondences (Hypothesis 2), in [0, 1].
+  double verified_share = 0.0;
+  int junctions = 0;            ///< junctions found
+  int wrong_junctions = 0;      ///< of them, wrong by the ground truth (junction_truth.h)
+  bool strongly_connected = false;  ///< the memory's graph
+  double teach_wall_time_s = 0.0;   ///< processing time of the teach (s)
+};
+
 /// The outcome of one trial.
 struct TrialResult {
   TrialDraw draw;               ///< what was drawn
+  TrialWorld world;             ///< the trial's own generated world (name empty otherwise)
   bool ran = false;             ///< the mission ran to its end (false: `error` says why)
   std::string error;            ///< internal error of a trial that did not run
   bool success = false;         ///< goal reached AND final errors within the tolerances
@@ -216,6 +232,17 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
 /// Progress callback of runTrials(): a finished trial, and how many have finished
 /// out of how many. Called from the worker threads, one call at a time.
 using TrialProgressCallback = std::function<void(const TrialResult&, int finished, int total)>;
+
+/// The trial indices a run holds: all of [0, options.trials), or `options.only`,
+/// ascending, without repeats.
+std::vector<int> selectedTrials(const TrialsOptions& options);
+
+/// Runs `run_one(i)` for i in [0, count) on `jobs` threads and returns the
+/// results in that order; `progress` after each, one call at a time (a
+/// throwing progress display is ignored). `run_one` must not throw.
+std::vector<TrialResult> runTrialsInParallel(std::size_t count, int jobs,
+                                             const std::function<TrialResult(std::size_t)>& run_one,
+                                             const TrialProgressCallback& progress = {});
 
 /// Draws every trial (in the calling thread, before running any), then runs them
 /// on `options.jobs` threads. Returns the results in index order. Throws
