@@ -18,6 +18,7 @@
 #include "vmnav/robot/odometry_track.h"
 #include "vmnav/robot/tum_odometry.h"
 #include "vmnav/eval/ground_truth.h"
+#include "vmnav/eval/junction_truth.h"
 #include "vmnav/eval/sim_teach.h"
 #include "vmnav/memory/graph_export.h"
 #include "vmnav/memory/memory_storage.h"
@@ -298,7 +299,17 @@ int run(int argc, char** argv) {
   std::string err;
   if (!writeTeachTopView(gt, world, res.memory, res.truth, &err))
     std::cerr << "vmnav-teach: warning: " << err << "\n";
-  std::cout << res.report.text() << "memory written to " << a.out << " (graph: " << a.out << "_graph.png)\n"
+  std::cout << res.report.text();
+  // Evaluation only: the simulator knows where each key image was taught.
+  const std::vector<JunctionTruth> checks = checkJunctions(res.memory, res.truth);
+  std::cout << "junctions against the ground truth (evaluation only): " << checks.size() << ", "
+            << countWrongJunctions(checks) << " wrong (taught more than 3 m or 60 deg apart)\n";
+  for (const JunctionTruth& c : checks)
+    if (c.wrong)
+      std::cout << "  wrong junction " << c.label << ": taught " << std::fixed << std::setprecision(2)
+                << c.distance_m << " m and " << std::setprecision(0) << c.heading_rad * 180 / M_PI
+                << " deg apart\n";
+  std::cout << "memory written to " << a.out << " (graph: " << a.out << "_graph.png)\n"
             << "ground truth (evaluation only) and top view: " << gt << "/topview.png\n";
   return 0;
 }

@@ -2,9 +2,11 @@
 // generator (world_generator_internal.h).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "sim/world_generator_internal.h"
+#include "vmnav/core/data_dir.h"
 
 namespace vmnav::internal {
 
@@ -72,7 +74,10 @@ void SceneBuilder::texture(const std::string& name, const std::string& generator
 void SceneBuilder::fileTexture(const std::string& name, const std::string& file) {
   TextureSpec t;
   t.name = name;
-  t.file = file;
+  // The data directory's texture (share/textures), where the loader finds it for
+  // a scene file with none beside it: the generated World renders as its file
+  // loads. The scene file keeps the bare name (scene_writer.h).
+  t.file = (std::filesystem::path(dataDir()) / "textures" / file).string();
   world.textures.push_back(t);
 }
 

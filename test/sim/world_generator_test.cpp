@@ -67,10 +67,9 @@ TEST(WorldGenerator, EveryStyleAndSeedLoadsValidatesAndKeepsItsPromises) {
       const std::string dir = writeDir(g, worldStyleName(s) + "_" + std::to_string(seed));
       const World w = loadWorld(dir + "/world.yaml");
       EXPECT_NO_THROW(w.validate());
-      // The written file loads back equal to the structure (file textures aside).
+      // The written file loads back equal to the structure, its texture files
+      // the data directory's (the file names them bare: none lies beside it).
       World back = w;
-      for (TextureSpec& t : back.textures)
-        if (!t.file.empty()) t.file = fs::path(t.file).filename().string();
       back.source = g.world.source;
       EXPECT_TRUE(back.textures == g.world.textures);
       EXPECT_TRUE(back.walls == g.world.walls);
