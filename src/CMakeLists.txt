@@ -75,7 +75,8 @@ vmnav_add_module(memory
 vmnav_add_module(teach
   PUBLIC core camera geometry robot tracking memory ${OpenCV_LIBS})
 vmnav_add_module(navigate
-  PUBLIC core camera geometry control robot tracking memory ${OpenCV_LIBS})
+  PUBLIC core camera geometry control robot tracking memory ${OpenCV_LIBS}
+  PRIVATE nlohmann_json::nlohmann_json)
 
 # What a robot links.
 add_library(vmnav INTERFACE)

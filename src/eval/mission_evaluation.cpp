@@ -127,10 +127,26 @@ LateralErrorFigures MissionEvaluator::lateralFigures() const {
   return f;
 }
 
+NavigatorOutcome NavigatorOutcome::of(const Navigator& navigator) {
+  NavigatorOutcome o;
+  o.stop_reason = toString(navigator.stopReason());
+  for (const RouteStep& st : navigator.route().steps) o.route.push_back(st.key_id);
+  o.relocalizations = navigator.relocalizations();
+  o.tracker = toString(navigator.options().tracker);
+  o.controller = toString(navigator.options().controller);
+  o.method = navigator.options().method;
+  return o;
+}
+
 MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_key, double wall_time_s) const {
+  return summarize(NavigatorOutcome::of(navigator), goal_key, wall_time_s);
+}
+
+MissionSummary MissionEvaluator::summarize(const NavigatorOutcome& navigator, int goal_key,
+                                           double wall_time_s) const {
   MissionSummary s;
-  s.success = navigator.stopReason() == StopReason::kGoalReached;
-  s.stop_reason = toString(navigator.stopReason());
+  s.success = navigator.stop_reason == toString(StopReason::kGoalReached);
+  s.stop_reason = navigator.stop_reason;
   s.goal_key = goal_key;
   // The key images actually targeted, in order, over every route followed (a
   // relocalization replans from where the robot is).
@@ -140,18 +156,18 @@ MissionSummary MissionEvaluator::summarize(const Navigator& navigator, int goal_
     if (memory_.hasKeyImage(id)) paths.insert(memory_.keyImage(id).path_id);
   }
   if (targeted_.empty())
-    for (const RouteStep& st : navigator.route().steps) {
-      s.route_keyimages.push_back(st.key_id);
-      paths.insert(st.path_id);
+    for (int id : navigator.route) {
+      s.route_keyimages.push_back(id);
+      paths.insert(memory_.keyImage(id).path_id);
     }
   s.route_paths = static_cast<int>(paths.size());
-  s.relocalizations = navigator.relocalizations();
+  s.relocalizations = navigator.relocalizations;
   s.frames = frames_;
   s.mission_time_s = t0_ >= 0 ? t1_ - t0_ : 0.0;
   s.wall_time_s = wall_time_s;
-  s.tracker = toString(navigator.options().tracker);
-  s.method = navigator.options().method;
-  s.controller = toString(navigator.options().controller);
+  s.tracker = navigator.tracker;
+  s.method = navigator.method;
+  s.controller = navigator.controller;
   s.max_abs_v = max_v_;
   s.max_abs_omega = max_omega_;
   s.commands_finite = finite_;

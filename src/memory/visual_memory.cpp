@@ -475,10 +475,18 @@ Route VisualMemory::planRoute(int start_id, int goal_id) const {
     }
   }
   std::reverse(chain.begin(), chain.end());
-  route.found = true;
-  route.cost = dist[t];
-  for (std::size_t v : chain) {
-    const KeyImage& k = keys_[v];
+  std::vector<int> ids;
+  ids.reserve(chain.size());
+  for (std::size_t v : chain) ids.push_back(keys_[v].id);
+  Route planned = routeOf(ids);
+  planned.cost = dist[t];
+  return planned;
+}
+
+Route VisualMemory::routeOf(const std::vector<int>& key_ids) const {
+  Route route;
+  for (int id : key_ids) {
+    const KeyImage& k = keys_[slot(id, "route")];
     RouteStep step{k.id, k.path_id, k.index};
     const bool extends = !route.segments.empty() && route.segments.back().path_id == k.path_id &&
                          route.segments.back().last_index + 1 == k.index;
@@ -489,6 +497,7 @@ Route VisualMemory::planRoute(int start_id, int goal_id) const {
     }
     route.steps.push_back(step);
   }
+  route.found = !route.steps.empty();
   return route;
 }
 

@@ -22,6 +22,7 @@ void NavigationSessionOptions::validate() const {
   errors.require(std::isfinite(max_odometry_lag) && max_odometry_lag >= 0.0, "max_odometry_lag",
                  max_odometry_lag, ">= 0 s");
   errors.require(std::isfinite(stop_repeat) && stop_repeat >= 0.0, "stop_repeat", stop_repeat, ">= 0 s");
+  errors.require(std::isfinite(odometry_wait) && odometry_wait >= 0.0, "odometry_wait", odometry_wait, ">= 0 s");
   errors.throwIfAny();
 }
 
@@ -68,10 +69,10 @@ std::string jsonString(const std::string& text) {
 }
 
 /// A number for JSON: null when not finite.
-std::string jsonNumber(double value) {
+std::string jsonNumber(double value, int digits = 9) {
   if (!std::isfinite(value)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", value);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
   return buf;
 }
 
@@ -98,6 +99,8 @@ struct NavigationSession::Impl {
   std::vector<Odometry> odometry;    // stamp order, the last odometry_history s
   double last_stop_sent = 0.0;       // (s, receive clock) of the last zero sent while waiting
   std::optional<NavigationStepReport> last_report;
+  std::optional<Frame> held;         // an image waiting for odometry at its stamp (odometry_wait)
+  double held_rx = 0.0;              // (s, receive clock) when it came
 
   Impl(const VisualMemory& m, const CameraRig& r, const NavigatorOptions& n, const NavigationSessionOptions& o,
        CorrespondenceSourceFactory f)
@@ -164,6 +167,49 @@ struct NavigationSession::Impl {
     last_image_rx = -1.0;
     have_image_stamp = false;
     last_report.reset();
+    held.reset();
+  }
+
+  /// Steps the navigator on `frame` with the odometry at its stamp.
+  SessionOutput step(const Frame& frame, double now) {
+    const std::optional<Odometry> odo = odometryAt(frame.timestamp);
+    if (!odo) return halt(SessionState::kWaiting, "odometry_stale", now);
+    Frame f = frame;
+    f.index = frames;
+    try {
+      NavigationStepReport report = navigator->step(f, *odo);
+      ++frames;
+      report.cur_points.clear();
+      report.key_points.clear();
+      last_report = std::move(report);
+    } catch (const std::exception& e) {
+      return halt(SessionState::kError, std::string("error: ") + e.what(), now);
+    }
+    const VelocityCommand& c = last_report->command;
+    if (navigator->finished()) {
+      SessionOutput out = halt(SessionState::kFinished, toString(navigator->stopReason()), now);
+      out.report = &*last_report;
+      return out;
+    }
+    if (!std::isfinite(c.v) || !std::isfinite(c.omega)) {
+      SessionOutput out = halt(SessionState::kError, "error: non-finite command", now);
+      out.report = &*last_report;
+      return out;
+    }
+    state = SessionState::kRunning;
+    reason.clear();
+    SessionOutput out = output(true);
+    out.command = c;
+    out.report = &*last_report;
+    return out;
+  }
+
+  /// Steps the held image, if any, while a mission runs.
+  SessionOutput stepHeld(double now) {
+    Frame f = std::move(*held);
+    held.reset();
+    if (!missionRuns()) return output(false);
+    return step(f, now);
   }
 };
 
@@ -224,45 +270,28 @@ SessionOutput NavigationSession::onImage(double now, const Frame& frame) {
                        std::to_string(im.rig.camera.width()) + "x" + std::to_string(im.rig.camera.height()),
                    now);
   const std::string late = im.timedOut(now);
-  if (!late.empty()) return im.halt(SessionState::kWaiting, late, now);  // a zero for each image while waiting
-  const std::optional<Odometry> odometry = im.odometryAt(frame.timestamp);
-  if (!odometry) return im.halt(SessionState::kWaiting, "odometry_stale", now);
-
-  Frame f = frame;
-  f.index = im.frames;
-  try {
-    NavigationStepReport report = im.navigator->step(f, *odometry);
-    ++im.frames;
-    report.cur_points.clear();
-    report.key_points.clear();
-    im.last_report = std::move(report);
-  } catch (const std::exception& e) {
-    return im.halt(SessionState::kError, std::string("error: ") + e.what(), now);
+  if (!late.empty()) {
+    im.held.reset();
+    return im.halt(SessionState::kWaiting, late, now);  // a zero for each image while waiting
   }
-  const VelocityCommand& c = im.last_report->command;
-  if (im.navigator->finished()) {
-    SessionOutput out = im.halt(SessionState::kFinished, toString(im.navigator->stopReason()), now);
-    out.report = &*im.last_report;
-    return out;
+  if (im.options.odometry_wait > 0.0 && im.options.require_odometry &&
+      (im.odometry.empty() || frame.timestamp > im.odometry.back().timestamp)) {
+    // Held until odometry reaches its stamp (a newer image replaces it); the
+    // caller's buffer may not outlive this call.
+    im.held = frame;
+    im.held->image = frame.image.clone();
+    im.held_rx = now;
+    return im.output(false);
   }
-  if (!std::isfinite(c.v) || !std::isfinite(c.omega)) {
-    SessionOutput out = im.halt(SessionState::kError, "error: non-finite command", now);
-    out.report = &*im.last_report;
-    return out;
-  }
-  im.state = SessionState::kRunning;
-  im.reason.clear();
-  SessionOutput out = im.output(true);
-  out.command = c;
-  out.report = &*im.last_report;
-  return out;
+  im.held.reset();
+  return im.step(frame, now);
 }
 
-void NavigationSession::onOdometry(double now, const Odometry& odometry) {
+SessionOutput NavigationSession::onOdometry(double now, const Odometry& odometry) {
   Impl& im = *impl_;
   if (!finite(odometry) || (!im.odometry.empty() && !(odometry.timestamp > im.odometry.back().timestamp))) {
     ++im.rejected_odometry;
-    return;
+    return im.output(false);
   }
   im.last_odometry_rx = now;
   im.odometry.push_back(odometry);
@@ -272,11 +301,14 @@ void NavigationSession::onOdometry(double now, const Odometry& odometry) {
          odometry.timestamp - im.odometry[drop + 1].timestamp >= im.options.odometry_history)
     ++drop;
   if (drop > 0) im.odometry.erase(im.odometry.begin(), im.odometry.begin() + static_cast<long>(drop));
+  if (im.held && odometry.timestamp >= im.held->timestamp) return im.stepHeld(now);
+  return im.output(false);
 }
 
 SessionOutput NavigationSession::tick(double now) {
   Impl& im = *impl_;
   if (!im.missionRuns()) return im.output(false);
+  if (im.held && now - im.held_rx >= im.options.odometry_wait) return im.stepHeld(now);
   const std::string late = im.timedOut(now);
   if (late.empty()) {
     // Fresh inputs: a wait ends with the next image's step, not here.
@@ -309,7 +341,10 @@ std::string NavigationSession::statusJson() const {
     const Navigator& nav = *im.navigator;
     j << ",\"phase\":" << jsonString(toString(nav.phase()))
       << ",\"stop_reason\":" << jsonString(toString(nav.stopReason()))
-      << ",\"relocalizations\":" << nav.relocalizations() << ",\"route\":[";
+      << ",\"relocalizations\":" << nav.relocalizations()
+      << ",\"tracker\":" << jsonString(toString(nav.options().tracker))
+      << ",\"controller\":" << jsonString(toString(nav.options().controller))
+      << ",\"method\":" << jsonString(nav.options().method) << ",\"route\":[";
     const Route& route = nav.route();
     for (std::size_t i = 0; i < route.steps.size(); ++i) j << (i ? "," : "") << route.steps[i].key_id;
     j << "]";
@@ -322,7 +357,7 @@ std::string NavigationSession::statusJson() const {
       << ",\"y\":" << jsonNumber(r.state.y) << ",\"theta\":" << jsonNumber(r.state.theta)
       << ",\"v\":" << jsonNumber(driving ? r.command.v : 0.0)
       << ",\"omega\":" << jsonNumber(driving ? r.command.omega : 0.0) << ",\"inliers\":" << r.inliers
-      << ",\"event\":" << jsonString(r.event) << ",\"stamp\":" << jsonNumber(r.timestamp);
+      << ",\"event\":" << jsonString(r.event) << ",\"stamp\":" << jsonNumber(r.timestamp, 17);
   }
   j << "}";
   return j.str();

@@ -4,7 +4,8 @@
 // and odometry fed as callbacks would. Fresh inputs drive; a silent image or
 // odometry stream, stale odometry, stop(), a bad image and a failing tracker
 // give zero commands with a named reason; restart() starts again; bad options
-// are named.
+// are named; an image that comes before its odometry waits for it
+// (odometry_wait) and steps as if it had come after; the status line reads back.
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,7 @@
 #include "vmnav/control/unicycle.h"
 #include "vmnav/core/error.h"
 #include "vmnav/navigate/navigation_session.h"
+#include "vmnav/navigate/session_status.h"
 #include "vmnav/tracking/feature_detector.h"
 #include "synthetic_path.h"
 
@@ -308,4 +310,68 @@ TEST(NavigationSession, ImagesOutOfOrderAreIgnored) {
   const SessionOutput old = r.session->onImage(r.now, Frame{0, r.now - 1.0, r.view()});
   EXPECT_FALSE(old.send);
   EXPECT_EQ(r.session->frames(), 1);
+}
+
+TEST(NavigationSession, AnImageBeforeItsOdometryWaitsForItAndStepsTheSame) {
+  // Two sessions on the same inputs: one gets each frame's odometry before its
+  // image, the other after it (odometry_wait). Their commands are identical.
+  NavigationSessionOptions o;
+  o.odometry_wait = 0.1;
+  Rig a, b(o);
+  a.session->setGoal(a.key(kKeys - 1), a.now);
+  b.session->setGoal(b.key(kKeys - 1), b.now);
+  for (int i = 0; i < 60; ++i) {
+    a.session->onOdometry(a.now, Odometry{a.now, a.robot});
+    const SessionOutput oa = a.session->onImage(a.now, Frame{0, a.now, a.view()});
+    const SessionOutput held = b.session->onImage(b.now, Frame{0, b.now, b.view()});
+    EXPECT_FALSE(held.send) << "frame " << i << ": the image waits for its odometry";
+    const SessionOutput ob = b.session->onOdometry(b.now, Odometry{b.now, b.robot});
+    ASSERT_EQ(oa.send, ob.send) << "frame " << i;
+    ASSERT_NE(ob.report, nullptr) << "frame " << i;
+    EXPECT_EQ(oa.command.v, ob.command.v) << "frame " << i;
+    EXPECT_EQ(oa.command.omega, ob.command.omega) << "frame " << i;
+    if (oa.send) a.last = oa.command;
+    if (ob.send) b.last = ob.command;
+    a.robot = integrateUnicycle(a.robot, a.last, kDt);
+    b.robot = integrateUnicycle(b.robot, b.last, kDt);
+    a.now += kDt;
+    b.now += kDt;
+    if (a.session->state() == SessionState::kFinished) break;
+  }
+  // No odometry comes: the image steps on the tick after the wait, with the
+  // newest odometry (within max_odometry_lag).
+  EXPECT_FALSE(b.session->onImage(b.now, Frame{0, b.now, b.view()}).send);
+  EXPECT_FALSE(b.session->tick(b.now + 0.05).send);
+  if (b.session->state() != SessionState::kFinished) {
+    const SessionOutput late = b.session->tick(b.now + 0.1);
+    EXPECT_TRUE(late.send);
+    EXPECT_NE(late.report, nullptr);
+  }
+  NavigationSessionOptions bad;
+  bad.odometry_wait = -1.0;
+  EXPECT_THROW(bad.validate(), InputError);
+}
+
+TEST(SessionStatus, TheStatusLineReadsBack) {
+  Rig r;
+  r.odometry();
+  r.session->setGoal(r.key(kKeys - 1), r.now);
+  SessionOutput out;
+  for (int i = 0; i < 5; ++i) out = r.frame();
+  const SessionStatus s = parseSessionStatus(r.session->statusJson());
+  EXPECT_EQ(s.state, "running");
+  EXPECT_EQ(s.goal, r.key(kKeys - 1));
+  EXPECT_EQ(s.frames, 5);
+  EXPECT_TRUE(s.has_navigator);
+  EXPECT_TRUE(s.has_step);
+  EXPECT_EQ(s.tracker, "features");
+  EXPECT_EQ(s.method, "vmnav");
+  EXPECT_FALSE(s.route.empty());
+  EXPECT_EQ(s.stamp, r.session->lastReport()->timestamp);  // every digit
+  EXPECT_EQ(s.target_key, r.session->lastReport()->target_key);
+  EXPECT_EQ(s.frame_ms, -1.0);
+  EXPECT_FALSE(s.finished());
+  EXPECT_THROW(parseSessionStatus("not json", "t"), InputError);
+  EXPECT_THROW(parseSessionStatus("[1]", "t"), InputError);
+  EXPECT_THROW(parseSessionStatus("{\"goal\":\"x\"}", "t"), InputError);
 }

@@ -62,6 +62,19 @@ struct MissionSummary {
   std::string toJson() const;
 };
 
+/// What a mission's summary takes from its navigator, when the navigator runs
+/// elsewhere (another process, over a middleware) and only reports it.
+struct NavigatorOutcome {
+  std::string stop_reason = "none";  ///< toString(StopReason); "goal_reached" is a success
+  std::vector<int> route;            ///< key image ids of the last route planned
+  int relocalizations = 0;           ///< stop / relocalize / replan cycles
+  std::string tracker;               ///< toString(TrackerKind)
+  std::string controller;            ///< toString(ControllerKind)
+  std::string method;                ///< NavigatorOptions::method
+  /// The outcome of `navigator`, as it is.
+  static NavigatorOutcome of(const Navigator& navigator);
+};
+
 /// The lateral-error figures of a run (MissionSummary has their meanings).
 struct LateralErrorFigures {
   bool known = false;                           ///< at least one frame had a lateral error
@@ -92,6 +105,9 @@ class MissionEvaluator {
   LateralErrorFigures lateralFigures() const;
   /// The summary, after the run.
   MissionSummary summarize(const Navigator& navigator, int goal_key, double wall_time_s) const;
+  /// The same from a navigator's reported outcome (its route's key ids must be
+  /// in the memory).
+  MissionSummary summarize(const NavigatorOutcome& navigator, int goal_key, double wall_time_s) const;
 
  private:
   const VisualMemory& memory_;

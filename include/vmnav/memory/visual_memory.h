@@ -109,6 +109,11 @@ class VisualMemory {
   /// both included, as the concatenation of path subsets. `found = false` with a
   /// reason when the goal cannot be reached. Throws InputError on unknown ids.
   Route planRoute(int start_id, int goal_id) const;
+  /// The route through `key_ids` in this order (e.g. a route a navigator
+  /// reported by its key image ids), with its path segments as planRoute()
+  /// builds them; `found` when it is not empty, `cost` 0. Throws InputError on
+  /// an unknown id.
+  Route routeOf(const std::vector<int>& key_ids) const;
 
  private:
   struct Graph;  // Boost adjacency_list and the id <-> vertex maps

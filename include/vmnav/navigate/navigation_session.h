@@ -49,6 +49,14 @@ struct NavigationSessionOptions {
   /// repeats the zero command at this period (for bases whose watchdog wants a
   /// stream); 0: only once, when the wait starts. >= 0.
   double stop_repeat = 0.2;
+  /// (s, receive clock) an image stamped after the newest odometry waits up to
+  /// this long for odometry at or after its stamp (onOdometry() then steps it;
+  /// a newer image replaces it; tick() steps it with the odometry there is once
+  /// the wait is over), so that every step gets odometry interpolated rather
+  /// than held from before the image: what a simulator in lock-step needs to
+  /// be repeatable, whichever of its image and odometry arrives first. 0: no
+  /// wait (the nearest sample within `max_odometry_lag`). >= 0.
+  double odometry_wait = 0.0;
 
   /// Throws InputError naming every bad field and value.
   void validate() const;
@@ -124,10 +132,12 @@ class NavigationSession {
   /// empty (a dropped frame) nor 8-bit gray of the camera's size is a failure.
   SessionOutput onImage(double now, const Frame& frame);
   /// Odometry received at `now` (s). A sample with a non-finite field, or not
-  /// after the previous one, is ignored (counted in rejectedOdometry()).
-  void onOdometry(double now, const Odometry& odometry);
+  /// after the previous one, is ignored (counted in rejectedOdometry()). Steps
+  /// an image held for it (NavigationSessionOptions::odometry_wait): send the
+  /// output's command as onImage()'s; otherwise send = false.
+  SessionOutput onOdometry(double now, const Odometry& odometry);
   /// The timeouts at `now` (s); call it periodically (at least every
-  /// `image_timeout / 2`). Sends a zero command when a running mission's input
+  /// `image_timeout / 2`). Steps an image held for odometry once its wait is over. Sends a zero command when a running mission's input
   /// times out, and repeats it every `stop_repeat` while it waits.
   SessionOutput tick(double now);
 
@@ -150,8 +160,10 @@ class NavigationSession {
   /// The session's state as one line of JSON, for a status topic: `state`,
   /// `reason`, `goal`, `frames`, and from the navigator `phase`, `stop_reason`,
   /// `target_key`, `route_position`, `route` (key image ids), `relocalizations`,
-  /// and from the last step `estimate_ok`, `s`, `y`, `theta` (m, m, rad),
-  /// `v`, `omega` (m/s, rad/s), `inliers`, `event`, `stamp` (s).
+  /// `tracker`, `controller`, `method`, and from the last step `estimate_ok`,
+  /// `s`, `y`, `theta` (m, m, rad), `v`, `omega` (m/s, rad/s), `inliers`,
+  /// `event`, `stamp` (s, every digit: a status is matched to its image by it).
+  /// parseSessionStatus() (session_status.h) reads it back.
   std::string statusJson() const;
 
  private:
