@@ -60,6 +60,16 @@ target_include_directories(vmnav_navigate_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUD
 target_link_libraries(vmnav_navigate_node PRIVATE vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
 install(TARGETS vmnav_navigate_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
 
+# The simulator as a node (vmnav::SimRobot): it links the simulator modules
+# (vmnav::eval), which the navigate node does not.
+if(TARGET vmnav_eval)
+  add_executable(vmnav_sim_node sim_node.cpp)
+  target_compile_options(vmnav_sim_node PRIVATE ${VMNAV_WARNINGS})
+  target_include_directories(vmnav_sim_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS})
+  target_link_libraries(vmnav_sim_node PRIVATE vmnav::eval vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
+  install(TARGETS vmnav_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
+endif()
+
 # Bag reading and writing (rosbag::View, rosbag::Bag): a library of its own, so
 # that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate link it
 # (their --bag and --record-bag options, VMNAV_WITH_ROSBAG); built without it,

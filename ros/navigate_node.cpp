@@ -54,10 +54,15 @@ namespace {
 std::atomic<bool> g_shutdown{false};
 void onSignal(int) { g_shutdown = true; }
 
-/// The receive clock of the session: steady, in seconds.
+/// The steady clock (s): the node's own times (latency).
 double steadyNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
+
+/// The receive clock of the session (s): the steady clock, or the ROS time
+/// when /use_sim_time (a simulator's /clock: its timeouts then count simulated
+/// time, and a simulator in lock-step never times them out while it waits).
+double receiveNow() { return ros::Time::isSimTime() ? ros::Time::now().toSec() : steadyNow(); }
 
 /// CPU time of the calling thread (s).
 double threadCpu() {
@@ -175,17 +180,23 @@ class NavigateNode {
     pnh_.param("odometry_history", o.odometry_history, o.odometry_history);
     pnh_.param("max_odometry_lag", o.max_odometry_lag, o.max_odometry_lag);
     pnh_.param("stop_repeat", o.stop_repeat, o.stop_repeat);
+    pnh_.param("odometry_wait", o.odometry_wait, o.odometry_wait);
     double tick_rate = 20.0;
     pnh_.param("tick_rate", tick_rate, tick_rate);
     if (!(tick_rate > 0.0)) throw vmnav::InputError("~tick_rate", std::to_string(tick_rate), "must be > 0 Hz");
     session_ = std::make_unique<vmnav::NavigationSession>(memory_, rig, vmnav::NavigatorOptions{}, o);
 
+    // On a simulator's clock, the timeouts count from its first /clock.
+    if (ros::Time::isSimTime()) {
+      ROS_INFO("vmnav_navigate_node: /use_sim_time: waiting for /clock");
+      while (!ros::Time::isValid() && ros::ok() && !g_shutdown) ros::WallDuration(0.01).sleep();
+    }
     const int goal_id = goal.empty() ? vmnav::defaultReplayGoal(memory_, "", "~goal")
                                      : vmnav::resolveGoal(memory_, goal, {}, "~goal");
     bool start = true;
     pnh_.param("start", start, true);
     if (start) {
-      apply(session_->setGoal(goal_id, steadyNow()), "goal " + std::to_string(goal_id));
+      apply(session_->setGoal(goal_id, receiveNow()), "goal " + std::to_string(goal_id));
     } else {
       pending_goal_ = goal_id;
     }
@@ -257,9 +268,9 @@ class NavigateNode {
   }
 
   void onImage(const sensor_msgs::ImageConstPtr& msg) {
-    const double now = steadyNow();
+    const double now = receiveNow();
     ImageTiming timing;
-    timing.received = now;
+    timing.received = steadyNow();
     const double cpu0 = threadCpu();
     try {
       const cv_bridge::CvImageConstPtr gray = cv_bridge::toCvShare(msg, sensor_msgs::image_encodings::MONO8);
@@ -277,12 +288,16 @@ class NavigateNode {
 
   void onOdometry(const nav_msgs::OdometryConstPtr& msg) {
     const auto& p = msg->pose.pose;
-    session_->onOdometry(steadyNow(),
-                         vmnav::Odometry{stampOf(msg->header), {p.position.x, p.position.y, yawOf(p.orientation)}});
+    ImageTiming timing;  // an image held for this odometry (~odometry_wait) steps now
+    timing.received = steadyNow();
+    const vmnav::SessionOutput out = session_->onOdometry(
+        receiveNow(), vmnav::Odometry{stampOf(msg->header), {p.position.x, p.position.y, yawOf(p.orientation)}});
+    timing.cpu_mark = threadCpu();
+    if (out.send || out.report) apply(out, {}, timing);
   }
 
   void onGoal(const std_msgs::StringConstPtr& msg) {
-    const double now = steadyNow();
+    const double now = receiveNow();
     try {
       const int id = vmnav::resolveGoal(memory_, msg->data, {}, "~goal");
       apply(session_->setGoal(id, now), "goal " + std::to_string(id));
@@ -293,7 +308,7 @@ class NavigateNode {
   }
 
   bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-    const vmnav::SessionOutput out = session_->stop(steadyNow());
+    const vmnav::SessionOutput out = session_->stop(receiveNow());
     apply(out, "stop");
     res.success = true;
     res.message = out.send ? "stopped" : "no mission running (" + vmnav::toString(out.state) + ")";
@@ -301,7 +316,7 @@ class NavigateNode {
   }
 
   bool onRestart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-    const double now = steadyNow();
+    const double now = receiveNow();
     if (pending_goal_ >= 0) {
       apply(session_->setGoal(pending_goal_, now), "goal " + std::to_string(pending_goal_));
       pending_goal_ = -1;
@@ -313,7 +328,7 @@ class NavigateNode {
     return true;
   }
 
-  void onTick(const ros::WallTimerEvent&) { apply(session_->tick(steadyNow())); }
+  void onTick(const ros::WallTimerEvent&) { apply(session_->tick(receiveNow())); }
 
   ros::NodeHandle& nh_;
   ros::NodeHandle& pnh_;

@@ -239,10 +239,7 @@ int run(int argc, char** argv) {
     auto v = app::parseNumbers(a.start, "--start", 3);
     start = {v[0], v[1], v[2] * M_PI / 180.0};
   } else {
-    // The default mission starts 0.2 m to the left of and 10 deg off the world's
-    // spawn pose (the start of the first taught path in the default world).
-    const Pose2D& sp = world.spawn;
-    start = {sp.x - 0.2 * std::sin(sp.yaw), sp.y + 0.2 * std::cos(sp.yaw), sp.yaw + 10.0 * M_PI / 180.0};
+    start = defaultMissionStart(world);
   }
 
   SimMissionConfig cfg;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -18,6 +19,11 @@
 namespace fs = std::filesystem;
 
 namespace vmnav {
+
+Pose2D defaultMissionStart(const World& world) {
+  const Pose2D& sp = world.spawn;
+  return {sp.x - 0.2 * std::sin(sp.yaw), sp.y + 0.2 * std::cos(sp.yaw), sp.yaw + 10.0 * M_PI / 180.0};
+}
 
 SimMissionResult runSimMission(const SimMissionConfig& cfg) {
   if (!cfg.world) throw InputError("mission", "world", "no world given");

@@ -355,8 +355,8 @@ std::string NavigationSession::statusJson() const {
     j << ",\"target_key\":" << r.target_key << ",\"route_position\":" << r.route_position
       << ",\"estimate_ok\":" << (r.estimate_ok ? "true" : "false") << ",\"s\":" << jsonNumber(r.state.s)
       << ",\"y\":" << jsonNumber(r.state.y) << ",\"theta\":" << jsonNumber(r.state.theta)
-      << ",\"v\":" << jsonNumber(driving ? r.command.v : 0.0)
-      << ",\"omega\":" << jsonNumber(driving ? r.command.omega : 0.0) << ",\"inliers\":" << r.inliers
+      << ",\"v\":" << jsonNumber(driving ? r.command.v : 0.0, 17)
+      << ",\"omega\":" << jsonNumber(driving ? r.command.omega : 0.0, 17) << ",\"inliers\":" << r.inliers
       << ",\"event\":" << jsonString(r.event) << ",\"stamp\":" << jsonNumber(r.timestamp, 17);
   }
   j << "}";

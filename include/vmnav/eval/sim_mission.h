@@ -53,6 +53,11 @@ struct SimMissionResult {
   std::string plot_error;         ///< non-empty when a plot could not be drawn
 };
 
+/// The default mission's true start pose in `world`: 0.2 m to the left of and
+/// 10 deg off the world's spawn pose (the start of the first taught path in the
+/// default world) (m, m, rad).
+Pose2D defaultMissionStart(const World& world);
+
 /// Runs the mission to its end (goal, failure or timeout) and writes the outputs.
 /// Throws InputError on bad configuration.
 SimMissionResult runSimMission(const SimMissionConfig& config);

@@ -162,7 +162,8 @@ class NavigationSession {
   /// `target_key`, `route_position`, `route` (key image ids), `relocalizations`,
   /// `tracker`, `controller`, `method`, and from the last step `estimate_ok`,
   /// `s`, `y`, `theta` (m, m, rad), `v`, `omega` (m/s, rad/s), `inliers`,
-  /// `event`, `stamp` (s, every digit: a status is matched to its image by it).
+  /// `event`, `stamp` (s); `stamp`, `v` and `omega` with every digit (a status
+  /// is matched to its image by its stamp, and carries the command exactly).
   /// parseSessionStatus() (session_status.h) reads it back.
   std::string statusJson() const;
 
