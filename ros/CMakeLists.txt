@@ -70,6 +70,15 @@ if(TARGET vmnav_eval)
   install(TARGETS vmnav_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
 endif()
 
+# The navigate node's time per image around Navigator::step, without a master
+# (Google Benchmark, as bench/): build/ros/vmnav_bench_ros_node.
+if(TARGET benchmark::benchmark)
+  add_executable(vmnav_bench_ros_node ${PROJECT_SOURCE_DIR}/bench/ros/node_latency_bench.cpp)
+  target_compile_options(vmnav_bench_ros_node PRIVATE ${VMNAV_WARNINGS})
+  target_include_directories(vmnav_bench_ros_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS})
+  target_link_libraries(vmnav_bench_ros_node PRIVATE vmnav::vmnav benchmark::benchmark ${VMNAV_ROS_LIBRARIES})
+endif()
+
 # Bag reading and writing (rosbag::View, rosbag::Bag): a library of its own, so
 # that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate link it
 # (their --bag and --record-bag options, VMNAV_WITH_ROSBAG); built without it,

@@ -37,3 +37,16 @@ if(VMNAV_ROS_BAG_BUILT AND TARGET vmnav-teach AND TARGET vmnav-navigate)
   set_tests_properties(ros_bag_navigate_default_mission ros_bag_replay ros_bag_bad_inputs PROPERTIES
     FIXTURES_REQUIRED "ros_bags;ros_bag_memory")
 endif()
+
+# The default mission over ROS topics (sim_node_mission_test.py): vmnav_sim_node
+# in lock-step against vmnav_navigate_node on the closed-loop fixture's
+# perspective memory, compared with the in-process mission (vmnav-navigate).
+if(TARGET vmnav_sim_node AND TARGET vmnav-navigate AND TARGET vmnav-teach)
+  add_test(NAME ros_sim_node_default_mission
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sim_node_mission_test.py
+            $<TARGET_FILE:vmnav_sim_node> $<TARGET_FILE:vmnav_navigate_node> $<TARGET_FILE:vmnav-navigate>
+            ${CMAKE_BINARY_DIR}/test/closed_loop/work/memory_perspective ${CMAKE_CURRENT_BINARY_DIR}/sim_work)
+  set_tests_properties(ros_sim_node_default_mission PROPERTIES LABELS ros TIMEOUT 1200
+    FIXTURES_REQUIRED teach_perspective
+    ENVIRONMENT "VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
