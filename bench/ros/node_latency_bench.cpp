@@ -12,6 +12,8 @@
 // BM_ImageConversion: deserialization and cv_bridge alone.
 #include <benchmark/benchmark.h>
 
+#include <boost/make_shared.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
