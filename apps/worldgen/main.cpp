@@ -5,6 +5,7 @@
 // a short report.
 
 #include <fstream>
+#include <cstdint>
 #include <iostream>
 #include <string>
 
@@ -26,17 +27,23 @@ void writeText(const std::string& file, const std::string& text) {
 int run(int argc, char** argv) {
   CLI::App cli{"vmnav-worldgen: generate a realistic world (scene and chained taught paths) from a seed.",
                "vmnav-worldgen"};
-  std::string style = "office", out;
-  long long seed = 1;
-  cli.add_option("--seed", seed, "seed (>= 0): the same seed gives the same files")->capture_default_str();
+  std::string style = "office", out = "out/world";
+  std::string seed = "1";
+  cli.add_option("--seed", seed,
+                 "seed, 0 to 2^64-1 (the world column of vmnav-trials --worlds names its trials' seeds): the same "
+                 "seed gives the same files")
+      ->capture_default_str();
   cli.add_option("--style", style, "office, corridor, lab or flat")->capture_default_str();
   cli.add_option("--out", out, "directory to write world.yaml and paths.yaml into (replaced atomically)")
-      ->required();
+      ->capture_default_str();
   if (int rc = vmnav::app::parseOptions(cli, argc, argv); rc >= 0) return rc;
-  if (seed < 0) throw vmnav::InputError("--seed", "", "must be >= 0, got " + std::to_string(seed));
   vmnav::WorldGeneratorOptions o;
   o.style = vmnav::parseWorldStyle(style, "--style");
-  o.seed = static_cast<std::uint64_t>(seed);
+  // Digits only: a negative number would wrap round to a large seed.
+  if (seed.empty() || seed.size() > 20 || seed.find_first_not_of("0123456789") != std::string::npos ||
+      (seed.size() == 20 && seed > "18446744073709551615"))
+    throw vmnav::InputError("--seed", "", "expected an integer from 0 to 18446744073709551615, got '" + seed + "'");
+  o.seed = std::stoull(seed);
   const vmnav::GeneratedWorld g = vmnav::generateWorld(o);
   vmnav::OutputDir dir(out);
   writeText(dir.file("world.yaml"), g.world_yaml);

@@ -14,7 +14,7 @@ target_compile_definitions(save_interrupt_test PRIVATE VMNAV_SAVE_CHILD="$<TARGE
 add_dependencies(save_interrupt_test save_child)
 
 vmnav_add_test(NAME bad_files_test SOURCES bad_files_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
-foreach(app teach navigate memory sim-view)
+foreach(app teach navigate memory sim-view worldgen)
   if(TARGET vmnav-${app})
     string(REPLACE "-" "_" def ${app})
     string(TOUPPER ${def} def)

@@ -528,5 +528,20 @@ TEST_F(BadFilesApps, SimView) {
 }
 #endif
 
+#ifdef VMNAV_APP_WORLDGEN
+TEST_F(BadFilesApps, Worldgen) {
+  const std::string app = VMNAV_APP_WORLDGEN;
+  const fs::path out = dir_ / "world";
+  fs::create_directories(out);
+  writeText(out / "world.yaml", "previous world\n");
+  for (const char* seed : {"-3", "x", "18446744073709551616"})
+    expectBadInputRun(app, std::string("--seed ") + seed + " --out " + q(out), out, "--seed", dir_);
+  expectBadInputRun(app, "--style castle --out " + q(out), out, "castle", dir_);
+  // The largest seed is a seed.
+  EXPECT_EQ(runApp(app, "--seed 18446744073709551615 --style flat --out " + q(dir_ / "w2"), dir_).exit_code, 0);
+  EXPECT_NO_THROW(loadWorld((dir_ / "w2" / "world.yaml").string()));
+}
+#endif
+
 }  // namespace
 }  // namespace vmnav
