@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "vmnav/sim/world.h"
+#include "vmnav/sim/world_change.h"
 
 namespace vmnav::app {
 
@@ -22,9 +23,22 @@ struct WorldArgs {
                    "extension)")
         ->capture_default_str();
   }
-  /// The world the option names, resolved as loadWorld() resolves a name
-  /// (InputError on a bad name or file).
-  World load() const { return loadWorld(world); }
+  /// A change file applied to the world (share/worlds/README.md, "World
+  /// changes"); empty: none.
+  std::string change;
+  /// Adds --world-change to `cli` (the apps that repeat in a changed world).
+  void addChange(CLI::App& cli) {
+    cli.add_option("--world-change", change,
+                   "a change of the world since the teach, applied to it (posters, boxes, lights, ambient, walls: "
+                   "share/worlds/README.md, \"World changes\")");
+  }
+  /// The world the option names, resolved as loadWorld() resolves a name, with
+  /// the change applied when one is given (InputError on a bad name or file).
+  World load() const {
+    World w = loadWorld(world);
+    if (!change.empty()) w = applyWorldChange(w, loadWorldChange(change, w));
+    return w;
+  }
 };
 
 }  // namespace vmnav::app

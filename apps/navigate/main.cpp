@@ -146,6 +146,7 @@ int run(int argc, char** argv) {
                "Runs in the simulator by default; --images replays a recorded sequence instead.",
                "vmnav-navigate"};
   a.world.add(cli);
+  a.world.addChange(cli);
   cli.add_option("--memory", a.memory, "visual memory directory (written by vmnav-teach)")->capture_default_str();
   cli.add_option("--start", a.start,
                  "true start pose x,y,yaw_deg in the world (m, m, deg); default: 0.2 m to the left of and "

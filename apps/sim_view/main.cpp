@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool color = false, effects = false, interactive = false;
   world_arg.add(app);
+  world_arg.addChange(app);
   app.add_option("--camera", camera_file, "camera file or preset (perspective, catadioptric)")->capture_default_str();
   app.add_option("--pose", pose_text, "robot pose x,y,yaw_deg (m, m, deg); default: the world's spawn pose");
   app.add_option("--out", out, "output image (PNG)")->capture_default_str();

@@ -165,6 +165,7 @@ int run(int argc, char** argv) {
                  "the true camera (preset perspective, catadioptric, or a file); the navigator gets it with the "
                  "drawn calibration error; default: the memory's");
   a.world.add(cli);
+  a.world.addChange(cli);
   cli.add_option("--groundtruth", a.groundtruth,
                  "teach ground truth directory, used to place the robot and judge the outcome only; "
                  "default: <memory>_groundtruth");

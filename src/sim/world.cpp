@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "core/yaml_reader_internal.h"
+#include "sim/world_reader_internal.h"
 #include "vmnav/core/data_dir.h"
 #include "vmnav/core/error.h"
 #include "vmnav/sim/texture.h"
@@ -13,15 +14,14 @@
 namespace fs = std::filesystem;
 
 namespace vmnav {
-namespace {
 
 using yamlio::YamlFile;
 
+namespace {
 constexpr double kDeg = M_PI / 180.0;
+}  // namespace
 
-std::string idx(const std::string& base, std::size_t i) {
-  return base + "[" + std::to_string(i) + "]";
-}
+namespace internal {
 
 /// Reads `texture`, `tile` and `brightness` of a surface entry.
 Material readMaterial(const YamlFile& f, const YAML::Node& n, const std::string& field,
@@ -49,6 +49,65 @@ Material readMaterial(const YamlFile& f, const YAML::Node& n, const std::string&
     if (m.brightness < 0) f.fail(b, field + ".brightness", "must be >= 0, got " + formatValue(m.brightness));
   }
   return m;
+}
+
+Wall readWall(const YamlFile& f, const YAML::Node& n, const std::string& field, const std::set<std::string>& names,
+              double default_height, double default_thickness) {
+  f.checkKeys(n, {"from", "to", "height", "thickness", "texture", "tile", "brightness"}, field);
+  Wall wall;
+  wall.a = f.vec2(f.require(n, "from", field), field + ".from");
+  wall.b = f.vec2(f.require(n, "to", field), field + ".to");
+  if ((wall.b - wall.a).norm() < 1e-6) f.fail(n, field, "wall of zero length");
+  wall.height = n["height"] ? f.positive(n["height"], field + ".height") : default_height;
+  wall.thickness = n["thickness"] ? f.positive(n["thickness"], field + ".thickness") : default_thickness;
+  wall.material = readMaterial(f, n, field, names);
+  return wall;
+}
+
+Poster readPoster(const YamlFile& f, const YAML::Node& n, const std::string& field,
+                  const std::set<std::string>& names) {
+  f.checkKeys(n, {"center", "facing_deg", "size", "texture", "brightness"}, field);
+  Poster p;
+  p.center = f.vec3(f.require(n, "center", field), field + ".center");
+  p.facing = f.number(f.require(n, "facing_deg", field), field + ".facing_deg") * kDeg;
+  const YAML::Node size = f.require(n, "size", field);
+  const Eigen::Vector2d s = f.vec2(size, field + ".size");
+  if (!(s.x() > 0 && s.y() > 0)) f.fail(size, field + ".size", "width and height must be > 0");
+  p.width = s.x();
+  p.height = s.y();
+  p.material = readMaterial(f, n, field, names);
+  return p;
+}
+
+Box readBox(const YamlFile& f, const YAML::Node& n, const std::string& field, const std::set<std::string>& names) {
+  f.checkKeys(n, {"center", "size", "yaw_deg", "texture", "tile", "brightness"}, field);
+  Box b;
+  b.center = f.vec2(f.require(n, "center", field), field + ".center");
+  const YAML::Node size = f.require(n, "size", field);
+  b.size = f.vec3(size, field + ".size");
+  if (!(b.size.minCoeff() > 0)) f.fail(size, field + ".size", "extents must be > 0");
+  b.yaw = f.number(n, "yaw_deg", field + ".yaw_deg", 0.0) * kDeg;
+  b.material = readMaterial(f, n, field, names);
+  return b;
+}
+
+Light readLight(const YamlFile& f, const YAML::Node& n, const std::string& field) {
+  f.checkKeys(n, {"position", "intensity", "range"}, field);
+  Light l;
+  l.position = f.vec3(f.require(n, "position", field), field + ".position");
+  l.intensity = f.number(n, "intensity", field + ".intensity", l.intensity);
+  if (l.intensity < 0) f.fail(n["intensity"], field + ".intensity", "must be >= 0");
+  if (n["range"]) l.range = f.positive(n["range"], field + ".range");
+  return l;
+}
+
+}  // namespace internal
+
+namespace {
+using internal::readMaterial;
+
+std::string idx(const std::string& base, std::size_t i) {
+  return base + "[" + std::to_string(i) + "]";
 }
 
 std::array<double, 3> readColor(const YamlFile& f, const YAML::Node& n, const std::string& field) {
@@ -235,14 +294,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> readWalls(const YamlFile& f, const Y
   for (std::size_t i = 0; i < walls.size(); ++i) {
     const YAML::Node n = walls[i];
     const std::string field = idx("walls", i);
-    f.checkKeys(n, {"from", "to", "height", "thickness", "texture", "tile", "brightness"}, field);
-    Wall wall;
-    wall.a = f.vec2(f.require(n, "from", field), field + ".from");
-    wall.b = f.vec2(f.require(n, "to", field), field + ".to");
-    if ((wall.b - wall.a).norm() < 1e-6) f.fail(n, field, "wall of zero length");
-    wall.height = n["height"] ? f.positive(n["height"], field + ".height") : wall_height;
-    wall.thickness = n["thickness"] ? f.positive(n["thickness"], field + ".thickness") : wall_thickness;
-    wall.material = readMaterial(f, n, field, names);
+    const Wall wall = internal::readWall(f, n, field, names, wall_height, wall_thickness);
     bb_min = bb_min.cwiseMin(wall.a).cwiseMin(wall.b);
     bb_max = bb_max.cwiseMax(wall.a).cwiseMax(wall.b);
     w.walls.push_back(wall);
@@ -277,17 +329,7 @@ void readPostersAndBoxes(const YamlFile& f, const YAML::Node& root, const std::s
     for (std::size_t i = 0; i < posters.size(); ++i) {
       const YAML::Node n = posters[i];
       const std::string field = idx("posters", i);
-      f.checkKeys(n, {"center", "facing_deg", "size", "texture", "brightness"}, field);
-      Poster p;
-      p.center = f.vec3(f.require(n, "center", field), field + ".center");
-      p.facing = f.number(f.require(n, "facing_deg", field), field + ".facing_deg") * kDeg;
-      const YAML::Node size = f.require(n, "size", field);
-      const Eigen::Vector2d s = f.vec2(size, field + ".size");
-      if (!(s.x() > 0 && s.y() > 0)) f.fail(size, field + ".size", "width and height must be > 0");
-      p.width = s.x();
-      p.height = s.y();
-      p.material = readMaterial(f, n, field, names);
-      w.posters.push_back(p);
+      w.posters.push_back(internal::readPoster(f, n, field, names));
     }
   }
   if (const YAML::Node boxes = root["boxes"]) {
@@ -295,15 +337,7 @@ void readPostersAndBoxes(const YamlFile& f, const YAML::Node& root, const std::s
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       const YAML::Node n = boxes[i];
       const std::string field = idx("boxes", i);
-      f.checkKeys(n, {"center", "size", "yaw_deg", "texture", "tile", "brightness"}, field);
-      Box b;
-      b.center = f.vec2(f.require(n, "center", field), field + ".center");
-      const YAML::Node size = f.require(n, "size", field);
-      b.size = f.vec3(size, field + ".size");
-      if (!(b.size.minCoeff() > 0)) f.fail(size, field + ".size", "extents must be > 0");
-      b.yaw = f.number(n, "yaw_deg", field + ".yaw_deg", 0.0) * kDeg;
-      b.material = readMaterial(f, n, field, names);
-      w.boxes.push_back(b);
+      w.boxes.push_back(internal::readBox(f, n, field, names));
     }
   }
 }
@@ -315,13 +349,7 @@ void readLightsAndSpawn(const YamlFile& f, const YAML::Node& root, World& w) {
     for (std::size_t i = 0; i < lights.size(); ++i) {
       const YAML::Node n = lights[i];
       const std::string field = idx("lights", i);
-      f.checkKeys(n, {"position", "intensity", "range"}, field);
-      Light l;
-      l.position = f.vec3(f.require(n, "position", field), field + ".position");
-      l.intensity = f.number(n, "intensity", field + ".intensity", l.intensity);
-      if (l.intensity < 0) f.fail(n["intensity"], field + ".intensity", "must be >= 0");
-      if (n["range"]) l.range = f.positive(n["range"], field + ".range");
-      w.lights.push_back(l);
+      w.lights.push_back(internal::readLight(f, n, field));
     }
   }
   if (const YAML::Node a = root["ambient"]) {

@@ -504,6 +504,12 @@ TEST_F(BadFilesApps, Navigate) {
   expectBadInputRun(app, "--memory " + q(dir_ / "no_memory") + " --out " + q(run_), run_, "no_memory", dir_);
   expectBadInputRun(app, "--memory " + q(memory_) + " --camera " + q(bad_camera_) + " --out " + q(run_), run_,
                     "bad_camera.yaml", dir_);
+  const fs::path change = dir_ / "bad_change.yaml";
+  writeText(change, "posters:\n  remove: [999]\n");
+  expectBadInputRun(app, "--memory " + q(memory_) + " --world-change " + q(change) + " --out " + q(run_), run_,
+                    "posters.remove[0]", dir_);
+  expectBadInputRun(app, "--memory " + q(memory_) + " --world-change " + q(dir_ / "no_change.yaml") + " --out " +
+                    q(run_), run_, "no_change.yaml", dir_);
 }
 #endif
 

@@ -10,3 +10,5 @@ vmnav_add_test(NAME sim_cube_map_test SOURCES cube_map_test.cpp LABELS unit LIBS
 target_include_directories(sim_cube_map_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 vmnav_add_test(NAME sim_sensor_model_test SOURCES sensor_model_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_world_generator_test SOURCES world_generator_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+vmnav_add_test(NAME sim_world_change_test SOURCES world_change_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
+target_compile_definitions(sim_world_change_test PRIVATE VMNAV_SOURCE_SHARE_DIR="${VMNAV_SOURCE_SHARE_DIR}")
