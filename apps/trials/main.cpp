@@ -42,6 +42,7 @@ struct Args {
   std::string shard;        // "K/N", empty: the whole run
   std::string worlds;       // "generated:STYLE", empty: the one world of --world and --memory
   std::string teach_sensor = "ideal";  // with --worlds: the teach's sensor
+  std::string changes = "none";        // the world's change drawn per trial
   bool hand_eye_error = false;
   int trials = 50;
   int jobs = 1;
@@ -195,6 +196,11 @@ int run(int argc, char** argv) {
                  "with --worlds: the sensor of each trial's teach, ideal or realistic (the trials' realistic "
                  "sensor repeats the teach's lens)")
       ->capture_default_str();
+  cli.add_option("--changes", a.changes,
+                 "how much the world changed since the teach, drawn per trial: none, mild, moderate, strong "
+                 "(posters down and swapped, boxes moved, lights off and dimmed, ambient lowered; README, \"A "
+                 "changed building\")")
+      ->capture_default_str();
   cli.add_flag("--hand-eye-error", a.hand_eye_error,
                "also draw the navigator's hand-eye error per trial: camera height +-1 cm, tilt and yaw +-1 deg "
                "(default: its rMc exact)");
@@ -218,6 +224,7 @@ int run(int argc, char** argv) {
   opt.ranges.max_route_keys = a.max_route_keys;
   opt.ranges.sensor = parseSensorModel(a.sensor, "--sensor");
   opt.ranges.setHandEyeError(a.hand_eye_error);
+  opt.ranges.changes = parseChangeLevel(a.changes, "--changes");
   opt.navigator = a.method.options();
   if (!a.only.empty()) opt.only = parseIndices(a.only);
   opt.validate();
@@ -284,6 +291,7 @@ int run(int argc, char** argv) {
   info.camera = summary.camera;
   info.method = summary.method;
   info.sensor = toString(opt.ranges.sensor);
+  info.changes = toString(opt.ranges.changes);
   info.pipelined = opt.pipelined;
   info.position_tolerance = opt.position_tolerance;
   info.heading_tolerance = opt.heading_tolerance;

@@ -116,8 +116,8 @@ TrialResult runGeneratedWorldTrial(const GeneratedWorldTrialsOptions& world_opti
     inputs.memory = &taught.memory;
     inputs.truth = &taught.truth;
     inputs.rig = world_options.rig;
-    const TrialDraw draw =
-        drawTrial(options.ranges, taught.memory, taught.truth, world_options.rig, options.seed, index);
+    TrialDraw draw = drawTrial(options.ranges, taught.memory, taught.truth, world_options.rig, options.seed, index);
+    drawTrialChange(draw, options.ranges, generated.world, taught.truth, options.seed);
     TrialResult r = runTrial(inputs, options, draw);
     r.world = world_figures;
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -47,6 +47,7 @@ nlohmann::json infoJson(const TrialRunInfo& info) {
           {"camera", info.camera},
           {"method", info.method},
           {"sensor", info.sensor},
+          {"changes", info.changes},
           {"pipelined", info.pipelined},
           {"position_tolerance_m", info.position_tolerance},
           {"heading_tolerance_rad", info.heading_tolerance},
@@ -64,6 +65,7 @@ TrialRunInfo infoFromJson(const nlohmann::json& j, const std::string& file) {
   info.camera = field<std::string>(j, "camera", file);
   info.method = field<std::string>(j, "method", file);
   info.sensor = field<std::string>(j, "sensor", file);
+  info.changes = field<std::string>(j, "changes", file);
   info.pipelined = field<bool>(j, "pipelined", file);
   info.position_tolerance = field<double>(j, "position_tolerance_m", file);
   info.heading_tolerance = field<double>(j, "heading_tolerance_rad", file);
@@ -141,6 +143,7 @@ std::string differingField(const TrialRunInfo& a, const TrialRunInfo& b) {
   if (a.camera != b.camera) return "camera";
   if (a.method != b.method) return "method";
   if (a.sensor != b.sensor) return "sensor";
+  if (a.changes != b.changes) return "changes";
   if (a.pipelined != b.pipelined) return "pipelined";
   if (a.position_tolerance != b.position_tolerance) return "position_tolerance_m";
   if (a.heading_tolerance != b.heading_tolerance) return "heading_tolerance_rad";
@@ -280,6 +283,7 @@ MergedTrials mergeTrialRuns(const std::vector<std::string>& dirs) {
   m.options.position_tolerance = m.info.position_tolerance;
   m.options.heading_tolerance = m.info.heading_tolerance;
   m.options.ranges.sensor = parseSensorModel(m.info.sensor, first_file + ": run.sensor");
+  m.options.ranges.changes = parseChangeLevel(m.info.changes, first_file + ": run.changes");
   m.options.navigator.method = m.info.method;
   m.summary = summarizeTrials(m.results, m.options, m.info.wall_time_s);
   m.summary.camera = m.info.camera;

@@ -272,6 +272,13 @@ TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const
   return d;
 }
 
+void drawTrialChange(TrialDraw& draw, const TrialRanges& ranges, const World& world, const TeachGroundTruth& truth,
+                     std::uint64_t seed) {
+  draw.change_level = ranges.changes;
+  std::mt19937_64 rng(changeSeed(seed, draw.index));
+  draw.change = drawWorldChange(world, truth, ranges.changes, rng);
+}
+
 CameraRig perturbedRig(const CameraRig& rig, const TrialDraw& draw) {
   CameraRig out = rig;
   out.camera = rig.camera.perturbed(draw.focal_scale, draw.focal_scale, draw.du_px, draw.dv_px, draw.xi_scale);
@@ -296,7 +303,9 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   r.draw = draw;
 
   SimMissionConfig cfg;
-  cfg.world = inputs.world;
+  World changed;  // the world as the trial's change left it (docs/design.md §8)
+  if (!draw.change.empty()) changed = applyWorldChange(*inputs.world, draw.change);
+  cfg.world = draw.change.empty() ? inputs.world : &changed;
   cfg.memory = inputs.memory;
   cfg.truth = inputs.truth;
   cfg.sim_rig = inputs.rig;
@@ -396,6 +405,7 @@ std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOption
   std::vector<TrialDraw> draws;
   for (int i : indices) {
     draws.push_back(drawTrial(options.ranges, *inputs.memory, *inputs.truth, inputs.rig, options.seed, i));
+    drawTrialChange(draws.back(), options.ranges, *inputs.world, *inputs.truth, options.seed);
     Simulator::Options so = options.simulator;
     so.effects.occluders.insert(so.effects.occluders.end(), draws.back().effects.occluders.begin(),
                                 draws.back().effects.occluders.end());

@@ -43,7 +43,8 @@ const char* kColumns[] = {
     "occluder_t_start_s", "occluder_t_end_s", "occluder_x_m", "occluder_y_m", "odometry_radius_error_left",
     "odometry_radius_error_right", "odometry_track_error", "wheel_slip_m_s_per_n", "sensor",
     "vignetting_strength", "read_sigma", "conversion_gain_e_per_level", "auto_exposure_target",
-    "camera_height_error_m", "camera_tilt_error_deg", "camera_yaw_error_deg",
+    "camera_height_error_m", "camera_tilt_error_deg", "camera_yaw_error_deg", "changes", "posters_removed",
+    "posters_swapped", "boxes_moved", "lights_off", "lights_dimmed", "ambient_changed_to",
     "mission_timeout_s", "outcome", "failure_reason", "stop_reason", "navigator_reached", "collided",
     "final_position_error_m", "final_heading_error_deg", "final_longitudinal_error_m", "final_lateral_error_m",
     "max_lateral_error_m", "rms_lateral_error_m", "max_held_lateral_offset_m", "distance_m", "mission_time_s",
@@ -173,6 +174,11 @@ std::string trialsCsvRow(const TrialResult& r) {
      << (fx.sensor_noise.enabled ? fx.sensor_noise.conversion_gain : 0.0) << ','
      << (fx.auto_exposure.enabled ? fx.auto_exposure.target : 0.0) << ',' << d.camera_height_error_m << ','
      << d.camera_tilt_error_rad * kRadToDeg << ',' << d.camera_yaw_error_rad * kRadToDeg << ','
+     << toString(d.change_level) << ',' << d.change.remove_posters.size() << ',' << d.change.swap_posters.size()
+     << ',' << d.change.move_boxes.size() << ',' << d.change.lights_off.size() << ',' << d.change.dim_lights.size()
+     << ',';
+  if (d.change.ambient) os << *d.change.ambient;  // empty: the world's own
+  os << ','
      << r.mission_timeout_s << ','
      << (r.success ? "success" : r.ran ? "failure" : "error") << ',' << cell(r.failure_reason) << ','
      << cell(r.stop_reason) << ',' << (r.stop_reason == toString(StopReason::kGoalReached) ? 1 : 0) << ','

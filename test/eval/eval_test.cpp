@@ -24,6 +24,7 @@
 #include "vmnav/eval/teach_sensor_record.h"
 #include "vmnav/eval/trials.h"
 #include "vmnav/eval/trials_report.h"
+#include "vmnav/sim/world.h"
 
 namespace fs = std::filesystem;
 using namespace vmnav;
@@ -664,4 +665,59 @@ TEST(JunctionTruth, WrongExactlyBeyondTheBoundsAndTruePoseInTheTargetFrame) {
     EXPECT_NE(std::string(e.what()).find("max_distance = 0"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("max_heading = 4"), std::string::npos) << e.what();
   }
+}
+
+// Changes drawn per trial (docs/design.md §8, "Changed worlds"): each level
+// changes what its numbers say, moved boxes keep clear of the taught paths,
+// the same seed and index give the same change, and kNone gives none.
+TEST(TrialWorldChange, EachLevelChangesWhatItsNumbersSay) {
+  const World w = loadWorld("default");
+  // Taught paths along y = 4 through both rooms, and along y = 1.45, 0.55 m
+  // from the boxes at y = 0.6: moves towards it must be refused.
+  TeachGroundTruth truth;
+  const double lines[] = {4.0, 1.45};
+  for (int k = 0; k < 2; ++k)
+    for (double x = 0.5; x <= 11.5; x += 0.05) {
+      StampedPose p;
+      p.wMr.buildFrom(x, lines[k], 0.0, 0.0, 0.0, 0.0);
+      truth.trajectories[k].push_back(p);
+    }
+  for (ChangeLevel level : {ChangeLevel::kMild, ChangeLevel::kModerate, ChangeLevel::kStrong}) {
+    const ChangeLevelSpec s = ChangeLevelSpec::of(level);
+    for (int index = 0; index < 10; ++index) {
+      SCOPED_TRACE(toString(level) + " trial " + std::to_string(index));
+      std::mt19937_64 a(changeSeed(2, index)), b(changeSeed(2, index));
+      const WorldChange c = drawWorldChange(w, truth, level, a);
+      const WorldChange again = drawWorldChange(w, truth, level, b);
+      EXPECT_EQ(c.remove_posters, again.remove_posters);
+      EXPECT_EQ(c.swap_posters, again.swap_posters);
+      ASSERT_EQ(c.move_boxes.size(), again.move_boxes.size());
+      EXPECT_EQ(c.remove_posters.size(), static_cast<std::size_t>(std::lround(s.posters_removed * w.posters.size())));
+      EXPECT_EQ(c.swap_posters.size(), static_cast<std::size_t>(s.poster_swaps));
+      EXPECT_LE(c.move_boxes.size(), static_cast<std::size_t>(std::lround(s.boxes_moved * w.boxes.size())));
+      EXPECT_EQ(c.lights_off.size(), static_cast<std::size_t>(s.lights_off));
+      EXPECT_EQ(c.dim_lights.size(), static_cast<std::size_t>(s.lights_dimmed));
+      ASSERT_TRUE(c.ambient.has_value());
+      EXPECT_DOUBLE_EQ(*c.ambient, w.ambient * s.ambient_factor);
+      for (const BoxMove& m : c.move_boxes) {
+        EXPECT_LE(m.by.norm(), s.max_box_shift + 1e-12);
+        EXPECT_LE(std::abs(m.turn), s.max_box_turn + 1e-12);
+      }
+      const World v = applyWorldChange(w, c);
+      for (const Box& box : v.boxes) {  // every footprint keeps 0.45 m from both paths (x 0.5-11.5)
+        const double half_y = 0.5 * (std::abs(box.size.x() * std::sin(box.yaw)) +
+                                     std::abs(box.size.y() * std::cos(box.yaw)));
+        for (double y : lines) EXPECT_GE(std::abs(box.center.y() - y) - half_y, 0.45 - 0.05 - 1e-9);
+      }
+      EXPECT_EQ(v.posters.size(), w.posters.size() - c.remove_posters.size());
+    }
+  }
+  std::mt19937_64 rng(1);
+  EXPECT_TRUE(drawWorldChange(w, truth, ChangeLevel::kNone, rng).empty());
+  EXPECT_EQ(parseChangeLevel("moderate"), ChangeLevel::kModerate);
+  EXPECT_THROW(parseChangeLevel("huge"), InputError);
+  // Another index, another change.
+  std::mt19937_64 r0(changeSeed(2, 0)), r1(changeSeed(2, 1));
+  EXPECT_NE(drawWorldChange(w, truth, ChangeLevel::kStrong, r0).remove_posters,
+            drawWorldChange(w, truth, ChangeLevel::kStrong, r1).remove_posters);
 }

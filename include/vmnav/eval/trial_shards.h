@@ -46,6 +46,7 @@ struct TrialRunInfo {
   std::string camera;          ///< the true camera's name
   std::string method;          ///< the navigation method
   std::string sensor;          ///< "ideal" or "realistic"
+  std::string changes = "none";  ///< the change level drawn per trial (trial_world_change.h)
   bool pipelined = false;      ///< missions with one frame of command latency
   double position_tolerance = 0.0;  ///< success bound (m)
   double heading_tolerance = 0.0;   ///< success bound (rad)

@@ -16,6 +16,7 @@
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
+#include "vmnav/eval/trial_world_change.h"
 #include "vmnav/memory/visual_memory.h"
 #include "vmnav/navigate/navigator.h"
 #include "vmnav/sim/image_effects.h"
@@ -80,6 +81,10 @@ struct TrialRanges {
   double max_camera_yaw_error = 0.0;   ///< (rad), see max_camera_height_error
   /// Sets the three hand-eye bounds above to ±1 cm, ±1° and ±1° (on) or to 0 (off).
   void setHandEyeError(bool on);
+  /// How much the world changed since the teach, drawn per trial
+  /// (trial_world_change.h; its own random stream: the other draws are the
+  /// same at every level). kNone by default.
+  ChangeLevel changes = ChangeLevel::kNone;
   /// Prefer a goal on another visual path than the start's (the mission crosses paths).
   bool prefer_other_path = true;
   int min_route_keys = 3;  ///< the planned route from the anchor has at least this many key images
@@ -118,6 +123,8 @@ struct TrialDraw {
   double camera_height_error_m = 0.0;        ///< navigator's camera higher than the true one by this (m)
   double camera_tilt_error_rad = 0.0;        ///< turned about the robot's y axis by this (rad)
   double camera_yaw_error_rad = 0.0;         ///< turned about the robot's z axis by this (rad)
+  ChangeLevel change_level = ChangeLevel::kNone;  ///< the level `change` was drawn at
+  WorldChange change;  ///< the world's change since the teach (empty: none), applied for the mission
 };
 
 /// The seed of trial `index` of a run with base seed `seed` (a 64-bit mix of both).
@@ -133,6 +140,12 @@ std::uint64_t trialSeed(std::uint64_t seed, int index);
 /// (no key image with a true pose, no reachable goal).
 TrialDraw drawTrial(const TrialRanges& ranges, const VisualMemory& memory, const TeachGroundTruth& truth,
                     const CameraRig& rig, std::uint64_t seed, int index);
+
+/// Draws the world's change of trial `draw.index` at `ranges.changes` into
+/// `draw` (from changeSeed(seed, index): the other draws are untouched); moved
+/// boxes keep clear of the paths of `truth`.
+void drawTrialChange(TrialDraw& draw, const TrialRanges& ranges, const World& world, const TeachGroundTruth& truth,
+                     std::uint64_t seed);
 
 /// The navigator's camera of a trial: `rig` with the drawn calibration error
 /// (intrinsics) and hand-eye error (`rMc`: height, then the rotations about the
