@@ -67,7 +67,7 @@ vmnav_add_module(robot
 vmnav_add_module(tracking
   PUBLIC camera geometry ${OpenCV_LIBS} Eigen3::Eigen
   PRIVATE core)
-# Boost (header-only Boost.Graph) is private: only src/memory/visual_memory.cpp
+# Boost (header-only Boost.Graph) is private: only src/memory/visual_memory*.cpp
 # uses it, behind VisualMemory's pimpl; no public header includes boost.
 vmnav_add_module(memory
   PUBLIC camera geometry tracking ${OpenCV_LIBS} Eigen3::Eigen

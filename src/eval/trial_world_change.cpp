@@ -5,16 +5,16 @@
 #include <numeric>
 #include <vector>
 
+#include "eval/portable_draws_internal.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
 namespace {
 
-double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double symmetric(std::mt19937_64& rng, double a) { return a * (2.0 * unit(rng) - 1.0); }
-std::size_t pick(std::mt19937_64& rng, std::size_t n) {
-  return std::min(n - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(n)));
-}
+using eval_internal::pick;
+using eval_internal::splitmix64;
+using eval_internal::symmetric;
+using eval_internal::unit;
 
 /// The first `k` of a portable Fisher-Yates shuffle of 0..n-1.
 std::vector<int> choose(std::mt19937_64& rng, std::size_t n, std::size_t k) {
@@ -83,11 +83,9 @@ ChangeLevelSpec ChangeLevelSpec::of(ChangeLevel level) {
 }
 
 std::uint64_t changeSeed(std::uint64_t seed, int index) {
-  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index) * 0xBF58476D1CE4E5B9ULL +
-                    0x94D049BB133111EBULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
+  // The trials' mix (trialSeed) of another base: a stream apart from the draw's.
+  return splitmix64(splitmix64(seed ^ 0xC4A3E1B2D5F60789ULL) ^
+                    (static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ULL));
 }
 
 WorldChange drawWorldChange(const World& world, const TeachGroundTruth& truth, ChangeLevel level,

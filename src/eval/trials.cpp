@@ -1,6 +1,7 @@
 #include "vmnav/eval/trials.h"
 
 #include "core/option_errors_internal.h"
+#include "eval/portable_draws_internal.h"
 
 #include <algorithm>
 #include <chrono>
@@ -23,21 +24,10 @@ namespace fs = std::filesystem;
 namespace vmnav {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-/// Uniform in [0, 1) from the raw output (the same on every standard library).
-double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-/// Uniform in [-a, a].
-double symmetric(std::mt19937_64& rng, double a) { return a * (2.0 * unit(rng) - 1.0); }
-/// Uniform integer in [0, n).
-std::size_t pick(std::mt19937_64& rng, std::size_t n) {
-  return std::min(n - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(n)));
-}
+using eval_internal::pick;
+using eval_internal::splitmix64;
+using eval_internal::symmetric;
+using eval_internal::unit;
 
 std::string label(const VisualMemory& memory, int key_id) {
   const KeyImage& k = memory.keyImage(key_id);
