@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace vmnav {
@@ -174,7 +175,7 @@ std::pair<const CubeMapTable::Tap*, const CubeMapTable::Tap*> CubeMapTable::taps
   return {taps_.data() + tap_start_[k], taps_.data() + tap_start_[k + 1]};
 }
 
-cv::Mat CubeMapTable::resample(const std::uint8_t* bgra, bool gray) {
+cv::Mat CubeMapTable::resampleReference(const std::uint8_t* bgra, bool gray) {
   const int W = width_, H = height_;
   const std::uint8_t* src = bgra;
   int channels = 3, pixel = 4;
@@ -212,6 +213,69 @@ cv::Mat CubeMapTable::resample(const std::uint8_t* bgra, bool gray) {
       for (int ch = 0; ch < channels; ++ch) o[ch] = static_cast<std::uint8_t>((acc[ch] + half) / (n * 65536u));
     }
   }
+  return out;
+}
+
+namespace {
+
+/// One image row of the resampling, `C` channels of `P` bytes in the source
+/// (1 and 1 for gray, 3 and 4 for BGR from BGRA). The same integer arithmetic as
+/// resampleReference(): bilinear weights in 1/256, the sum of the taps in
+/// 1/65536, rounded half up; (x + n 2^15) / (n 2^16) is computed as
+/// ((x + n 2^15) >> 16) / n, equal for non-negative integers.
+template <int C, int P>
+void resampleRow(const std::uint8_t* src, int row, const CubeMapTable::Tap* taps, const std::int32_t* start,
+                 int width, std::uint8_t* out) {
+  for (int u = 0; u < width; ++u, out += C) {
+    const int b = start[u], e = start[u + 1];
+    if (b == e) {
+      for (int ch = 0; ch < C; ++ch) out[ch] = 0;
+      continue;
+    }
+    std::uint32_t acc[C] = {};
+    for (int t = b; t < e; ++t) {
+      const CubeMapTable::Tap& tp = taps[t];
+      const std::uint8_t* p = src + static_cast<std::size_t>(tp.offset) * P;
+      const std::uint32_t fx = tp.fx, fy = tp.fy, gx = 256 - fx, gy = 256 - fy;
+      for (int ch = 0; ch < C; ++ch) {
+        const std::uint32_t top = p[ch] * gx + p[ch + P] * fx;
+        const std::uint32_t bot = p[row + ch] * gx + p[row + ch + P] * fx;
+        acc[ch] += top * gy + bot * fy;
+      }
+    }
+    const std::uint32_t n = static_cast<std::uint32_t>(e - b);
+    const std::uint32_t half = n * 32768u;
+    if (n == 1) {
+      for (int ch = 0; ch < C; ++ch) out[ch] = static_cast<std::uint8_t>((acc[ch] + half) >> 16);
+    } else {
+      for (int ch = 0; ch < C; ++ch) out[ch] = static_cast<std::uint8_t>(((acc[ch] + half) >> 16) / n);
+    }
+  }
+}
+
+}  // namespace
+
+cv::Mat CubeMapTable::resample(const std::uint8_t* bgra, bool gray) {
+  const int W = width_, H = height_;
+  const std::uint8_t* src = bgra;
+  if (gray) {
+    const cv::Mat faces(buf_rows_, buf_stride_, CV_8UC4, const_cast<std::uint8_t*>(bgra));
+    cv::cvtColor(faces, gray_faces_, cv::COLOR_BGRA2GRAY);
+    src = gray_faces_.data;
+  }
+  cv::Mat out(H, W, gray ? CV_8UC1 : CV_8UC3);
+  const Tap* taps = taps_.data();
+  const std::int32_t* start = tap_start_.data();
+  const int stride = buf_stride_;
+  // Bands of rows, each pixel written by one thread alone: the result does not
+  // depend on the split.
+  cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      const std::int32_t* s = start + static_cast<std::size_t>(v) * W;
+      if (gray) resampleRow<1, 1>(src, stride, taps, s, W, out.ptr<std::uint8_t>(v));
+      else resampleRow<3, 4>(src, stride * 4, taps, s, W, out.ptr<std::uint8_t>(v));
+    }
+  }, 8);
   return out;
 }
 

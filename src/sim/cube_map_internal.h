@@ -75,7 +75,12 @@ class CubeMapTable {
   /// The image (CV_8UC3 BGR, or CV_8UC1 gray from a gray copy of the faces)
   /// resampled from a cube buffer `bgra` of bufferRows() x bufferWidth() BGRA
   /// pixels: each pixel is the rounded mean of its taps, 0 without any.
+  /// Rows of the image are split over threads, and a gray image takes a path of
+  /// its own; integer arithmetic throughout, so the pixels are those of
+  /// resampleReference() bit for bit.
   cv::Mat resample(const std::uint8_t* bgra, bool gray);
+  /// The same image by the original single-thread loop (kept to compare against).
+  cv::Mat resampleReference(const std::uint8_t* bgra, bool gray);
 
  private:
   void sizeFaces(const std::vector<char>& valid, const std::vector<signed char>& fid,

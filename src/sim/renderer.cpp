@@ -71,6 +71,8 @@ void RendererOptions::validate() const {
   e.require(cube_resolution_scale > 0.1 && cube_resolution_scale <= 4, "cube_resolution_scale",
             cube_resolution_scale, "in (0.1, 4]");
   e.require(anisotropy >= 1 && anisotropy <= 16, "anisotropy", anisotropy, "in [1, 16]");
+  e.require(mip_filter == MipFilter::trilinear || mip_filter == MipFilter::nearest_level, "mip_filter",
+            static_cast<int>(mip_filter), "trilinear (0) or nearest_level (1)");
   e.require(lighting_cell >= 0.05 && lighting_cell <= 10, "lighting_cell", lighting_cell, "in [0.05, 10] m");
   e.require(surface_gain_sigma >= 0 && surface_gain_sigma < 1, "surface_gain_sigma", surface_gain_sigma,
             "in [0, 1)");
@@ -137,7 +139,9 @@ struct Renderer::Impl {
     g.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     g.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.cols, img.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, img.data);
     g.GenerateMipmap(GL_TEXTURE_2D);
-    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                    opt.mip_filter == RendererOptions::MipFilter::nearest_level ? GL_LINEAR_MIPMAP_NEAREST
+                                                                                : GL_LINEAR_MIPMAP_LINEAR);
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     const GLint wrap = repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
@@ -286,7 +290,9 @@ struct Renderer::Impl {
       if (cube) renderCube(wMc, extra);
       else renderPerspective(wMc, extra);
     }
-    if (cube) return cube->resample(context->pixels(), gray);
+    if (cube)
+      return opt.reference_resample ? cube->resampleReference(context->pixels(), gray)
+                                    : cube->resample(context->pixels(), gray);
     cv::Mat out;
     const cv::Mat bgra(context->height(), context->width(), CV_8UC4, const_cast<std::uint8_t*>(context->pixels()));
     cv::cvtColor(bgra, out, gray ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGRA2BGR);

@@ -10,3 +10,4 @@ vmnav_add_test(NAME sim_cube_map_test SOURCES cube_map_test.cpp LABELS unit LIBS
 target_include_directories(sim_cube_map_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 vmnav_add_test(NAME sim_sensor_model_test SOURCES sensor_model_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_world_generator_test SOURCES world_generator_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
+vmnav_add_test(NAME sim_render_paths_test SOURCES render_paths_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)

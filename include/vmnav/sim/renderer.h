@@ -29,6 +29,21 @@ struct RendererOptions {
   /// Maximum anisotropic texture filtering (1 = off). Sharper floors at grazing
   /// angles, but about 3x the rendering time in the software rasterizer.
   int anisotropy = 1;
+  /// How textures are filtered between mip levels (docs/design.md §7.2).
+  enum class MipFilter {
+    trilinear,      ///< blend of the two nearest mip levels (GL_LINEAR_MIPMAP_LINEAR): the images of the memories
+    nearest_level,  ///< bilinear in the nearest mip level only: about a third less rasterization, other images
+  };
+  /// Mip filtering; `nearest_level` is faster but changes every image (by a few
+  /// gray levels on average), so the default keeps the images the memories, the
+  /// figures and the closed-loop tests were made with.
+  MipFilter mip_filter = MipFilter::trilinear;
+  /// Resamples the cube map with the original single-thread loop instead of the
+  /// default one (rows split over threads, the gray image on its own path). The
+  /// two give the same pixels bit for bit; the reference is kept to compare
+  /// against (the render test, bench/sim_bench.cpp). No effect on a direct
+  /// perspective render.
+  bool reference_resample = false;
   double lighting_cell = 1.0; ///< surfaces are subdivided into cells this size for the baked lighting (m)
   /// Relative standard deviation of a per-surface brightness factor (lighting
   /// that differs from surface to surface, drawn once from `appearance_seed`).
