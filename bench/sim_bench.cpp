@@ -7,7 +7,7 @@
 // Rates are per wall-clock second. BM_RenderSideBySide renders every pose with
 // the reference path, the default and the faster mip filter in turn, so that
 // the three are compared under the same load (docs/design.md §7.2); its counters
-// are per-render wall-clock medians (ms). process_cpu_ms_per_frame counts every
+// are per-render wall-clock medians and CPU means (ms). process_cpu_ms_per_frame counts every
 // thread of the process (the rasterizer's included).
 #include <benchmark/benchmark.h>
 
@@ -93,7 +93,9 @@ void BM_RenderCatadioptric640x640Reference(benchmark::State& state) {
 BENCHMARK(BM_RenderCatadioptric640x640Reference)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 /// The same poses rendered in turn by the reference, default and nearest_level
-/// renderers of one camera; counters: each one's median wall time per render (ms).
+/// renderers of one camera; counters: each one's median wall time per render
+/// (`<name>_ms`) and its mean CPU time per render, every thread of the process
+/// (`<name>_cpu_ms`; less sensitive to the machine's load).
 void sideBySideBench(benchmark::State& state, const char* camera) {
   const CameraRig rig = loadCameraRig(camera);
   const std::vector<std::string> names = {"reference", "default", "nearest_level"};
@@ -101,17 +103,24 @@ void sideBySideBench(benchmark::State& state, const char* camera) {
   for (const auto& n : names) renderers.push_back(std::make_unique<Renderer>(defaultWorld(), rig.camera, variantOptions(n)));
   const auto poses = posesAlongP0(rig);
   std::vector<std::vector<double>> ms(names.size());
+  std::vector<double> cpu(names.size(), 0.0);
   std::size_t i = 0;
   for (auto _ : state) {
     const vpHomogeneousMatrix& wMc = poses[i++ % poses.size()];
     for (std::size_t r = 0; r < renderers.size(); ++r) {
+      const double c0 = processCpuMs();
       const auto t0 = std::chrono::steady_clock::now();
       cv::Mat img = renderers[r]->renderGray(wMc);
       benchmark::DoNotOptimize(img.data);
       ms[r].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      cpu[r] += processCpuMs() - c0;
     }
   }
-  for (std::size_t r = 0; r < names.size(); ++r) state.counters[names[r] + "_ms"] = median(ms[r]);
+  const double n = static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+  for (std::size_t r = 0; r < names.size(); ++r) {
+    state.counters[names[r] + "_ms"] = median(ms[r]);
+    state.counters[names[r] + "_cpu_ms"] = cpu[r] / n;
+  }
 }
 
 void BM_RenderSideBySidePerspective640x480(benchmark::State& state) { sideBySideBench(state, "perspective"); }
