@@ -62,7 +62,7 @@ double median(std::vector<double> v) {
 /// resampling loop), "default", "nearest_level" (the faster mip filter).
 RendererOptions variantOptions(const std::string& variant) {
   RendererOptions o;
-  if (variant == "reference") o.reference_resample = true;
+  if (variant == "reference") o.reference_path = true;
   if (variant == "nearest_level") o.mip_filter = RendererOptions::MipFilter::nearest_level;
   return o;
 }

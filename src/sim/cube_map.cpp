@@ -116,6 +116,43 @@ CubeMapTable::CubeMapTable(const CentralCamera& camera, int face_size, double re
     face_used_[i] = any_tap_[i];
     face_rect_[i] = any_tap_[i] ? (face_rect_[i] & cv::Rect(0, 0, face_size_[i], face_size_[i])) : cv::Rect();
   }
+  findUnreadBlocks();
+}
+
+/// Marks the 4 x 4 buffer blocks holding a pixel that some tap reads (each tap
+/// reads 2 x 2 pixels), then collects, per face and per block row, the runs of
+/// unmarked blocks within the face's read rectangle.
+void CubeMapTable::findUnreadBlocks() {
+  constexpr int kB = 4;
+  const int bw = (buf_stride_ + kB - 1) / kB, bh = (buf_rows_ + kB - 1) / kB;
+  std::vector<char> read(static_cast<std::size_t>(bw) * bh, 0);
+  for (const Tap& t : taps_) {
+    const int y = t.offset / buf_stride_, x = t.offset % buf_stride_;
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const int yy = std::min(y + dy, buf_rows_ - 1), xx = std::min(x + dx, buf_stride_ - 1);
+        read[static_cast<std::size_t>(yy / kB) * bw + xx / kB] = 1;
+      }
+  }
+  for (int i = 0; i < 6; ++i) {
+    unread_[i].clear();
+    if (!face_used_[i]) continue;
+    const cv::Rect r(face_rect_[i].x, face_off_[i] + face_rect_[i].y, face_rect_[i].width, face_rect_[i].height);
+    for (int by = r.y / kB; by * kB < r.y + r.height; ++by) {
+      const int y0 = std::max(r.y, by * kB), y1 = std::min(r.y + r.height, (by + 1) * kB);
+      int run = -1;  // first block of the current run of unread blocks
+      const int bx_end = (r.x + r.width + kB - 1) / kB;
+      for (int bx = r.x / kB; bx <= bx_end; ++bx) {
+        const bool unread = bx < bx_end && !read[static_cast<std::size_t>(by) * bw + bx];
+        if (unread && run < 0) run = bx;
+        if (!unread && run >= 0) {
+          const int x0 = std::max(r.x, run * kB), x1 = std::min(r.x + r.width, bx * kB);
+          if (x1 > x0) unread_[i].emplace_back(x0, y0, x1 - x0, y1 - y0);
+          run = -1;
+        }
+      }
+    }
+  }
 }
 
 /// Each face gets the focal at which one face pixel is no larger than one image

@@ -60,6 +60,11 @@ class CubeMapTable {
   int faceOffset(int i) const { return face_off_[i]; }
   /// Part of face `i` that the taps read (px, face coordinates); empty when unused.
   const cv::Rect& faceRect(int i) const { return face_rect_[i]; }
+  /// Rectangles of face `i` (px, buffer coordinates: x, and the row from the
+  /// buffer's first) inside faceRect(i) that no tap reads, made of whole 4 x 4
+  /// blocks of the buffer in which no tap reads any pixel: the rasterizer can skip
+  /// them (docs/design.md §7.2).
+  const std::vector<cv::Rect>& unreadBlocks(int i) const { return unread_[i]; }
   /// Rotation cRf of face `i` (cubeFaceRotation(i)).
   const Eigen::Matrix3d& faceRotation(int i) const { return cRf_[i]; }
   /// Buffer width (px): the largest face side.
@@ -97,6 +102,8 @@ class CubeMapTable {
   std::array<bool, 6> any_tap_{};  // while building: some tap reads the face
   int largest_face_ = 0;
   int buf_stride_ = 0, buf_rows_ = 0;
+  void findUnreadBlocks();
+  std::array<std::vector<cv::Rect>, 6> unread_;
   std::vector<std::int32_t> tap_start_;  // per image pixel, size W*H+1
   std::vector<Tap> taps_;
   cv::Mat gray_faces_;  // gray copy of the cube buffer

@@ -19,6 +19,7 @@ struct GlApi {
   X(void, ClearDepth, (GLdouble))                                                 \
   X(void, Clear, (GLbitfield))                                                    \
   X(void, DepthFunc, (GLenum))                                                    \
+  X(void, ColorMask, (GLboolean, GLboolean, GLboolean, GLboolean))                \
   X(void, CullFace, (GLenum))                                                     \
   X(void, FrontFace, (GLenum))                                                    \
   X(void, MatrixMode, (GLenum))                                                   \

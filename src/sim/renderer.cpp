@@ -93,6 +93,7 @@ struct Renderer::Impl {
   std::vector<char> occluded;                  // per item, for the current camera centre
   std::unique_ptr<CubeMapTable> cube;          // catadioptric or distorted cameras, else null
   std::unique_ptr<GlContext> context;
+  std::vector<float> mask_vertices;            // per frame, the unread blocks' triangles (NDC)
 
   Impl(const World& w, const CentralCamera& c, const RendererOptions& o)
       : world(w), camera(c), opt(o), builder(world, opt) {}
@@ -242,6 +243,42 @@ struct Renderer::Impl {
     }
   }
 
+  /// Writes the nearest depth into the blocks of face `i` that no tap reads, so
+  /// that every scene fragment there fails the depth test before it is shaded
+  /// (docs/design.md §7.2). The pixels that taps read are not touched: their
+  /// depth is the cleared one, and the scene is then drawn as before.
+  void maskUnread(int i) {
+    const std::vector<cv::Rect>& blocks = cube->unreadBlocks(i);
+    if (blocks.empty()) return;
+    GlApi& g = gl();
+    const float W = static_cast<float>(context->width()), H = static_cast<float>(context->height());
+    mask_vertices.clear();
+    for (const cv::Rect& b : blocks) {
+      const float x0 = 2.f * b.x / W - 1.f, x1 = 2.f * (b.x + b.width) / W - 1.f;
+      const float y0 = 2.f * b.y / H - 1.f, y1 = 2.f * (b.y + b.height) / H - 1.f;
+      const float quad[6][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}};
+      for (const auto& v : quad) mask_vertices.insert(mask_vertices.end(), {v[0], v[1], -1.f});
+    }
+    static const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    g.Viewport(0, 0, context->width(), context->height());
+    g.MatrixMode(GL_PROJECTION);
+    g.LoadMatrixd(identity);
+    g.MatrixMode(GL_MODELVIEW);
+    g.LoadMatrixd(identity);
+    g.Disable(GL_TEXTURE_2D);
+    g.Disable(GL_CULL_FACE);
+    g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    g.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+    g.DisableClientState(GL_COLOR_ARRAY);
+    g.VertexPointer(3, GL_FLOAT, 0, mask_vertices.data());
+    g.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mask_vertices.size() / 3));
+    g.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    g.EnableClientState(GL_COLOR_ARRAY);
+    g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    g.Enable(GL_CULL_FACE);
+    g.Enable(GL_TEXTURE_2D);
+  }
+
   void renderCube(const vpHomogeneousMatrix& wMc, const std::vector<RenderBox>& extra) {
     GlApi& g = gl();
     const vpHomogeneousMatrix cMw = wMc.inverse();
@@ -256,6 +293,10 @@ struct Renderer::Impl {
       const cv::Rect& r = cube->faceRect(i);
       g.Scissor(r.x, cube->faceOffset(i) + r.y, r.width, r.height);
       g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      if (!opt.reference_path) {
+        maskUnread(i);
+        g.Viewport(0, cube->faceOffset(i), n, n);
+      }
       vpHomogeneousMatrix fMc;
       const Eigen::Matrix3d& cRf = cube->faceRotation(i);
       for (int a = 0; a < 3; ++a)
@@ -291,7 +332,7 @@ struct Renderer::Impl {
       else renderPerspective(wMc, extra);
     }
     if (cube)
-      return opt.reference_resample ? cube->resampleReference(context->pixels(), gray)
+      return opt.reference_path ? cube->resampleReference(context->pixels(), gray)
                                     : cube->resample(context->pixels(), gray);
     cv::Mat out;
     const cv::Mat bgra(context->height(), context->width(), CV_8UC4, const_cast<std::uint8_t*>(context->pixels()));

@@ -42,7 +42,7 @@ int differing(const cv::Mat& a, const cv::Mat& b) {
 void expectSamePixels(const char* camera) {
   const CameraRig rig = loadCameraRig(camera);
   RendererOptions ref_opt;
-  ref_opt.reference_resample = true;
+  ref_opt.reference_path = true;
   Renderer reference(defaultWorld(), rig.camera, ref_opt);
   Renderer current(defaultWorld(), rig.camera);
   const auto ps = poses(rig);

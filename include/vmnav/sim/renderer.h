@@ -38,12 +38,14 @@ struct RendererOptions {
   /// gray levels on average), so the default keeps the images the memories, the
   /// figures and the closed-loop tests were made with.
   MipFilter mip_filter = MipFilter::trilinear;
-  /// Resamples the cube map with the original single-thread loop instead of the
-  /// default one (rows split over threads, the gray image on its own path). The
-  /// two give the same pixels bit for bit; the reference is kept to compare
-  /// against (the render test, bench/sim_bench.cpp). No effect on a direct
+  /// Renders a catadioptric or distorted camera as before docs/design.md §7.2's
+  /// savings: every pixel of the faces' read rectangles shaded, and the cube map
+  /// resampled by the original single-thread loop. The default (false) skips the
+  /// blocks no pixel reads and splits the resampling over threads, with the same
+  /// pixels bit for bit; the reference is kept to compare against (the test
+  /// sim_render_paths_test, bench/sim_bench.cpp). No effect on a direct
   /// perspective render.
-  bool reference_resample = false;
+  bool reference_path = false;
   double lighting_cell = 1.0; ///< surfaces are subdivided into cells this size for the baked lighting (m)
   /// Relative standard deviation of a per-surface brightness factor (lighting
   /// that differs from surface to surface, drawn once from `appearance_seed`).
