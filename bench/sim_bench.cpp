@@ -58,8 +58,9 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-/// The renderer options of a variant: "reference" (the original cube-map
-/// resampling loop), "default", "nearest_level" (the faster mip filter).
+/// The renderer options of a variant: "reference" (RendererOptions::reference_path:
+/// today's renderer, every scissored face pixel shaded and the original
+/// resampling loop), "default", "nearest_level" (the faster mip filter, other images).
 RendererOptions variantOptions(const std::string& variant) {
   RendererOptions o;
   if (variant == "reference") o.reference_path = true;
