@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace vmnav {
@@ -115,6 +116,43 @@ CubeMapTable::CubeMapTable(const CentralCamera& camera, int face_size, double re
     face_used_[i] = any_tap_[i];
     face_rect_[i] = any_tap_[i] ? (face_rect_[i] & cv::Rect(0, 0, face_size_[i], face_size_[i])) : cv::Rect();
   }
+  findUnreadBlocks();
+}
+
+/// Marks the 4 x 4 buffer blocks holding a pixel that some tap reads (each tap
+/// reads 2 x 2 pixels), then collects, per face and per block row, the runs of
+/// unmarked blocks within the face's read rectangle.
+void CubeMapTable::findUnreadBlocks() {
+  constexpr int kB = 4;
+  const int bw = (buf_stride_ + kB - 1) / kB, bh = (buf_rows_ + kB - 1) / kB;
+  std::vector<char> read(static_cast<std::size_t>(bw) * bh, 0);
+  for (const Tap& t : taps_) {
+    const int y = t.offset / buf_stride_, x = t.offset % buf_stride_;
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const int yy = std::min(y + dy, buf_rows_ - 1), xx = std::min(x + dx, buf_stride_ - 1);
+        read[static_cast<std::size_t>(yy / kB) * bw + xx / kB] = 1;
+      }
+  }
+  for (int i = 0; i < 6; ++i) {
+    unread_[i].clear();
+    if (!face_used_[i]) continue;
+    const cv::Rect r(face_rect_[i].x, face_off_[i] + face_rect_[i].y, face_rect_[i].width, face_rect_[i].height);
+    for (int by = r.y / kB; by * kB < r.y + r.height; ++by) {
+      const int y0 = std::max(r.y, by * kB), y1 = std::min(r.y + r.height, (by + 1) * kB);
+      int run = -1;  // first block of the current run of unread blocks
+      const int bx_end = (r.x + r.width + kB - 1) / kB;
+      for (int bx = r.x / kB; bx <= bx_end; ++bx) {
+        const bool unread = bx < bx_end && !read[static_cast<std::size_t>(by) * bw + bx];
+        if (unread && run < 0) run = bx;
+        if (!unread && run >= 0) {
+          const int x0 = std::max(r.x, run * kB), x1 = std::min(r.x + r.width, bx * kB);
+          if (x1 > x0) unread_[i].emplace_back(x0, y0, x1 - x0, y1 - y0);
+          run = -1;
+        }
+      }
+    }
+  }
 }
 
 /// Each face gets the focal at which one face pixel is no larger than one image
@@ -174,7 +212,7 @@ std::pair<const CubeMapTable::Tap*, const CubeMapTable::Tap*> CubeMapTable::taps
   return {taps_.data() + tap_start_[k], taps_.data() + tap_start_[k + 1]};
 }
 
-cv::Mat CubeMapTable::resample(const std::uint8_t* bgra, bool gray) {
+cv::Mat CubeMapTable::resampleReference(const std::uint8_t* bgra, bool gray) {
   const int W = width_, H = height_;
   const std::uint8_t* src = bgra;
   int channels = 3, pixel = 4;
@@ -212,6 +250,69 @@ cv::Mat CubeMapTable::resample(const std::uint8_t* bgra, bool gray) {
       for (int ch = 0; ch < channels; ++ch) o[ch] = static_cast<std::uint8_t>((acc[ch] + half) / (n * 65536u));
     }
   }
+  return out;
+}
+
+namespace {
+
+/// One image row of the resampling, `C` channels of `P` bytes in the source
+/// (1 and 1 for gray, 3 and 4 for BGR from BGRA). The same integer arithmetic as
+/// resampleReference(): bilinear weights in 1/256, the sum of the taps in
+/// 1/65536, rounded half up; (x + n 2^15) / (n 2^16) is computed as
+/// ((x + n 2^15) >> 16) / n, equal for non-negative integers.
+template <int C, int P>
+void resampleRow(const std::uint8_t* src, int row, const CubeMapTable::Tap* taps, const std::int32_t* start,
+                 int width, std::uint8_t* out) {
+  for (int u = 0; u < width; ++u, out += C) {
+    const int b = start[u], e = start[u + 1];
+    if (b == e) {
+      for (int ch = 0; ch < C; ++ch) out[ch] = 0;
+      continue;
+    }
+    std::uint32_t acc[C] = {};
+    for (int t = b; t < e; ++t) {
+      const CubeMapTable::Tap& tp = taps[t];
+      const std::uint8_t* p = src + static_cast<std::size_t>(tp.offset) * P;
+      const std::uint32_t fx = tp.fx, fy = tp.fy, gx = 256 - fx, gy = 256 - fy;
+      for (int ch = 0; ch < C; ++ch) {
+        const std::uint32_t top = p[ch] * gx + p[ch + P] * fx;
+        const std::uint32_t bot = p[row + ch] * gx + p[row + ch + P] * fx;
+        acc[ch] += top * gy + bot * fy;
+      }
+    }
+    const std::uint32_t n = static_cast<std::uint32_t>(e - b);
+    const std::uint32_t half = n * 32768u;
+    if (n == 1) {
+      for (int ch = 0; ch < C; ++ch) out[ch] = static_cast<std::uint8_t>((acc[ch] + half) >> 16);
+    } else {
+      for (int ch = 0; ch < C; ++ch) out[ch] = static_cast<std::uint8_t>(((acc[ch] + half) >> 16) / n);
+    }
+  }
+}
+
+}  // namespace
+
+cv::Mat CubeMapTable::resample(const std::uint8_t* bgra, bool gray) {
+  const int W = width_, H = height_;
+  const std::uint8_t* src = bgra;
+  if (gray) {
+    const cv::Mat faces(buf_rows_, buf_stride_, CV_8UC4, const_cast<std::uint8_t*>(bgra));
+    cv::cvtColor(faces, gray_faces_, cv::COLOR_BGRA2GRAY);
+    src = gray_faces_.data;
+  }
+  cv::Mat out(H, W, gray ? CV_8UC1 : CV_8UC3);
+  const Tap* taps = taps_.data();
+  const std::int32_t* start = tap_start_.data();
+  const int stride = buf_stride_;
+  // Bands of rows, each pixel written by one thread alone: the result does not
+  // depend on the split.
+  cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      const std::int32_t* s = start + static_cast<std::size_t>(v) * W;
+      if (gray) resampleRow<1, 1>(src, stride, taps, s, W, out.ptr<std::uint8_t>(v));
+      else resampleRow<3, 4>(src, stride * 4, taps, s, W, out.ptr<std::uint8_t>(v));
+    }
+  }, 8);
   return out;
 }
 

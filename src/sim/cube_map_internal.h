@@ -60,6 +60,11 @@ class CubeMapTable {
   int faceOffset(int i) const { return face_off_[i]; }
   /// Part of face `i` that the taps read (px, face coordinates); empty when unused.
   const cv::Rect& faceRect(int i) const { return face_rect_[i]; }
+  /// Rectangles of face `i` (px, buffer coordinates: x, and the row from the
+  /// buffer's first) inside faceRect(i) that no tap reads, made of whole 4 x 4
+  /// blocks of the buffer in which no tap reads any pixel: the rasterizer can skip
+  /// them (docs/design.md §7.2).
+  const std::vector<cv::Rect>& unreadBlocks(int i) const { return unread_[i]; }
   /// Rotation cRf of face `i` (cubeFaceRotation(i)).
   const Eigen::Matrix3d& faceRotation(int i) const { return cRf_[i]; }
   /// Buffer width (px): the largest face side.
@@ -75,7 +80,12 @@ class CubeMapTable {
   /// The image (CV_8UC3 BGR, or CV_8UC1 gray from a gray copy of the faces)
   /// resampled from a cube buffer `bgra` of bufferRows() x bufferWidth() BGRA
   /// pixels: each pixel is the rounded mean of its taps, 0 without any.
+  /// Rows of the image are split over threads, and a gray image takes a path of
+  /// its own; integer arithmetic throughout, so the pixels are those of
+  /// resampleReference() bit for bit.
   cv::Mat resample(const std::uint8_t* bgra, bool gray);
+  /// The same image by the original single-thread loop (kept to compare against).
+  cv::Mat resampleReference(const std::uint8_t* bgra, bool gray);
 
  private:
   void sizeFaces(const std::vector<char>& valid, const std::vector<signed char>& fid,
@@ -92,6 +102,8 @@ class CubeMapTable {
   std::array<bool, 6> any_tap_{};  // while building: some tap reads the face
   int largest_face_ = 0;
   int buf_stride_ = 0, buf_rows_ = 0;
+  void findUnreadBlocks();
+  std::array<std::vector<cv::Rect>, 6> unread_;
   std::vector<std::int32_t> tap_start_;  // per image pixel, size W*H+1
   std::vector<Tap> taps_;
   cv::Mat gray_faces_;  // gray copy of the cube buffer

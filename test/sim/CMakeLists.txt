@@ -12,3 +12,4 @@ vmnav_add_test(NAME sim_sensor_model_test SOURCES sensor_model_test.cpp LABELS u
 vmnav_add_test(NAME sim_world_generator_test SOURCES world_generator_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
 vmnav_add_test(NAME sim_world_change_test SOURCES world_change_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
 target_compile_definitions(sim_world_change_test PRIVATE VMNAV_SOURCE_SHARE_DIR="${VMNAV_SOURCE_SHARE_DIR}")
+vmnav_add_test(NAME sim_render_paths_test SOURCES render_paths_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
