@@ -63,6 +63,12 @@ endif()
 
 include(VmnavInstall)
 
+# The robot-side programs link no simulator module (test robot_links), checked
+# once every target is defined.
+if(BUILD_TESTING)
+  include(VmnavRobotLinks)
+endif()
+
 # API documentation: `cmake --build build --target doc` (needs doxygen). Fails on
 # any undocumented public item in include/vmnav/.
 find_package(Doxygen QUIET)

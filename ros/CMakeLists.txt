@@ -80,9 +80,9 @@ if(TARGET benchmark::benchmark)
 endif()
 
 # Bag reading and writing (rosbag::View, rosbag::Bag): a library of its own, so
-# that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate link it
-# (their --bag and --record-bag options, VMNAV_WITH_ROSBAG); built without it,
-# those options exit with 2, saying so.
+# that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate and their
+# recorded-run objects link it (their --bag and --record-bag options,
+# VMNAV_WITH_ROSBAG); built without it, those options exit with 2, saying so.
 find_package(rosbag QUIET CONFIG)
 if(rosbag_FOUND)
   add_library(vmnav_ros_bag STATIC bag_run.cpp bag_run_writer.cpp drive_bag_recorder.cpp)
@@ -90,7 +90,7 @@ if(rosbag_FOUND)
   target_include_directories(vmnav_ros_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(vmnav_ros_bag SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
   target_link_libraries(vmnav_ros_bag PUBLIC vmnav::vmnav PRIVATE ${rosbag_LIBRARIES} ${VMNAV_ROS_LIBRARIES})
-  foreach(app vmnav-teach vmnav-navigate)
+  foreach(app vmnav-teach vmnav-navigate vmnav-teach_recorded vmnav-navigate_recorded)
     if(TARGET ${app})
       target_link_libraries(${app} PRIVATE vmnav_ros_bag)
       target_compile_definitions(${app} PRIVATE VMNAV_WITH_ROSBAG=1)

@@ -5,23 +5,13 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
-
+#include "common/world_name.h"
 #include "vmnav/sim/world.h"
 
 namespace vmnav::app {
 
-/// The world option of one app.
-struct WorldArgs {
-  /// A name in share/worlds (`default`, `long_corridor`, ...) or a file path.
-  std::string world = "default";
-  /// Adds --world to `cli` (with its default in --help).
-  void add(CLI::App& cli) {
-    cli.add_option("--world", world,
-                   "world: a name in share/worlds (default, long_corridor) or a file path (with a / or an "
-                   "extension)")
-        ->capture_default_str();
-  }
+/// The world option of one app, and its loading.
+struct WorldArgs : WorldName {
   /// The world the option names, resolved as loadWorld() resolves a name
   /// (InputError on a bad name or file).
   World load() const { return loadWorld(world); }
