@@ -60,6 +60,13 @@ target_include_directories(vmnav_navigate_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUD
 target_link_libraries(vmnav_navigate_node PRIVATE vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
 install(TARGETS vmnav_navigate_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
 
+# Teaching one path live (vmnav::LiveRecording): robot-side, no simulator.
+add_executable(vmnav_teach_node teach_node.cpp)
+target_compile_options(vmnav_teach_node PRIVATE ${VMNAV_WARNINGS})
+target_include_directories(vmnav_teach_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS})
+target_link_libraries(vmnav_teach_node PRIVATE vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
+install(TARGETS vmnav_teach_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
+
 # The simulator as a node (vmnav::SimRobot): it links the simulator modules
 # (vmnav::eval), which the navigate node does not.
 if(TARGET vmnav_eval)

@@ -36,6 +36,17 @@ if(VMNAV_ROS_BAG_BUILT AND TARGET vmnav-teach AND TARGET vmnav-navigate)
   set_tests_properties(ros_bag_teach PROPERTIES FIXTURES_REQUIRED ros_bags FIXTURES_SETUP ros_bag_memory)
   set_tests_properties(ros_bag_navigate_default_mission ros_bag_replay ros_bag_bad_inputs PROPERTIES
     FIXTURES_REQUIRED "ros_bags;ros_bag_memory")
+
+  # vmnav_teach_node taught live from P2.bag over a real master (rosbag play),
+  # compared with vmnav-teach --bag of the same bag (teach_node_bag_test.py).
+  find_program(VMNAV_ROSBAG_EXE rosbag)
+  if(TARGET vmnav_teach_node AND VMNAV_ROSBAG_EXE)
+    add_test(NAME ros_teach_node_from_bag
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teach_node_bag_test.py
+              $<TARGET_FILE:vmnav_teach_node> $<TARGET_FILE:vmnav-teach> ${bag_work} ${CMAKE_CURRENT_BINARY_DIR}/teach_node_work)
+    set_tests_properties(ros_teach_node_from_bag PROPERTIES LABELS ros TIMEOUT 900 FIXTURES_REQUIRED ros_bags
+      ENVIRONMENT "VMNAV_DATA_DIR=${VMNAV_SOURCE_SHARE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+  endif()
 endif()
 
 # The default mission over ROS topics (sim_node_mission_test.py): vmnav_sim_node
