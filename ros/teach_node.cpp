@@ -221,13 +221,21 @@ int main(int argc, char** argv) {
     ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
     while (!g_shutdown && ros::ok()) queue.callAvailable(ros::WallDuration(0.02));
     if (node->failed_) rc = 1;
-    else node->finish();  // on a signal; after ~finish, nothing left to do
   } catch (const vmnav::InputError& e) {
     ROS_FATAL("vmnav_teach_node: %s", e.what());
     rc = 2;
   } catch (const std::exception& e) {
     ROS_FATAL("vmnav_teach_node: %s", e.what());
     rc = 1;
+  }
+  // On a signal: finish as ~finish does (after ~finish, nothing is left to do).
+  if (node && rc == 0) {
+    try {
+      node->finish();
+    } catch (const std::exception& e) {
+      ROS_ERROR("vmnav_teach_node: %s", e.what());
+      rc = 1;
+    }
   }
   ros::WallDuration(0.2).sleep();  // let the ~finish response go out
   ros::shutdown();

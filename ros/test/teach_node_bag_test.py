@@ -3,7 +3,8 @@ recorded P2 drive (ros_bag_record_teach_drive's bag) played into the node over
 a real master (rosbag play: images and odometry only), ~finish called once the
 node has received every message, and its memory compared with the one
 vmnav-teach --bag makes of the same bag: key images within 10 %, dk within 5 %
-(key image by key image when the counts agree, else the path's mean dk).
+(key image by key image when the counts agree, else the path's mean dk). Then
+a node stopped with SIGTERM after 5 s of the bag writes its memory too.
 Figures are printed ("[figures] ..."); times are printed, not asserted.
 
     teach_node_bag_test.py NODE TEACH_BIN BAG_WORK_DIR WORK_DIR
@@ -93,6 +94,24 @@ def main():
         check(rc == 0, "the node exited with 0 after ~finish (got %s)" % rc)
         if rc != 0 or not res.success:
             sys.stderr.write(ros.log_of("teach_node")[-3000:])
+
+        # SIGTERM after the first seconds of the bag: the node writes its memory too.
+        term_dir = os.path.join(work, "memory_node_sigterm")
+        shutil.rmtree(term_dir, ignore_errors=True)
+        with cond:
+            status.clear()
+        node = ros.start([node_exe, "image:=" + IMAGE, "odom:=" + ODOM, "_memory:=" + term_dir,
+                          "_path_name:=" + PATH, "_camera:=perspective"], "teach_node_sigterm")
+        player = ros.start(["rosbag", "play", "-q", "--wait-for-subscribers", "-u", "5", bag, "--topics", IMAGE,
+                            ODOM], "rosbag_play_sigterm")
+        check(player.wait() == 0, "rosbag play -u 5 exited with 0")
+        with cond:
+            cond.wait_for(lambda: status.get("images", 0) > 0 and status.get("odometry", 0) > 0, timeout=120)
+        rc = ros.stop(node, grace=120)
+        check(rc == 0, "the node exited with 0 on SIGTERM (got %s)" % rc)
+        term_keys = len(load_path(term_dir)[PATH]) if os.path.isfile(os.path.join(term_dir, "memory.yaml")) else 0
+        print("[figures] SIGTERM after 5 s of the bag: %d key images written" % term_keys)
+        check(term_keys >= 2, "SIGTERM: the memory of the path so far written")
 
     if failures:
         return 1
