@@ -99,6 +99,7 @@ int run(int argc, char** argv) {
   nopt.route.switch_distance = a.switch_distance;
   nopt.seed = a.seed;
   nopt.validate();
+  if (sim) sim->checkOptions(a);
   if (a.bag.given()) return replayBag(a, memory, nav_rig, nopt);
   if (!a.images.empty())
     return replayImages(a, memory, nav_rig, nopt,

@@ -66,6 +66,9 @@ class ReplayOutputs {
 
 /// What vmnav-navigate does with the simulator (vmnav::eval).
 struct SimulatorCommands {
+  /// Checks the simulator's options that are parsed in every mode (--sensor),
+  /// throwing InputError as the simulator would.
+  void (*checkOptions)(const Args& a);
   /// Runs the mission in the simulator (world, start, goal from `a`); returns the exit code.
   int (*navigate)(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt);
   /// The evaluation's outputs of a replay (log.csv, summary.json of

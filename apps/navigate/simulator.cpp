@@ -73,6 +73,8 @@ std::unique_ptr<ReplayOutputs> replayOutputs(const VisualMemory& memory, OutputD
   return std::make_unique<EvaluatedReplayOutputs>(memory, out);
 }
 
+void checkOptions(const Args& a) { (void)parseSensorModel(a.sensor, "--sensor"); }
+
 int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig,
                         const NavigatorOptions& nopt) {
   const SensorModel sensor = parseSensorModel(a.sensor, "--sensor");
@@ -139,7 +141,7 @@ int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraR
   return res.summary.success ? 0 : 1;
 }
 
-const SimulatorCommands kCommands{&navigateInSimulator, &replayOutputs};
+const SimulatorCommands kCommands{&checkOptions, &navigateInSimulator, &replayOutputs};
 
 }  // namespace
 
