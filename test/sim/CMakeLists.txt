@@ -1,3 +1,7 @@
+# The simulator's suites: only when the simulator is built.
+if(NOT VMNAV_BUILD_SIM)
+  return()
+endif()
 vmnav_add_test(NAME sim_world_test SOURCES world_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
 vmnav_add_test(NAME sim_paths_test SOURCES paths_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 120)
 vmnav_add_test(NAME sim_render_test SOURCES render_test.cpp LABELS unit LIBS vmnav::sim TIMEOUT 300)
