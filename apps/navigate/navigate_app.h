@@ -48,7 +48,7 @@ struct Args {
 
 /// The options only the simulator reads (given without it: exit 2).
 inline const std::vector<std::string> kSimulatorOptions = {
-    "--world", "--start", "--groundtruth", "--no-groundtruth", "--pipelined", "--video", "--noise", "--sensor"};
+    "--world", "--world-change", "--start", "--groundtruth", "--no-groundtruth", "--pipelined", "--video", "--noise", "--sensor"};
 
 /// What a replay writes besides commands.csv, frame by frame and at the end.
 class ReplayOutputs {

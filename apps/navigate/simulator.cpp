@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/app_util.h"
+#include "common/world_option.h"
 #include "navigate/navigate_app.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
@@ -79,7 +80,7 @@ int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraR
                         const NavigatorOptions& nopt) {
   const SensorModel sensor = parseSensorModel(a.sensor, "--sensor");
   // Checked before the goal, so that a bad world file is reported as such.
-  const World world = loadWorld(a.world.world);
+  const World world = app::loadWorldOption(a.world);
   const int goal = resolveGoal(memory, a.goal.empty() ? std::string("P1:2") : a.goal);
   std::optional<TeachGroundTruth> truth;
   if (!a.no_groundtruth) {

@@ -27,7 +27,7 @@ namespace vmnav::teach_app {
 namespace {
 
 int teachInSimulator(const Args& a, const CameraRig& rig, const TeachOptions& topt) {
-  const World world = loadWorld(a.world.world);
+  const World world = app::loadWorldOption(a.world);
   std::vector<TaughtPath> paths = loadPaths(resolveDataFile(a.paths, "paths", ".yaml"));
   if (!a.only.empty()) {
     std::vector<TaughtPath> chosen;

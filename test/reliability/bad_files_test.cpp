@@ -504,6 +504,12 @@ TEST_F(BadFilesApps, Navigate) {
   expectBadInputRun(app, "--memory " + q(dir_ / "no_memory") + " --out " + q(run_), run_, "no_memory", dir_);
   expectBadInputRun(app, "--memory " + q(memory_) + " --camera " + q(bad_camera_) + " --out " + q(run_), run_,
                     "bad_camera.yaml", dir_);
+  const fs::path change = dir_ / "bad_change.yaml";
+  writeText(change, "posters:\n  remove: [999]\n");
+  expectBadInputRun(app, "--memory " + q(memory_) + " --world-change " + q(change) + " --out " + q(run_), run_,
+                    "posters.remove[0]", dir_);
+  expectBadInputRun(app, "--memory " + q(memory_) + " --world-change " + q(dir_ / "no_change.yaml") + " --out " +
+                    q(run_), run_, "no_change.yaml", dir_);
 }
 #endif
 
@@ -525,6 +531,21 @@ TEST_F(BadFilesApps, SimView) {
   writeText(png, "previous image");
   expectBadInputRun(app, "--world " + q(bad_yaml_) + " --out " + q(png), png, "bad.yaml", dir_);
   expectBadInputRun(app, "--camera " + q(bad_camera_) + " --out " + q(png), png, "bad_camera.yaml", dir_);
+}
+#endif
+
+#ifdef VMNAV_APP_WORLDGEN
+TEST_F(BadFilesApps, Worldgen) {
+  const std::string app = VMNAV_APP_WORLDGEN;
+  const fs::path out = dir_ / "world";
+  fs::create_directories(out);
+  writeText(out / "world.yaml", "previous world\n");
+  for (const char* seed : {"-3", "x", "18446744073709551616"})
+    expectBadInputRun(app, std::string("--seed ") + seed + " --out " + q(out), out, "--seed", dir_);
+  expectBadInputRun(app, "--style castle --out " + q(out), out, "castle", dir_);
+  // The largest seed is a seed.
+  EXPECT_EQ(runApp(app, "--seed 18446744073709551615 --style flat --out " + q(dir_ / "w2"), dir_).exit_code, 0);
+  EXPECT_NO_THROW(loadWorld((dir_ / "w2" / "world.yaml").string()));
 }
 #endif
 
