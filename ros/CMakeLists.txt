@@ -60,6 +60,13 @@ target_include_directories(vmnav_navigate_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUD
 target_link_libraries(vmnav_navigate_node PRIVATE vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
 install(TARGETS vmnav_navigate_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
 
+# Teaching one path live (vmnav::LiveRecording): robot-side, no simulator.
+add_executable(vmnav_teach_node teach_node.cpp)
+target_compile_options(vmnav_teach_node PRIVATE ${VMNAV_WARNINGS})
+target_include_directories(vmnav_teach_node SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS})
+target_link_libraries(vmnav_teach_node PRIVATE vmnav::vmnav ${VMNAV_ROS_LIBRARIES})
+install(TARGETS vmnav_teach_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ros)
+
 # The simulator as a node (vmnav::SimRobot): it links the simulator modules
 # (vmnav::eval), which the navigate node does not.
 if(TARGET vmnav_eval)
@@ -80,9 +87,9 @@ if(TARGET benchmark::benchmark)
 endif()
 
 # Bag reading and writing (rosbag::View, rosbag::Bag): a library of its own, so
-# that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate link it
-# (their --bag and --record-bag options, VMNAV_WITH_ROSBAG); built without it,
-# those options exit with 2, saying so.
+# that vmnav::vmnav stays free of ROS. vmnav-teach and vmnav-navigate and their
+# recorded-run objects link it (their --bag and --record-bag options,
+# VMNAV_WITH_ROSBAG); built without it, those options exit with 2, saying so.
 find_package(rosbag QUIET CONFIG)
 if(rosbag_FOUND)
   add_library(vmnav_ros_bag STATIC bag_run.cpp bag_run_writer.cpp drive_bag_recorder.cpp)
@@ -90,7 +97,7 @@ if(rosbag_FOUND)
   target_include_directories(vmnav_ros_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(vmnav_ros_bag SYSTEM PRIVATE ${VMNAV_ROS_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
   target_link_libraries(vmnav_ros_bag PUBLIC vmnav::vmnav PRIVATE ${rosbag_LIBRARIES} ${VMNAV_ROS_LIBRARIES})
-  foreach(app vmnav-teach vmnav-navigate)
+  foreach(app vmnav-teach vmnav-navigate vmnav-teach_recorded vmnav-navigate_recorded)
     if(TARGET ${app})
       target_link_libraries(${app} PRIVATE vmnav_ros_bag)
       target_compile_definitions(${app} PRIVATE VMNAV_WITH_ROSBAG=1)
