@@ -15,6 +15,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "ros_messages.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
@@ -68,13 +69,12 @@ std::string checkTopic(const rosbag::Bag& bag, const std::string& path, const st
   return it->second;
 }
 
+/// A message's stamp (s), or the time it was recorded when the driver left it zero.
 double stampOf(const std_msgs::Header& header, const ros::Time& recorded) {
-  return header.stamp.isZero() ? recorded.toSec() : header.stamp.toSec();
+  return ros_messages::stampOr(header, recorded);
 }
 
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
+using ros_messages::yawOf;
 
 std::vector<Odometry> readPoses(const rosbag::Bag& bag, const std::string& path, const std::string& option,
                                 const std::string& topic) {

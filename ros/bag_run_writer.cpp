@@ -11,6 +11,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include "ros_messages.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
@@ -95,17 +96,7 @@ void BagRunWriter::writeOdometry(const Odometry& o) {
 
 bool BagRunWriter::writeCameraInfo(double t, const CentralCamera& camera) {
   if (!camera.isPerspective()) return false;
-  const CentralCameraParameters& p = camera.parameters();
-  sensor_msgs::CameraInfo m;
-  m.header.stamp = rosTime(t);
-  m.header.frame_id = "camera";
-  m.width = static_cast<std::uint32_t>(p.width);
-  m.height = static_cast<std::uint32_t>(p.height);
-  m.distortion_model = "plumb_bob";
-  m.D = {p.distortion.k1, p.distortion.k2, p.distortion.p1, p.distortion.p2, 0.0};
-  m.K = {p.gx, p.s, p.u0, 0.0, p.gy, p.v0, 0.0, 0.0, 1.0};
-  m.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  m.P = {p.gx, p.s, p.u0, 0.0, 0.0, p.gy, p.v0, 0.0, 0.0, 0.0, 1.0, 0.0};
+  const sensor_msgs::CameraInfo m = ros_messages::cameraInfoOf(camera, rosTime(t));
   impl_->bag.write(impl_->topics.camera_info, m.header.stamp, m);
   return true;
 }

@@ -42,6 +42,7 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/camera/pinhole_calibration.h"
 #include "vmnav/core/error.h"
@@ -72,30 +73,10 @@ double threadCpu() {
 }
 
 /// A message's stamp (s), or the ROS time now when the driver leaves it zero.
-double stampOf(const std_msgs::Header& header) {
-  return header.stamp.isZero() ? ros::Time::now().toSec() : header.stamp.toSec();
-}
+double stampOf(const std_msgs::Header& header) { return vmnav::ros_messages::stampOr(header, ros::Time::now()); }
 
-/// Yaw (rad) of a quaternion, about z.
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
-
-vmnav::PinholeCalibration calibrationOf(const sensor_msgs::CameraInfo& info) {
-  vmnav::PinholeCalibration c;
-  c.width = static_cast<int>(info.width);
-  c.height = static_cast<int>(info.height);
-  for (int i = 0; i < 9; ++i) c.K[i] = info.K[i];
-  c.distortion_model = info.distortion_model;
-  c.D = info.D;
-  c.binning_x = static_cast<int>(info.binning_x);
-  c.binning_y = static_cast<int>(info.binning_y);
-  c.roi_x_offset = static_cast<int>(info.roi.x_offset);
-  c.roi_y_offset = static_cast<int>(info.roi.y_offset);
-  c.roi_width = static_cast<int>(info.roi.width);
-  c.roi_height = static_cast<int>(info.roi.height);
-  return c;
-}
+using vmnav::ros_messages::calibrationOf;
+using vmnav::ros_messages::yawOf;
 
 /// A list of numbers parameter: a YAML list (rosparam, launch files), or a
 /// string of numbers ("[0.1, 0, 0.3]": what `_name:=[...]` on the command line

@@ -37,6 +37,7 @@
 #include <sensor_msgs/image_encodings.h>
 #include <std_msgs/String.h>
 
+#include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
 #include "vmnav/eval/ground_truth.h"
@@ -210,18 +211,7 @@ class SimNode {
 
   void publishCameraInfo(double sim_time) {
     if (!rig_.camera.isPerspective()) return;  // CameraInfo has no xi
-    const vmnav::CentralCameraParameters& p = rig_.camera.parameters();
-    sensor_msgs::CameraInfo m;
-    m.header.stamp = stampOf(sim_time);
-    m.header.frame_id = "camera";
-    m.width = static_cast<std::uint32_t>(p.width);
-    m.height = static_cast<std::uint32_t>(p.height);
-    m.distortion_model = "plumb_bob";
-    m.D = {p.distortion.k1, p.distortion.k2, p.distortion.p1, p.distortion.p2, 0.0};
-    m.K = {p.gx, p.s, p.u0, 0.0, p.gy, p.v0, 0.0, 0.0, 1.0};
-    m.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    m.P = {p.gx, p.s, p.u0, 0.0, 0.0, p.gy, p.v0, 0.0, 0.0, 0.0, 1.0, 0.0};
-    info_pub_.publish(m);
+    info_pub_.publish(vmnav::ros_messages::cameraInfoOf(rig_.camera, stampOf(sim_time)));
   }
 
   /// The clock first, then the odometry, then the image (a navigate node with
