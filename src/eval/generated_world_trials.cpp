@@ -77,10 +77,7 @@ TrialResult runGeneratedWorldTrial(const GeneratedWorldTrialsOptions& world_opti
     r.draw.index = index;
     r.draw.seed = trialSeed(options.seed, index);
     r.world = world_figures;
-    r.ran = false;
-    r.error = what;
-    r.failure_reason = "error";
-    r.stop_reason = "none";
+    r.markError(what);
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };

@@ -120,14 +120,14 @@ TrialResult trialFromJson(const nlohmann::json& j, const std::string& file, std:
   r.draw.effects.vignetting.strength = field<double>(j, "vignetting_strength", file, p);
   r.summary.has_ground_truth = field<bool>(j, "has_ground_truth", file, p);
   // JSON has no NaN: an error that could not be measured is written as null.
-  for (const char* key : {"final_position_error_m", "final_heading_error_deg"}) {
+  auto error = [&](const char* key) {
     if (!j.contains(key)) throw InputError(file, p + key, "missing");
     const nlohmann::json& v = j.at(key);
     if (!v.is_null() && !v.is_number()) throw InputError(file, p + key, "wrong type: " + v.dump());
-    const double x = v.is_null() ? std::nan("") : v.get<double>();
-    (std::string(key) == "final_position_error_m" ? r.summary.final_position_error_m
-                                                  : r.summary.final_heading_error_deg) = x;
-  }
+    return v.is_null() ? std::nan("") : v.get<double>();
+  };
+  r.summary.final_position_error_m = error("final_position_error_m");
+  r.summary.final_heading_error_deg = error("final_heading_error_deg");
   for (double f : field<std::vector<double>>(j, "frame_ms", file, p)) r.frame_ms.push_back(static_cast<float>(f));
   r.frames = static_cast<int>(r.frame_ms.size());
   return r;

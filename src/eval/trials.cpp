@@ -354,10 +354,7 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   try {
     res = runSimMission(cfg);
   } catch (const std::exception& e) {
-    r.ran = false;
-    r.error = e.what();
-    r.failure_reason = "error";
-    r.stop_reason = "none";
+    r.markError(e.what());
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }
@@ -408,13 +405,17 @@ std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOption
     } catch (const std::exception& e) {
       TrialResult r;
       r.draw = draws[i];
-      r.ran = false;
-      r.error = e.what();
-      r.failure_reason = "error";
-      r.stop_reason = "none";
+      r.markError(e.what());
       return r;
     }
   }, progress);
+}
+
+void TrialResult::markError(const std::string& what) {
+  ran = false;
+  error = what;
+  failure_reason = "error";
+  stop_reason = "none";
 }
 
 std::vector<int> selectedTrials(const TrialsOptions& options) {

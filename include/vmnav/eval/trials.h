@@ -232,6 +232,9 @@ struct TrialResult {
   double max_frame_ms = 0.0;    ///< navigator step time, max (ms)
   std::vector<float> frame_ms;  ///< every step time, in order (ms)
   double wall_time_s = 0.0;     ///< processing time of the trial (s)
+  /// Marks a trial that did not run: `ran` false, `error` = `what`,
+  /// failure_reason "error", stop_reason "none".
+  void markError(const std::string& what);
 };
 
 /// Per-frame callback of runTrial() (may be empty): the report of each navigator step.
