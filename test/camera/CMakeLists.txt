@@ -1,3 +1,4 @@
 vmnav_add_test(NAME camera_central_camera_test SOURCES central_camera_test.cpp LABELS unit)
 vmnav_add_test(NAME camera_files_test SOURCES camera_files_test.cpp LABELS unit)
 vmnav_add_test(NAME camera_pinhole_calibration_test SOURCES pinhole_calibration_test.cpp LABELS unit)
+vmnav_add_test(NAME camera_virtual_view_test SOURCES virtual_view_test.cpp LABELS unit)

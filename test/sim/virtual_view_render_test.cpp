@@ -1,0 +1,157 @@
+// Virtual views against the renderer, and the side-by-side measure of two ways
+// to find correspondences between a catadioptric and a perspective image
+// (docs/design.md §2.11): the default world rendered by both cameras from one
+// centre, the perspective robot turned 10 deg, so that every true
+// correspondence is known from the rays alone, whatever the depth.
+//   direct:  ORB in each camera's own image, matched;
+//   virtual: ORB in the virtual view of the other camera's image, matched, the
+//            virtual pixels taken back to the source image.
+// A match is right when its source pixel lies within 3 px of where the ray of
+// its target pixel lands in the source image.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vmnav/camera/camera_rig.h"
+#include "vmnav/camera/virtual_view.h"
+#include "vmnav/sim/renderer.h"
+#include "vmnav/sim/pose2d.h"
+#include "vmnav/sim/world.h"
+#include "vmnav/tracking/feature_detector.h"
+#include "vmnav/tracking/feature_matcher.h"
+
+namespace vmnav {
+namespace {
+
+CameraRig perspectiveAt(const CameraRig& cata) {
+  CameraRig p = loadCameraRig("perspective");
+  for (int i = 0; i < 3; ++i) p.rMc[i][3] = cata.rMc[i][3];
+  return p;
+}
+
+/// Zero-mean normalized cross-correlation of two images over `mask`.
+double ncc(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
+  cv::Mat fa, fb;
+  a.convertTo(fa, CV_64F);
+  b.convertTo(fb, CV_64F);
+  const cv::Scalar ma = cv::mean(fa, mask), mb = cv::mean(fb, mask);
+  fa -= ma[0];
+  fb -= mb[0];
+  cv::Mat zero = mask == 0;
+  fa.setTo(0, zero);
+  fb.setTo(0, zero);
+  return fa.dot(fb) / std::sqrt(fa.dot(fa) * fb.dot(fb));
+}
+
+struct MatchCount {
+  int matches = 0;
+  int right = 0;
+};
+
+/// Matches features of `source_img` (camera `source`) to `target_img` (camera
+/// `target`), either directly or in the virtual view of the source in the
+/// target camera; counts the right ones by the rays (`view` maps target to source).
+MatchCount countMatches(const cv::Mat& source_img, const cv::Mat& target_img, const VirtualView& view,
+                        bool virtual_view) {
+  const CentralCamera& source = view.source();
+  const CentralCamera& target = view.target();
+  const KeyFeatures tf = detectFeatures(target_img, target.fieldOfViewMask());
+  KeyFeatures sf;
+  if (virtual_view) {
+    cv::Mat mask;
+    cv::erode(view.validMask(), mask, cv::Mat(), cv::Point(-1, -1), 3);
+    sf = detectFeatures(view.warp(source_img), mask & target.fieldOfViewMask());
+  } else {
+    sf = detectFeatures(source_img, source.fieldOfViewMask());
+  }
+  const std::vector<cv::DMatch> m = matchFeatures(tf, sf);
+  MatchCount c;
+  c.matches = static_cast<int>(m.size());
+  for (const cv::DMatch& d : m) {
+    const cv::Point2f pt = tf.keypoints[d.queryIdx].pt, ps = sf.keypoints[d.trainIdx].pt;
+    const auto truth = view.toSource(Eigen::Vector2d(pt.x, pt.y));
+    if (!truth) continue;
+    Eigen::Vector2d got(ps.x, ps.y);
+    if (virtual_view) {
+      const auto back = view.toSource(got);  // the virtual pixel's source pixel
+      if (!back) continue;
+      got = *back;
+    }
+    // 3 target px of tolerance, in source px.
+    if ((got - *truth).norm() <= 3.0 * std::max(1.0, view.scale())) ++c.right;
+  }
+  return c;
+}
+
+class VirtualViewRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world = loadWorld("default");
+    cata = loadCameraRig("catadioptric");
+    persp = perspectiveAt(cata);
+    const Pose2D pose = world.spawn;
+    Pose2D turned = pose;
+    turned.yaw += 10 * M_PI / 180;
+    cata_img = renderView(world, cata, toHomogeneous(pose) * cata.rMc);
+    persp_img = renderView(world, persp, toHomogeneous(turned) * persp.rMc);
+    Pose2D away = pose;
+    away.x += 0.5;
+    away.yaw -= 20 * M_PI / 180;
+    persp_away = renderView(world, persp, toHomogeneous(away) * persp.rMc);
+    // The perspective camera turned 10 deg: the view between the cameras on
+    // two robot poses with one centre, tRs = tRr' r'Rr rRs.
+    CameraRig cata_turned = cata;
+    const vpHomogeneousMatrix rMr2 = toHomogeneous(Pose2D{0.0, 0.0, 10 * M_PI / 180});
+    cata_turned.rMc = rMr2.inverse() * cata.rMc;  // the catadioptric camera in the turned robot frame
+    for (int i = 0; i < 3; ++i) cata_turned.rMc[i][3] = persp.rMc[i][3];
+    c2p = std::make_unique<VirtualView>(VirtualView::betweenRigs(cata_turned, persp));
+    p2c = std::make_unique<VirtualView>(VirtualView::betweenRigs(persp, cata_turned));
+  }
+  World world;
+  CameraRig cata, persp;
+  cv::Mat cata_img, persp_img, persp_away;
+  std::unique_ptr<VirtualView> c2p, p2c;
+};
+
+TEST_F(VirtualViewRender, TheWarpedPanoramaLooksLikeThePerspectiveRender) {
+  const cv::Mat warped = c2p->warp(cata_img);
+  cv::Mat mask;
+  cv::erode(c2p->validMask(), mask, cv::Mat(), cv::Point(-1, -1), 2);
+  // Compared at the panorama's resolution: both low-passed alike.
+  cv::Mat a, b, c;
+  const double sigma = 0.5 / c2p->scale();
+  cv::GaussianBlur(warped, a, cv::Size(0, 0), sigma);
+  cv::GaussianBlur(persp_img, b, cv::Size(0, 0), sigma);
+  cv::GaussianBlur(persp_away, c, cv::Size(0, 0), sigma);
+  const double same = ncc(a, b, mask), other = ncc(a, c, mask);
+  std::printf("catadioptric warped to perspective: NCC %.3f with the perspective render from the same centre, "
+              "%.3f with one 0.5 m and 20 deg away\n",
+              same, other);
+  EXPECT_GT(same, 0.8);
+  EXPECT_LT(other, same - 0.3);
+}
+
+TEST_F(VirtualViewRender, VirtualViewsGiveMoreRightCorrespondencesThanDirectMatching) {
+  // Perspective robot on a catadioptric memory: the key image (panorama) seen
+  // as the perspective camera would.
+  const MatchCount c2p_direct = countMatches(cata_img, persp_img, *c2p, false);
+  const MatchCount c2p_virtual = countMatches(cata_img, persp_img, *c2p, true);
+  // Catadioptric robot on a perspective memory.
+  const MatchCount p2c_direct = countMatches(persp_img, cata_img, *p2c, false);
+  const MatchCount p2c_virtual = countMatches(persp_img, cata_img, *p2c, true);
+  std::printf("catadioptric key, perspective view: direct %d right of %d matches, virtual view %d right of %d\n",
+              c2p_direct.right, c2p_direct.matches, c2p_virtual.right, c2p_virtual.matches);
+  std::printf("perspective key, catadioptric view: direct %d right of %d matches, virtual view %d right of %d\n",
+              p2c_direct.right, p2c_direct.matches, p2c_virtual.right, p2c_virtual.matches);
+  EXPECT_GT(c2p_virtual.right, 2 * c2p_direct.right);
+  EXPECT_GT(p2c_virtual.right, 2 * p2c_direct.right);
+  EXPECT_GE(c2p_virtual.right, 20);
+  EXPECT_GE(p2c_virtual.right, 20);
+}
+
+}  // namespace
+}  // namespace vmnav
