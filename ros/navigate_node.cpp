@@ -42,6 +42,7 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include "node_lifecycle.h"
 #include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/camera/pinhole_calibration.h"
@@ -51,9 +52,6 @@
 #include "vmnav/navigate/navigation_session.h"
 
 namespace {
-
-std::atomic<bool> g_shutdown{false};
-void onSignal(int) { g_shutdown = true; }
 
 /// The steady clock (s): the node's own times (latency).
 double steadyNow() {
@@ -170,7 +168,7 @@ class NavigateNode {
     // On a simulator's clock, the timeouts count from its first /clock.
     if (ros::Time::isSimTime()) {
       ROS_INFO("vmnav_navigate_node: /use_sim_time: waiting for /clock");
-      while (!ros::Time::isValid() && ros::ok() && !g_shutdown) ros::WallDuration(0.01).sleep();
+      while (!ros::Time::isValid() && ros::ok() && !vmnav::ros_node::shutdownRequested()) ros::WallDuration(0.01).sleep();
     }
     const int goal_id = goal.empty() ? vmnav::defaultReplayGoal(memory_, "", "~goal")
                                      : vmnav::resolveGoal(memory_, goal, {}, "~goal");
@@ -331,16 +329,13 @@ class NavigateNode {
 
 int main(int argc, char** argv) {
   // Our own signal handlers: the zero Twist must go out before ROS shuts down.
-  ros::init(argc, argv, "vmnav_navigate_node", ros::init_options::NoSigintHandler);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  vmnav::ros_node::initNode(argc, argv, "vmnav_navigate_node");
   ros::NodeHandle nh, pnh("~");
   int rc = 0;
   std::unique_ptr<NavigateNode> node;
   try {
     node = std::make_unique<NavigateNode>(nh, pnh);
-    ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
-    while (!g_shutdown && ros::ok()) queue.callAvailable(ros::WallDuration(0.02));
+    vmnav::ros_node::spinUntilShutdown();
   } catch (const std::exception& e) {
     ROS_FATAL("vmnav_navigate_node: %s", e.what());
     rc = 2;

@@ -37,6 +37,7 @@
 #include <sensor_msgs/image_encodings.h>
 #include <std_msgs/String.h>
 
+#include "node_lifecycle.h"
 #include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/error.h"
@@ -48,9 +49,6 @@
 #include "vmnav/sim/world.h"
 
 namespace {
-
-std::atomic<bool> g_shutdown{false};
-void onSignal(int) { g_shutdown = true; }
 
 /// (s) ROS stamps are simulated time plus this (a zero stamp reads as unset).
 constexpr double kStampOffset = 1.0;
@@ -159,17 +157,17 @@ class SimNode {
     ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
     // Publishers lose their first messages unless their subscribers are there:
     // wait for the camera's and the odometry's (and, in lock-step, the status).
-    while (!g_shutdown && ros::ok() &&
+    while (!vmnav::ros_node::shutdownRequested() && ros::ok() &&
            (image_pub_.getNumSubscribers() == 0 || odom_pub_.getNumSubscribers() == 0 ||
             (lockstep_ && status_sub_.getNumPublishers() == 0) || cmd_sub_.getNumPublishers() == 0)) {
       publishClock(0.0);
       queue.callAvailable(ros::WallDuration(0.05));
     }
-    if (g_shutdown || !ros::ok()) return 0;
+    if (vmnav::ros_node::shutdownRequested() || !ros::ok()) return 0;
     ROS_INFO("vmnav_sim_node: subscribers connected, simulating");
     const double t0 = steadyNow();
     double asked = steadyNow();
-    while (!g_shutdown && ros::ok()) {
+    while (!vmnav::ros_node::shutdownRequested() && ros::ok()) {
       if (lockstep_) {
         if (robot_->finished()) return finish();
         if (!robot_->answered()) {
@@ -262,7 +260,7 @@ class SimNode {
              s.has_ground_truth ? "ground truth" : "no ground truth");
     // Keep serving the clock until shut down, so that other nodes' time goes on.
     ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
-    while (!g_shutdown && ros::ok()) queue.callAvailable(ros::WallDuration(0.05));
+    while (!vmnav::ros_node::shutdownRequested() && ros::ok()) queue.callAvailable(ros::WallDuration(0.05));
     return 0;
   }
 
@@ -286,9 +284,7 @@ class SimNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "vmnav_sim_node", ros::init_options::NoSigintHandler);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  vmnav::ros_node::initNode(argc, argv, "vmnav_sim_node");
   ros::NodeHandle nh, pnh("~");
   int rc = 0;
   try {

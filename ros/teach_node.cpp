@@ -37,6 +37,7 @@
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 
+#include "node_lifecycle.h"
 #include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/camera/pinhole_calibration.h"
@@ -46,10 +47,6 @@
 #include "vmnav/teach/teach_pipeline.h"
 
 namespace {
-
-std::atomic<bool> g_shutdown{false};
-
-void onSignal(int) { g_shutdown = true; }
 
 /// A message's stamp (s), or the ROS time now when the driver leaves it zero.
 double stampOf(const std_msgs::Header& header) { return vmnav::ros_messages::stampOr(header, ros::Time::now()); }
@@ -165,7 +162,7 @@ class TeachNode {
       failed_ = true;
     }
     publishStatus();
-    g_shutdown = true;  // one path per recording: the node ends once it is written
+    vmnav::ros_node::requestShutdown();  // one path per recording: the node ends once it is written
     return true;
   }
 
@@ -191,16 +188,13 @@ class TeachNode {
 
 int main(int argc, char** argv) {
   // Our own signal handlers: the memory is written before ROS shuts down.
-  ros::init(argc, argv, "vmnav_teach_node", ros::init_options::NoSigintHandler);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  vmnav::ros_node::initNode(argc, argv, "vmnav_teach_node");
   ros::NodeHandle nh, pnh("~");
   int rc = 0;
   std::unique_ptr<TeachNode> node;
   try {
     node = std::make_unique<TeachNode>(nh, pnh);
-    ros::CallbackQueue& queue = *ros::getGlobalCallbackQueue();
-    while (!g_shutdown && ros::ok()) queue.callAvailable(ros::WallDuration(0.02));
+    vmnav::ros_node::spinUntilShutdown();
     if (node->failed_) rc = 1;
   } catch (const vmnav::InputError& e) {
     ROS_FATAL("vmnav_teach_node: %s", e.what());
