@@ -78,6 +78,12 @@ bool floorPoint(const Eigen::Vector3d& ray_c, const vpHomogeneousMatrix& rMc, do
 FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_rays,
                                       const std::vector<Eigen::Vector3d>& cur_rays, const vpHomogeneousMatrix& rMc,
                                       const FloorMotionOptions& options) {
+  return estimateFloorMotion(key_rays, cur_rays, rMc, rMc, options);
+}
+
+FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_rays,
+                                      const std::vector<Eigen::Vector3d>& cur_rays, const vpHomogeneousMatrix& key_rMc,
+                                      const vpHomogeneousMatrix& rMc, const FloorMotionOptions& options) {
   options.validate();
   if (key_rays.size() != cur_rays.size())
     throw InputError("estimateFloorMotion", "rays",
@@ -85,12 +91,12 @@ FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_ra
                          std::to_string(cur_rays.size()));
   FloorMotionResult out;
   out.inliers.assign(key_rays.size(), false);
-  const Frames f = framesOf(rMc);
+  const Frames f = framesOf(rMc), fk = framesOf(key_rMc);
   std::vector<std::size_t> idx;
   std::vector<Eigen::Vector2d> pk(key_rays.size()), pc(key_rays.size());
   std::vector<Eigen::Vector3d> cur_unit(key_rays.size());
   for (std::size_t i = 0; i < key_rays.size(); ++i) {
-    if (!floorPointIn(key_rays[i], f, options.min_depression, pk[i]) ||
+    if (!floorPointIn(key_rays[i], fk, options.min_depression, pk[i]) ||
         !floorPointIn(cur_rays[i], f, options.min_depression, pc[i]))
       continue;
     cur_unit[i] = cur_rays[i].normalized();

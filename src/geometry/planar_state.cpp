@@ -47,9 +47,11 @@ double chordCost(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector3d>& k
 /// `H = R(theta) R0 + tau n^T` with 5 parameters (angle, 2 for tau, 2 for n),
 /// minimizing the chord distance between `normalize(H k_i)` and `c_i`.
 /// With `fixed_normal` non-zero the normal is kept (3 parameters).
+/// `axial`: the translation's known component along `a`, over the plane's
+/// distance (two rigs whose centres differ in height; 0 with one rig).
 HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vector3d& a,
                                 const std::vector<Eigen::Vector3d>& key, const std::vector<Eigen::Vector3d>& cur,
-                                const Eigen::Vector3d& fixed_normal) {
+                                const Eigen::Vector3d& fixed_normal, double axial) {
   const bool fix_n = fixed_normal.squaredNorm() > 0.0;
   // Start: project the solution onto planar motion.
   // Yaw of R about a: the rotation of a vector orthogonal to a.
@@ -67,15 +69,20 @@ HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vecto
     t0 = (s0.cRk + s0.ctk_over_d * s0.nk.transpose() - rotation(angle)) * n;
   }
   Eigen::Vector2d tau(t0.dot(e1), t0.dot(e2));
+  auto translation = [&](const Eigen::Vector2d& t) {
+    Eigen::Vector3d v = t.x() * e1 + t.y() * e2;
+    if (axial != 0.0) v += axial * a;
+    return v;
+  };
   auto build = [&](double th, const Eigen::Vector2d& t, const Eigen::Vector3d& nn) {
-    return Eigen::Matrix3d(rotation(th) + (t.x() * e1 + t.y() * e2) * nn.transpose());
+    return Eigen::Matrix3d(rotation(th) + translation(t) * nn.transpose());
   };
   Eigen::Matrix3d h = build(angle, tau, n);
   double cost = chordCost(h, key, cur);
   const double start_cost = cost;
   for (int it = 0; it < kPlanarIterations; ++it) {
     const Eigen::Matrix3d r = rotation(angle);
-    const Eigen::Vector3d t = tau.x() * e1 + tau.y() * e2;
+    const Eigen::Vector3d t = translation(tau);
     const Eigen::Vector3d b1 = n.unitOrthogonal(), b2 = n.cross(b1);
     Eigen::Matrix<double, 5, 5> jtj = Eigen::Matrix<double, 5, 5>::Zero();
     Eigen::Matrix<double, 5, 1> jtr = Eigen::Matrix<double, 5, 1>::Zero();
@@ -144,7 +151,7 @@ HomographySolution refinePlanar(const HomographySolution& s0, const Eigen::Vecto
   if (!(cost <= start_cost)) return s0;
   HomographySolution out;
   out.cRk = rotation(angle);
-  out.ctk_over_d = tau.x() * e1 + tau.y() * e2;
+  out.ctk_over_d = translation(tau);
   out.nk = n;
   return out;
 }
@@ -161,6 +168,12 @@ void PlanarStateOptions::validate() const {
     const double err = (r.transpose() * r - Eigen::Matrix3d::Identity()).norm();
     e.require(err <= 1e-6 && r.determinant() >= 0.0, "rMc", "a rotation with |R^T R - I| = " + formatValue(err),
               "a rotation matrix");
+  }
+  if (key_rMc) {
+    const bool finite = finitePose(*key_rMc);
+    double gap = finite ? (rotationOf(*key_rMc) - rotationOf(rMc)).norm() : 0.0;
+    e.require(finite && gap <= 1e-9, "key_rMc", finite ? "a rotation " + formatValue(gap) + " from rMc's" : "non-finite",
+              "finite, with rMc's rotation");
   }
   e.require(previous_normal_k.allFinite(), "previous_normal_k", "(" + formatValue(previous_normal_k.x()) + ", " + formatValue(previous_normal_k.y()) + ", " + formatValue(previous_normal_k.z()) + ")", "finite");
   e.nested("selection", selection);
@@ -206,6 +219,10 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::v
   }
   HomographySolution solution = *chosen;
   out.planar_error = planarMotionError(solution, sel.planar_axis_c);
+  const vpHomogeneousMatrix& key_rMc = options.key_rMc ? *options.key_rMc : options.rMc;
+  // The centres' height difference, along the robot's z axis (camera frame: the
+  // planar axis), over the plane's distance (docs/design.md §2.11).
+  const double axial = options.key_rMc ? (key_rMc[2][3] - options.rMc[2][3]) / options.dk : 0.0;
   if (options.refine_planar && key_rays.size() == cur_rays.size() && key_rays.size() >= 5) {
     std::vector<Eigen::Vector3d> key, cur;
     key.reserve(key_rays.size());
@@ -219,11 +236,11 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::v
     }
     const Eigen::Vector3d fixed =
         options.fix_normal ? Eigen::Vector3d(options.previous_normal_k) : Eigen::Vector3d::Zero();
-    if (key.size() >= 5) solution = refinePlanar(solution, sel.planar_axis_c.normalized(), key, cur, fixed);
+    if (key.size() >= 5) solution = refinePlanar(solution, sel.planar_axis_c.normalized(), key, cur, fixed, axial);
   }
   out.solution = solution;
   const vpHomogeneousMatrix cMk = toVisp(solution.cRk, solution.ctk_over_d * options.dk);
-  out.rkMrc = options.rMc * cMk.inverse() * options.rMc.inverse();
+  out.rkMrc = key_rMc * cMk.inverse() * options.rMc.inverse();
   if (!finitePose(out.rkMrc)) {
     out.reason = "non-finite pose";
     return out;
@@ -235,9 +252,14 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk, const std::v
 
 Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpHomogeneousMatrix& rMc,
                                      const Eigen::Vector3d& nk, double dk) {
+  return homographyFromMotion(rkMrc, rMc, nk, dk, rMc);
+}
+
+Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpHomogeneousMatrix& rMc,
+                                     const Eigen::Vector3d& nk, double dk, const vpHomogeneousMatrix& key_rMc) {
   if (!std::isfinite(dk) || dk <= 0.0) throw InputError("", "dk", "must be finite and > 0 m, got " + formatValue(dk));
-  // kMc = rMc^-1 * rkMrc * rMc; cMk its inverse.
-  const vpHomogeneousMatrix cMk = (rMc.inverse() * rkMrc * rMc).inverse();
+  // kMc = key_rMc^-1 * rkMrc * rMc; cMk its inverse.
+  const vpHomogeneousMatrix cMk = (key_rMc.inverse() * rkMrc * rMc).inverse();
   const Eigen::Vector3d n = nk.normalized();
   return rotationOf(cMk) + translationOf(cMk) * n.transpose() / dk;
 }

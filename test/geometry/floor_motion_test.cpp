@@ -80,6 +80,37 @@ TEST(FloorMotion, RecoversRandomMotionsExactly) {
   }
 }
 
+TEST(FloorMotion, TwoRigsRecoverRandomMotionsExactly) {
+  // Mixed cameras (docs/design.md §2.11): the key rays of a camera 0.15 m higher
+  // and 0.1 m behind the current one, with its orientation.
+  const vpHomogeneousMatrix rMc = presetRMc();
+  vpHomogeneousMatrix key_rMc = rMc;
+  key_rMc[0][3] -= 0.1;
+  key_rMc[2][3] += 0.15;
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> sd(-0.6, 0.0), yd(-0.2, 0.2), td(-0.4, 0.4);
+  std::uniform_real_distribution<double> ahead(0.6, 3.0), side(-0.6, 0.6);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector3d x(sd(rng), yd(rng), td(rng));
+    Scene sc;
+    while (sc.key.size() < 30) {
+      const Eigen::Vector3d p(ahead(rng), side(rng), 0.0);
+      const Eigen::Vector3d pc = inCurrent(p, x);
+      if (pc.x() < 0.5) continue;
+      sc.key.push_back(rayTo(p, key_rMc));
+      sc.cur.push_back(rayTo(pc, rMc));
+    }
+    const FloorMotionResult r = estimateFloorMotion(sc.key, sc.cur, key_rMc, rMc, FloorMotionOptions{});
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_NEAR(r.state.s, x.x(), 1e-6) << trial;
+    EXPECT_NEAR(r.state.y, x.y(), 1e-6) << trial;
+    EXPECT_NEAR(r.state.theta, x.z(), 1e-6) << trial;
+    // One rig assumed for both: off.
+    const FloorMotionResult one = estimateFloorMotion(sc.key, sc.cur, rMc);
+    if (one.ok) EXPECT_GT(std::hypot(one.state.s - x.x(), one.state.y - x.y()), 0.05) << trial;
+  }
+}
+
 TEST(FloorMotion, AgreesWithTheFloorHomography) {
   // The floor's Euclidean homography for the same motion maps each key ray onto
   // the current ray: both models describe the same geometry.

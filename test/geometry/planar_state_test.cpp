@@ -110,6 +110,99 @@ TEST(PlanarState, HomographyFromMotionMatchesTheSceneAndRoundTrips) {
   }
 }
 
+/// Two rigs with one orientation and different centres (mixed cameras: a
+/// virtual key view from the key camera's centre, docs/design.md §2.11): the key
+/// camera 0.15 m higher and 0.10 m behind the current one. Exact data, known and
+/// free normal, with and without noise: the state is the robot's; with one rig
+/// assumed it is off by about the centres' offset.
+TEST(PlanarState, TwoRigsWithDifferentCentres) {
+  for (const Rig& rig : {perspectiveRig(), catadioptricRig()}) {
+    Pose key_rMc = rig.rMc;
+    key_rMc.t += Eigen::Vector3d(-0.10, 0.0, 0.15);
+    for (std::size_t ci = 0; ci < cases().size(); ++ci) {
+      const Case& c = cases()[ci];
+      const Pose rkMrc_p = test::planarPose(c.s, c.y, c.theta_deg * kDeg);
+      for (const bool noisy : {false, true}) {
+        SceneSpec spec;
+        spec.camera = rig.camera;
+        spec.cMk = (key_rMc.inverse() * rkMrc_p * rig.rMc).inverse();
+        spec.nk = key_rMc.inverse().R * rig.n_r;
+        spec.dk = rig.d_r - rig.n_r.dot(key_rMc.t);
+        spec.num_points = 200;
+        spec.noise_px = noisy ? 0.5 : 0.0;
+        spec.outlier_ratio = noisy ? 0.3 : 0.0;
+        spec.seed = 100 + ci;  // the noise of the one-rig cases (checkNoisy)
+        const PlanarScene sc = test::makePlanarScene(spec);
+        const vpHomogeneousMatrix rkMrc = toVisp(rkMrc_p);
+        const Eigen::Matrix3d h_true = homographyFromMotion(rkMrc, toVisp(rig.rMc), spec.nk, spec.dk, toVisp(key_rMc));
+        if (!noisy) {
+          for (std::size_t i = 0; i < sc.key_rays.size(); ++i)
+            EXPECT_LT(rayHomographyResidual(h_true, sc.cur_rays[i], sc.key_rays[i]), 1e-9) << rig.label;
+        }
+        Eigen::Matrix3d h = h_true;
+        std::vector<Eigen::Vector3d> key = sc.key_rays, cur = sc.cur_rays;
+        if (noisy) {  // as checkNoisy does
+          RayHomographyOptions ro;
+          ro.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
+          const RayHomographyResult r = estimateRayHomography(sc.cur_rays, sc.key_rays, ro);
+          ASSERT_TRUE(r.ok) << rig.label;
+          h = r.cHk;
+          key.clear();
+          cur.clear();
+          for (std::size_t i = 0; i < r.inliers.size(); ++i) {
+            if (!r.inliers[i]) continue;
+            key.push_back(sc.key_rays[i]);
+            cur.push_back(sc.cur_rays[i]);
+          }
+        }
+        PlanarStateOptions o;
+        o.rMc = toVisp(rig.rMc);
+        o.key_rMc = toVisp(key_rMc);
+        o.dk = spec.dk;
+        o.previous_normal_k = spec.nk;
+        o.fix_normal = true;
+        const PlanarStateEstimate e = estimatePlanarState(h, key, cur, o);
+        ASSERT_TRUE(e.ok) << rig.label << ": " << e.reason;
+        const double tol = noisy ? kMaxPositionError : kExactTol;
+        EXPECT_NEAR(e.state.s, c.s, tol) << rig.label << " case " << ci;
+        EXPECT_NEAR(e.state.y, c.y, tol) << rig.label << " case " << ci << (noisy ? " noisy" : "");
+        if (noisy)
+          std::printf("[%s, two rigs] case %zu: error s %+.4f m, y %+.4f m, theta %+.4f deg\n", rig.label, ci,
+                      e.state.s - c.s, e.state.y - c.y, (e.state.theta - c.theta_deg * kDeg) / kDeg);
+        EXPECT_NEAR(e.state.theta, c.theta_deg * kDeg, noisy ? kMaxHeadingError : kExactTol) << rig.label;
+        if (noisy) continue;
+        EXPECT_NEAR(e.rkMrc[2][3], 0.0, kExactTol) << rig.label;
+        o.fix_normal = false;  // free normal, exact data: the same
+        const PlanarStateEstimate f = estimatePlanarState(h, sc.key_rays, sc.cur_rays, o);
+        ASSERT_TRUE(f.ok) << f.reason;
+        EXPECT_NEAR(f.state.s, c.s, 1e-6) << rig.label << " case " << ci;
+        EXPECT_NEAR(f.state.y, c.y, 1e-6) << rig.label << " case " << ci;
+        // One rig assumed: the state is off by the centres' offset or more.
+        o.key_rMc.reset();
+        o.fix_normal = true;
+        const PlanarStateEstimate one = estimatePlanarState(h, sc.key_rays, sc.cur_rays, o);
+        if (one.ok) EXPECT_GT(std::hypot(one.state.s - c.s, one.state.y - c.y), 0.05) << rig.label << " case " << ci;
+      }
+    }
+  }
+}
+
+TEST(PlanarState, AKeyRigTurnedFromTheCurrentIsRefused) {
+  PlanarStateOptions o;
+  o.rMc = toVisp(test::perspectiveHandEye());
+  vpHomogeneousMatrix turned = o.rMc * vpHomogeneousMatrix(0, 0, 0, 0, 0, 0.1);
+  o.key_rMc = turned;
+  try {
+    o.validate();
+    ADD_FAILURE() << "a turned key rig accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key_rMc"), std::string::npos) << e.what();
+  }
+  o.key_rMc = o.rMc;
+  (*o.key_rMc)[2][3] += 0.2;  // another height only: accepted
+  EXPECT_NO_THROW(o.validate());
+}
+
 /// Free normal: translation along the wall normal makes the yaw and the normal's
 /// azimuth indistinguishable to first order; the error is then bounded only
 /// loosely (this characterizes the degeneracy that a known normal removes).

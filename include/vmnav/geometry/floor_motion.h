@@ -71,5 +71,11 @@ bool floorPoint(const Eigen::Vector3d& ray_c, const vpHomogeneousMatrix& rMc, do
 FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_rays,
                                       const std::vector<Eigen::Vector3d>& cur_rays, const vpHomogeneousMatrix& rMc,
                                       const FloorMotionOptions& options = {});
+/// The same with two rigs (mixed cameras, docs/design.md §2.11): the key rays
+/// are of a camera at `key_rMc` in the key robot frame, the current rays of one
+/// at `rMc` in the current robot frame.
+FloorMotionResult estimateFloorMotion(const std::vector<Eigen::Vector3d>& key_rays,
+                                      const std::vector<Eigen::Vector3d>& cur_rays, const vpHomogeneousMatrix& key_rMc,
+                                      const vpHomogeneousMatrix& rMc, const FloorMotionOptions& options);
 
 }  // namespace vmnav

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
@@ -38,6 +39,13 @@ struct PlanarStateEstimate {
 /// Options of estimatePlanarState().
 struct PlanarStateOptions {
   vpHomogeneousMatrix rMc;       ///< hand-eye transform (camera in robot frame)
+  /// The key camera in the key robot frame, when another rig took the key image
+  /// (mixed cameras, docs/design.md §2.11: a virtual key view, turned to the
+  /// current camera's orientation, from the key camera's centre); empty: `rMc`.
+  /// Its rotation must be `rMc`'s; only the centres may differ. The planar
+  /// refinement then keeps the known height difference of the two centres in
+  /// the translation, and the pose is rkMrc = key_rMc kMc rMc^-1.
+  std::optional<vpHomogeneousMatrix> key_rMc;
   double dk = 1.0;               ///< distance of the plane to the key camera (m), > 0
   Eigen::Vector3d previous_normal_k = Eigen::Vector3d::Zero();  ///< for solution continuity
   /// Tolerances of the solution choice; its `planar_axis_c` and
@@ -79,6 +87,9 @@ PlanarStateEstimate estimatePlanarState(const Eigen::Matrix3d& cHk,
 /// seen from the current camera, for a robot displacement `rkMrc` and hand-eye
 /// `rMc`: used by tests and by the simulator's checks. Throws InputError when
 /// `dk` is not finite and positive.
+Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpHomogeneousMatrix& rMc,
+                                     const Eigen::Vector3d& nk, double dk, const vpHomogeneousMatrix& key_rMc);
+/// The same with one rig: `key_rMc` = `rMc`.
 Eigen::Matrix3d homographyFromMotion(const vpHomogeneousMatrix& rkMrc, const vpHomogeneousMatrix& rMc,
                                      const Eigen::Vector3d& nk, double dk);
 
