@@ -4,6 +4,7 @@
 // recorded runs is recorded_run.cpp, the simulator's simulator.cpp
 // (navigate_app.h).
 
+#include <cmath>
 #include <iostream>
 
 #include "common/app_util.h"
@@ -12,6 +13,7 @@
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/camera/pinhole_calibration.h"
 #include "vmnav/memory/memory_storage.h"
+#include "vmnav/memory/virtual_memory.h"
 #include "vmnav/navigate/goal.h"
 
 using namespace vmnav;
@@ -89,9 +91,21 @@ int run(int argc, char** argv) {
     nav_rig.camera = cameraFromPinhole(readBagCameraInfo(a.bag.bags.front(), a.bag.camera_info_topic),
                                        a.bag.bags.front() + " " + a.bag.camera_info_topic);
 #endif
+  NavigatorOptions nopt = a.method.options();
+  if (!a.camera.empty() && needsVirtualViews(memory, nav_rig)) {
+    // Another camera than the memory's (docs/design.md §2.11): the key images
+    // are seen through it, from their own centre.
+    const std::string taught = memory.rig.name.empty() ? std::string("unnamed") : memory.rig.name;
+    VirtualMemory seen = viewThrough(memory, nav_rig);
+    std::cout << "mixed cameras: memory taught with '" << taught << "', robot camera '" << nav_rig.name
+              << "': key images seen through it (" << std::lround(100 * seen.overlap) << " % of its view covered, "
+              << formatValue(seen.scale) << " memory px per px, centres " << formatValue(seen.centre_offset)
+              << " m apart, " << std::lround(seen.mean_features) << " features per key image)\n";
+    memory = std::move(seen.memory);
+    nopt.key_rMc = seen.key_rMc;
+  }
   if (nav_rig.camera.width() != memory.rig.camera.width() || nav_rig.camera.height() != memory.rig.camera.height())
     throw InputError(a.camera, "", "camera image size differs from the memory's key images");
-  NavigatorOptions nopt = a.method.options();
   nopt.tracker = parseTrackerKind(a.tracker);
   nopt.controller = parseControllerKind(a.controller);
   nopt.control.speed = a.speed;

@@ -100,7 +100,9 @@ int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraR
   cfg.world = &world;
   cfg.memory = &memory;
   cfg.truth = truth ? &*truth : nullptr;
-  cfg.sim_rig = memory.rig;
+  // The simulated robot carries the memory's camera, or, with mixed cameras
+  // (the key images seen through another, NavigatorOptions::key_rMc), that one.
+  cfg.sim_rig = nopt.key_rMc ? nav_rig : memory.rig;
   cfg.nav_rig = nav_rig;
   cfg.start = start;
   cfg.goal_key = goal;

@@ -34,6 +34,13 @@ std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig
 FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
                              const cv::Mat& view, const CameraRig& rig, double min_depression,
                              const PatchSearchOptions& search, FloorMotionOptions registration) {
+  return floorShiftFromKey(key_image, key_floor_px, view, rig, rig.rMc, min_depression, search, registration);
+}
+
+FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
+                             const cv::Mat& view, const CameraRig& rig, const vpHomogeneousMatrix& key_rMc,
+                             double min_depression, const PatchSearchOptions& search,
+                             FloorMotionOptions registration) {
   FloorShift r;
   r.candidates = static_cast<int>(key_floor_px.size());
   if (key_floor_px.empty()) return r;
@@ -46,7 +53,7 @@ FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Poi
     if (!found[i]) continue;
     const auto key_ray = rig.camera.lift(Eigen::Vector2d(key_floor_px[i].x, key_floor_px[i].y));
     const auto view_ray = rig.camera.lift(Eigen::Vector2d(found[i]->x, found[i]->y));
-    if (key_ray && view_ray && floorPoint(*key_ray, rig.rMc, min_depression, p_key) &&
+    if (key_ray && view_ray && floorPoint(*key_ray, key_rMc, min_depression, p_key) &&
         floorPoint(*view_ray, rig.rMc, min_depression, p_view)) {
       shifts.push_back((p_view - p_key).norm());
       key_rays.push_back(*key_ray);
@@ -58,7 +65,7 @@ FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Poi
   r.found = static_cast<int>(shifts.size());
   if (shifts.empty()) return r;
   registration.min_depression = min_depression;
-  r.motion = estimateFloorMotion(key_rays, view_rays, rig.rMc, registration);
+  r.motion = estimateFloorMotion(key_rays, view_rays, key_rMc, rig.rMc, registration);
   if (r.motion.num_inliers >= 2) {
     const double c = std::cos(r.motion.state.theta), s = std::sin(r.motion.state.theta);
     const Eigen::Vector2d t(r.motion.state.s, r.motion.state.y);
@@ -99,7 +106,17 @@ void GoalAcceptanceOptions::validate() const {
 
 GoalAcceptance::GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options,
                                double floor_min_depression, const FloorMotionOptions& registration)
-    : rig_(rig), options_(options), floor_min_depression_(floor_min_depression), registration_(registration) {
+    : GoalAcceptance(rig, options, floor_min_depression, registration, rig.rMc) {}
+
+GoalAcceptance::GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options,
+                               double floor_min_depression, const FloorMotionOptions& registration,
+                               const vpHomogeneousMatrix& key_rMc)
+    : rig_(rig),
+      key_rig_(rig),
+      options_(options),
+      floor_min_depression_(floor_min_depression),
+      registration_(registration) {
+  key_rig_.rMc = key_rMc;
   options_.validate();
 }
 
@@ -110,7 +127,7 @@ void GoalAcceptance::setGoal(const KeyImage* goal, const std::vector<bool>& floo
   if (!goal || !options_.enabled || options_.max_floor_shift <= 0) return;
   goal_floor_px_ = floor_mask.size() == goal->features.keypoints.size()
                        ? floorFeaturePoints(*goal, floor_mask)
-                       : floorFeaturePoints(*goal, rig_, floor_min_depression_);
+                       : floorFeaturePoints(*goal, key_rig_, floor_min_depression_);
 }
 
 void GoalAcceptance::observe(const Correspondences& pairs, const cv::Mat& view) {
@@ -118,7 +135,7 @@ void GoalAcceptance::observe(const Correspondences& pairs, const cv::Mat& view) 
   std::vector<double> shifts;
   Eigen::Vector2d p;
   for (std::size_t i = 0; i < pairs.size(); ++i)
-    if (!floorPoint(pairs.key_rays[i], rig_.rMc, floor_min_depression_, p))
+    if (!floorPoint(pairs.key_rays[i], key_rig_.rMc, floor_min_depression_, p))
       shifts.push_back(std::hypot(pairs.cur_px[i].x - pairs.key_px[i].x, pairs.cur_px[i].y - pairs.key_px[i].y));
   off_floor_pairs_ = static_cast<int>(shifts.size());
   off_floor_shift_ = 0.0;
@@ -188,8 +205,8 @@ CheckOutcome GoalAcceptance::floorCheck(GoalVerdict& verdict) {
   if (!goal_ || view_.empty()) return defer("no view");
   if (n < options_.min_floor_patches)
     return defer("the goal key image has " + std::to_string(n) + " floor features (fewer than " + min_patches + ")");
-  const FloorShift shift = floorShiftFromKey(goal_->image, goal_floor_px_, view_, rig_, floor_min_depression_,
-                                             options_.patches, registration_);
+  const FloorShift shift = floorShiftFromKey(goal_->image, goal_floor_px_, view_, rig_, key_rig_.rMc,
+                                             floor_min_depression_, options_.patches, registration_);
   floor_found_ = shift.found;
   floor_shift_ = shift.median_m;
   const std::string found = std::to_string(shift.found) + " of " + std::to_string(n) + " floor patches found";

@@ -47,12 +47,12 @@ void KeyStateEstimatorOptions::validate() const {
 bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state) const {
   // Camera centres in the key robot frame: the key's at r_tc, the current one at
   // P + Rz(theta) r_tc for a robot at P = (s, y).
-  const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]);
+  const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]), k_tc(key_rMc_[0][3], key_rMc_[1][3]);
   auto rot = [](double a, const Eigen::Vector2d& v) {
     return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
   };
   const Eigen::Vector2d P0(state.s, state.y);
-  const Eigen::Vector2d p0 = P0 + rot(state.theta, r_tc) - r_tc;
+  const Eigen::Vector2d p0 = P0 + rot(state.theta, r_tc) - k_tc;
   const double baseline = p0.norm();
   if (!(baseline >= options_.epipolar_min_baseline) || baseline <= 0) return false;
   std::vector<Eigen::Vector3d> key_level, cur_level;
@@ -68,7 +68,7 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
       std::abs(wrapAngle(r.phi - phi0)) > options_.epipolar_max_direction_change)
     return false;
   const Eigen::Vector2d p1 = baseline * Eigen::Vector2d(std::cos(r.phi), std::sin(r.phi));
-  const Eigen::Vector2d P1 = r_tc + p1 - rot(r.theta, r_tc);
+  const Eigen::Vector2d P1 = k_tc + p1 - rot(r.theta, r_tc);
   state.s = P1.x();
   state.y = P1.y();
   state.theta = r.theta;
@@ -76,9 +76,18 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
 }
 
 KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options)
-    : rig_(rig), options_(options) {
+    : rig_(rig), key_rMc_(rig.rMc), options_(options) {
   options_.validate();
   rRc_ = rotationOf(rig_.rMc);
+}
+
+KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options,
+                                     const vpHomogeneousMatrix& key_rMc)
+    : KeyStateEstimator(rig, options) {
+  if ((rotationOf(key_rMc) - rRc_).norm() > 1e-9)
+    throw InputError("", "key_rMc", "the key camera must have the current camera's orientation on the robot");
+  key_rMc_ = key_rMc;
+  two_rigs_ = true;
 }
 
 KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, double dk, bool dk_estimated,
@@ -88,7 +97,10 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
   if (static_cast<int>(pairs.size()) < options_.min_inliers) return out;
   RayHomographyOptions hopt = options_.homography;
   hopt.seed = options_.homography.seed + seed_offset;
-  const double camera_height = rig_.rMc[2][3];
+  // The floor's distance to the key camera (the plane distance of the floor),
+  // and whether both cameras are above the floor.
+  const double camera_height = key_rMc_[2][3];
+  const bool above_floor = camera_height > 0.05 && rig_.rMc[2][3] > 0.05;
 
   auto medianBearing = [&](const std::vector<std::size_t>& in_idx) {
     std::vector<double> bearings;
@@ -107,13 +119,13 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
                       std::abs(st.y - prior->y) <= options_.floor_max_prior_gap &&
                       std::abs(wrapAngle(st.theta - prior->theta)) <= options_.floor_max_prior_gap);
   };
-  if (options_.prefer_floor_plane && options_.floor_motion && camera_height > 0.05) {
+  if (options_.prefer_floor_plane && options_.floor_motion && above_floor) {
     // The floor's points registered directly: metric, and no lateral/rotation
     // confusion (they lie at every depth).
     FloorMotionOptions fo = options_.floor;
     fo.min_depression = options_.floor_min_depression;
     fo.seed = options_.floor.seed + seed_offset;
-    const FloorMotionResult fm = estimateFloorMotion(pairs.key_rays, pairs.cur_rays, rig_.rMc, fo);
+    const FloorMotionResult fm = estimateFloorMotion(pairs.key_rays, pairs.cur_rays, key_rMc_, rig_.rMc, fo);
     if (fm.ok && nearPrior(fm.state)) {
       out.ok = true;
       out.state = fm.state;
@@ -129,7 +141,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
   // Candidate subsets: the floor first (when asked), then every correspondence.
   std::vector<std::vector<std::size_t>> subsets;
   std::vector<bool> floor_subset;
-  if (options_.prefer_floor_plane && camera_height > 0.05) {
+  if (options_.prefer_floor_plane && above_floor) {
     std::vector<std::size_t> floor;
     const double sin_dep = std::sin(options_.floor_min_depression);
     for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -174,6 +186,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     }
     PlanarStateOptions sopt;
     sopt.rMc = rig_.rMc;
+    if (two_rigs_) sopt.key_rMc = key_rMc_;
     sopt.refine_planar = options_.refine_planar;
     sopt.dk = dk_estimated && dk > 0 ? dk : options_.nominal_dk;
     // On the floor subset, prefer the decomposition whose normal is the floor's.
@@ -221,7 +234,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     const Eigen::Vector3d n_r = rRc_ * est.solution.nk;
     const bool is_floor = -n_r.z() > std::cos(options_.floor_max_tilt);
     if (floor_attempt && !is_floor) continue;
-    if (is_floor && camera_height > 0.05) {
+    if (is_floor && above_floor) {
       // The floor's normal and distance are known from rMc: refine the planar
       // motion (yaw, x, y) with them fixed.
       sopt.dk = camera_height;
@@ -245,7 +258,10 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     out = KeyStateEstimate{};
     out.ok = true;
     out.state = est.state;
-    if (options_.refine_epipolar && !is_floor) out.epipolar_refined = refineEpipolar(pairs, out.state);
+    // The planar epipolar refinement's baseline is horizontal: not with two
+    // centres at different heights.
+    const bool level = std::abs(key_rMc_[2][3] - rig_.rMc[2][3]) < 1e-9;
+    if (options_.refine_epipolar && !is_floor && level) out.epipolar_refined = refineEpipolar(pairs, out.state);
     out.inliers = H.num_inliers;
     out.floor_plane = is_floor;
     out.key_plane = used_key_plane;

@@ -25,6 +25,13 @@ std::unique_ptr<SteeringLaw> makeRouteLaw(const NavigatorOptions& o) {
 
 // The turn onto the start key image's heading: the goal's in-place turn law,
 // ending at the start heading's tolerance.
+/// The key images' camera: the robot's, at NavigatorOptions::key_rMc when given.
+CameraRig keyRigOf(const CameraRig& rig, const NavigatorOptions& o) {
+  CameraRig k = rig;
+  if (o.key_rMc) k.rMc = *o.key_rMc;
+  return k;
+}
+
 InPlaceTurnOptions startTurnOptions(const NavigatorOptions& o) {
   InPlaceTurnOptions t = o.align;
   t.tolerance = std::min(o.start_heading.turn_tolerance, 0.49);
@@ -55,12 +62,14 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
                       std::unique_ptr<CorrespondenceSource> s)
     : memory(m),
       rig(r),
+      key_rig(keyRigOf(r, o)),
       options(o),
-      estimator(r, o.estimatorOptions()),
+      estimator(o.key_rMc ? KeyStateEstimator(r, o.estimatorOptions(), *o.key_rMc)
+                          : KeyStateEstimator(r, o.estimatorOptions())),
       follower(m, o.route),
       gate(o.gates),
       reckoning(o.dead_reckoning),
-      goal_check(r, o.goal, o.estimator.floor_min_depression, o.estimator.floor),
+      goal_check(r, o.goal, o.estimator.floor_min_depression, o.estimator.floor, key_rig.rMc),
       blocked(o.blocked),
       law(makeRouteLaw(o)),
       retreat(withConvergence(o.control, o.goal.retreat_convergence_distance), o.goal.retreat_distance),

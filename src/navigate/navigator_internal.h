@@ -114,6 +114,7 @@ struct Navigator::Impl {
   // --- parts ---
   const VisualMemory& memory;
   CameraRig rig;
+  CameraRig key_rig;  // the key images' camera: rig, at options.key_rMc when given
   NavigatorOptions options;
   std::unique_ptr<CorrespondenceSource> source;
   std::unique_ptr<Localizer> localizer;

@@ -29,7 +29,7 @@ void Navigator::Impl::setTarget(int position) {
   // homography for the predicted motion puts them (descriptors rarely match the
   // floor seen at a grazing angle).
   const bool guide = floor_on_goal && options.tracker == TrackerKind::kFeatures;
-  floor_mask = guide ? floorFeatureMask(key, rig, options.estimator.floor_min_depression)
+  floor_mask = guide ? floorFeatureMask(key, key_rig, options.estimator.floor_min_depression)
                      : std::vector<bool>(key.features.keypoints.size(), false);
   guide_floor = std::find(floor_mask.begin(), floor_mask.end(), true) != floor_mask.end();
   goal_check.setGoal(final_target ? &key : nullptr, guide ? floor_mask : std::vector<bool>{});
@@ -113,7 +113,7 @@ void Navigator::Impl::guideOnFloor() {
   rkMrc.buildFrom(vpTranslationVector(p.s, p.y, 0.0), vpRotationMatrix(vpRxyzVector(0.0, 0.0, p.theta)));
   const vpRotationMatrix R = rig.rMc.getRotationMatrix();
   const Eigen::Vector3d n_k(-R[2][0], -R[2][1], -R[2][2]);  // the floor's normal (down) in the key camera frame
-  source->guide(homographyFromMotion(rkMrc, rig.rMc, n_k, rig.rMc[2][3]), floor_mask);
+  source->guide(homographyFromMotion(rkMrc, rig.rMc, n_k, key_rig.rMc[2][3], key_rig.rMc), floor_mask);
 }
 
 }  // namespace vmnav

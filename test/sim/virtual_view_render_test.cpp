@@ -18,6 +18,8 @@
 
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/camera/virtual_view.h"
+#include "vmnav/core/error.h"
+#include "vmnav/memory/virtual_memory.h"
 #include "vmnav/sim/renderer.h"
 #include "vmnav/sim/pose2d.h"
 #include "vmnav/sim/world.h"
@@ -151,6 +153,71 @@ TEST_F(VirtualViewRender, VirtualViewsGiveMoreRightCorrespondencesThanDirectMatc
   EXPECT_GT(p2c_virtual.right, 2 * p2c_direct.right);
   EXPECT_GE(c2p_virtual.right, 20);
   EXPECT_GE(p2c_virtual.right, 20);
+}
+
+/// A memory of two catadioptric key images on one path, with a plane normal and
+/// a junction-free graph, seen through the perspective camera.
+TEST_F(VirtualViewRender, AMemorySeenThroughAnotherCamera) {
+  VisualMemory m(cata);
+  std::vector<KeyImage> keys(2);
+  Pose2D p = world.spawn;
+  for (int i = 0; i < 2; ++i) {
+    keys[i].image = renderView(world, cata, toHomogeneous(p) * cata.rMc);
+    keys[i].features = detectFeatures(keys[i].image, cata.camera.fieldOfViewMask());
+    keys[i].dk = 2.5 + i;
+    keys[i].dk_estimated = true;
+    keys[i].nk = Eigen::Vector3d(0.0, 0.6, 0.8);
+    if (i > 0) keys[i].odo_from_previous = {0.4, 0.0, 0.0};
+    p.x += 0.4 * std::cos(p.yaw);
+    p.y += 0.4 * std::sin(p.yaw);
+  }
+  m.addPath("P0", keys);
+  const CameraRig robot = loadCameraRig("perspective");
+  ASSERT_TRUE(needsVirtualViews(m, robot));
+  EXPECT_FALSE(needsVirtualViews(m, cata));
+  const VirtualMemory v = viewThrough(m, robot);
+  ASSERT_EQ(v.memory.size(), 2u);
+  EXPECT_EQ(v.memory.rig.camera.parameters(), robot.camera.parameters());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(v.key_rMc[i][3], cata.rMc[i][3]);  // the key camera's centre
+    for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(v.key_rMc[i][j], robot.rMc[i][j]);  // the robot camera's orientation
+  }
+  EXPECT_NEAR(v.centre_offset, std::hypot(0.10, 0.15), 1e-12);
+  EXPECT_GT(v.overlap, 0.97);
+  const VirtualView view = VirtualView::betweenRigs(cata, CameraRig{"", robot.camera, v.key_rMc, ""});
+  for (int id : v.memory.path(0).key_ids) {
+    const KeyImage& k = v.memory.keyImage(id);
+    const KeyImage& o = m.keyImage(id);
+    EXPECT_EQ(k.image.cols, robot.camera.width());
+    EXPECT_EQ(k.image.rows, robot.camera.height());
+    EXPECT_GT(k.features.keypoints.size(), 100u);
+    EXPECT_DOUBLE_EQ(k.dk, o.dk);  // the centre does not move: the plane distance stays
+    EXPECT_LT((k.nk - view.tRs() * o.nk).norm(), 1e-12);
+    EXPECT_EQ(k.odo_from_previous, o.odo_from_previous);
+    EXPECT_FALSE(k.global_descriptor.empty());
+  }
+  // The perspective robot at the first key pose, its camera at the key
+  // camera's centre, sees what the virtual key image shows.
+  CameraRig at_centre = robot;
+  at_centre.rMc = v.key_rMc;
+  const cv::Mat seen = renderView(world, at_centre, toHomogeneous(world.spawn) * at_centre.rMc);
+  const KeyImage& first = v.memory.keyImage(v.memory.path(0).key_ids[0]);
+  cv::Mat a, b;
+  cv::GaussianBlur(first.image, a, cv::Size(0, 0), 0.5 / v.scale);
+  cv::GaussianBlur(seen, b, cv::Size(0, 0), 0.5 / v.scale);
+  EXPECT_GT(ncc(a, b, view.validMask()), 0.8);
+  // Bad inputs: no camera, a key image without pixels.
+  EXPECT_THROW(viewThrough(VisualMemory(), robot), InputError);
+  VisualMemory graph_only(cata);
+  keys[0].image = cv::Mat();
+  keys[1].image = cv::Mat();
+  graph_only.addPath("P0", keys);
+  try {
+    viewThrough(graph_only, robot);
+    ADD_FAILURE() << "a memory without images was seen through another camera";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("image"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

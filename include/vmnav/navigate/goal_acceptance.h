@@ -73,6 +73,13 @@ std::vector<cv::Point2f> floorFeaturePoints(const KeyImage& key, const CameraRig
 FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
                              const cv::Mat& view, const CameraRig& rig, double min_depression,
                              const PatchSearchOptions& search = {}, FloorMotionOptions registration = {});
+/// The same when another camera took the key image (mixed cameras, docs/design.md
+/// §2.11): the key rays meet the floor from `key_rMc` (the key camera in the key
+/// robot frame), the view's from `rig.rMc`; both lifted with `rig.camera`.
+FloorShift floorShiftFromKey(const cv::Mat& key_image, const std::vector<cv::Point2f>& key_floor_px,
+                             const cv::Mat& view, const CameraRig& rig, const vpHomogeneousMatrix& key_rMc,
+                             double min_depression, const PatchSearchOptions& search,
+                             FloorMotionOptions registration);
 
 /// Options of GoalAcceptance.
 struct GoalAcceptanceOptions {
@@ -151,6 +158,10 @@ class GoalAcceptance {
   /// registration of the failed floor check. Validates `options` (InputError).
   GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options, double floor_min_depression,
                  const FloorMotionOptions& registration);
+  /// The same when the key images were taken by a camera of `rig`'s model at
+  /// `key_rMc` in the key robot frame (mixed cameras, docs/design.md §2.11).
+  GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions& options, double floor_min_depression,
+                 const FloorMotionOptions& registration, const vpHomogeneousMatrix& key_rMc);
   /// The goal key image (null: the target is not the goal; nothing is checked).
   /// Finds its floor features when the floor check is on, from `floor_mask`
   /// (floorFeatureMask() of `goal` for this rig) when the caller has it, else
@@ -179,6 +190,7 @@ class GoalAcceptance {
   /// and disagrees; the reason in `verdict.deferred` when it cannot measure.
   CheckOutcome floorCheck(GoalVerdict& verdict);
   CameraRig rig_;
+  CameraRig key_rig_;  // rig_ with the key camera's rMc
   GoalAcceptanceOptions options_;
   double floor_min_depression_;
   FloorMotionOptions registration_;

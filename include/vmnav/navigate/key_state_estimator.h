@@ -97,8 +97,15 @@ struct KeyStateEstimate {
 /// for the continuity of the decomposition (reset() when the key image changes).
 class KeyStateEstimator {
  public:
-  /// Estimates for images of `rig`.
+  /// Estimates for images of `rig`, the key images taken by the same rig.
   KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options = {});
+  /// Estimates for images of `rig`, the key images taken by a camera with the
+  /// same model and orientation at `key_rMc` in the key robot frame (mixed
+  /// cameras, docs/design.md §2.11: virtual key views, memory/virtual_memory.h).
+  /// The planar epipolar refinement is not used when the two centres differ in
+  /// height (its baseline is horizontal). Throws InputError when `key_rMc` is
+  /// turned from `rig.rMc`.
+  KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options, const vpHomogeneousMatrix& key_rMc);
   /// `dk`, `dk_estimated`: the key image's taught plane distance; `seed_offset`
   /// varies the RANSAC seed deterministically (e.g. the frame index).
   /// `prior`, when given, is the state predicted otherwise (e.g. from the previous
@@ -125,6 +132,8 @@ class KeyStateEstimator {
 
  private:
   CameraRig rig_;
+  vpHomogeneousMatrix key_rMc_;  // the key camera in the key robot frame (rig_.rMc with one rig)
+  bool two_rigs_ = false;
   KeyStateEstimatorOptions options_;
   Eigen::Matrix3d rRc_;
   Eigen::Vector3d previous_normal_ = Eigen::Vector3d::Zero();

@@ -4,6 +4,7 @@
 /// its parts, nested, and the two presets, the paper's method and vmnav's.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -154,6 +155,11 @@ struct NavigatorOptions {
   double relocalize_timeout = 8.0; ///< relocalization attempts this long before giving up (s)
   int max_relocalizations = 20;    ///< give up after this many stop/relocalize cycles
   double mission_timeout = 600.0;  ///< stop with "timeout" after this mission time (s)
+  /// The key images' camera in the key robot frame when another camera took
+  /// them (mixed cameras, docs/design.md §2.11: the memory seen through the
+  /// robot's camera, memory/virtual_memory.h, whose rig it is); it must have the
+  /// robot camera's orientation. Empty: the robot's own rMc (one camera).
+  std::optional<vpHomogeneousMatrix> key_rMc;
 
   /// The estimator's options as the navigator runs it (seed from `seed`).
   KeyStateEstimatorOptions estimatorOptions() const;

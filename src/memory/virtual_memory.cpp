@@ -1,0 +1,95 @@
+#include "vmnav/memory/virtual_memory.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/option_errors_internal.h"
+#include "vmnav/camera/virtual_view.h"
+#include "vmnav/core/error.h"
+#include "vmnav/memory/global_descriptor.h"
+
+namespace vmnav {
+
+namespace {
+
+Eigen::Matrix3d rotationOf(const vpHomogeneousMatrix& M) {
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = M[i][j];
+  return R;
+}
+
+// Focal lengths further apart than this are two cameras, not two calibrations
+// of one (relative).
+constexpr double kSameFocal = 0.10;
+
+}  // namespace
+
+void VirtualMemoryOptions::validate() const {
+  internal::OptionErrors e("virtual memory options");
+  e.require(border >= 0, "border", border, ">= 0 px");
+  e.nested("detector", detector);
+  e.throwIfAny();
+}
+
+bool needsVirtualViews(const VisualMemory& memory, const CameraRig& robot_rig) {
+  const CentralCameraParameters& a = memory.rig.camera.parameters();
+  const CentralCameraParameters& b = robot_rig.camera.parameters();
+  if (a.width != b.width || a.height != b.height || a.xi != b.xi) return true;
+  if (std::abs(b.gx / a.gx - 1.0) > kSameFocal || std::abs(b.gy / a.gy - 1.0) > kSameFocal) return true;
+  return (rotationOf(memory.rig.rMc) - rotationOf(robot_rig.rMc)).norm() > 1e-6;
+}
+
+VirtualMemory viewThrough(const VisualMemory& memory, const CameraRig& robot_rig,
+                          const VirtualMemoryOptions& options) {
+  options.validate();
+  if (memory.rig.camera.width() <= 0)
+    throw InputError("", "camera", "the memory has no valid camera: it cannot be seen through another");
+  // The virtual key camera: the robot camera's model and orientation, the key
+  // camera's centre.
+  CameraRig key_rig = robot_rig;
+  for (int i = 0; i < 3; ++i) key_rig.rMc[i][3] = memory.rig.rMc[i][3];
+  key_rig.name = memory.rig.name + " seen as " + robot_rig.name;
+  const VirtualView view = VirtualView::betweenRigs(memory.rig, key_rig);
+  if (view.overlap() <= 0.0)
+    throw InputError("", "camera",
+                     "the memory's camera (" + memory.rig.name + ") and the robot's (" + robot_rig.name +
+                         ") share no view");
+  VirtualMemory out;
+  out.key_rMc = key_rig.rMc;
+  out.overlap = view.overlap();
+  out.scale = view.scale();
+  const Eigen::Vector3d c_mem(memory.rig.rMc[0][3], memory.rig.rMc[1][3], memory.rig.rMc[2][3]);
+  const Eigen::Vector3d c_rob(robot_rig.rMc[0][3], robot_rig.rMc[1][3], robot_rig.rMc[2][3]);
+  out.centre_offset = (c_mem - c_rob).norm();
+  cv::Mat mask;
+  cv::erode(view.validMask() & key_rig.camera.fieldOfViewMask(), mask, cv::Mat(), cv::Point(-1, -1),
+            options.border);
+  out.memory = VisualMemory(key_rig);
+  out.memory.descriptor_options = memory.descriptor_options;
+  long features = 0;
+  for (const VisualPath& path : memory.paths()) {
+    std::vector<KeyImage> keys;
+    keys.reserve(path.key_ids.size());
+    for (int id : path.key_ids) {
+      const KeyImage& k = memory.keyImage(id);
+      if (k.image.empty())
+        throw InputError("", "key_images[id=" + std::to_string(id) + "].image",
+                         "is empty: a memory without images cannot be seen through another camera");
+      KeyImage v = k;
+      v.image = view.warp(k.image);
+      v.features = detectFeatures(v.image, mask, options.detector);
+      v.global_descriptor = computeGlobalDescriptor(v.image, key_rig.camera, memory.descriptor_options);
+      if (!k.nk.isZero()) v.nk = view.tRs() * k.nk;  // the plane's normal in the turned key camera frame
+      features += static_cast<long>(v.features.keypoints.size());
+      keys.push_back(std::move(v));
+    }
+    out.memory.restorePath(path.id, path.name, std::move(keys));
+  }
+  for (const Junction& j : memory.junctions()) out.memory.addJunction(j);
+  out.mean_features = memory.size() > 0 ? static_cast<double>(features) / memory.size() : 0.0;
+  return out;
+}
+
+}  // namespace vmnav
