@@ -176,7 +176,16 @@ GoalVerdict GoalAcceptance::check(const PlanarState& state) {
   }
   v.within = std::abs(state.s) <= options_.longitudinal_tolerance && std::abs(state.y) <= options_.lateral_tolerance;
   if (options_.max_image_shift > 0) {
-    if (off_floor_pairs_ < 8) {
+    const Eigen::Vector3d centres(key_rig_.rMc[0][3] - rig_.rMc[0][3], key_rig_.rMc[1][3] - rig_.rMc[1][3],
+                                  key_rig_.rMc[2][3] - rig_.rMc[2][3]);
+    if (centres.norm() > 1e-9) {
+      // Another camera centre took the key image (mixed cameras, docs/design.md
+      // §2.11): on the goal its pixels and the view's differ by the parallax of
+      // the two centres, not by zero; the check cannot measure: defer.
+      v.image = CheckOutcome::kDeferred;
+      v.deferred = "image check: the key image was taken from another camera centre (" +
+                   formatValue(centres.norm()) + " m away)";
+    } else if (off_floor_pairs_ < 8) {
       // Too few pairs off the floor to judge (docs/design.md §2.10.6): defer.
       v.image = CheckOutcome::kDeferred;
       v.deferred = "image check: " + std::to_string(off_floor_pairs_) + " pairs off the floor (fewer than 8)";
