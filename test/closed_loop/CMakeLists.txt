@@ -47,6 +47,8 @@ set(cl_cases
   "paper_method_perspective:ClosedLoop.PaperMethodPerspective:teach_perspective"
   "paper_method_catadioptric:ClosedLoop.PaperMethodCatadioptric:teach_catadioptric"
   "pattern_taught_memory:ClosedLoop.PatternTaughtMemory:teach_pattern"
+  "mixed_cameras_same_centre:ClosedLoop.MixedCamerasSameCentre:teach_catadioptric"
+  "mixed_cameras_lower_camera:ClosedLoop.MixedCamerasLowerCamera:teach_catadioptric"
   "bad_inputs:ClosedLoop.BadInputs:teach_perspective")
 foreach(c ${cl_cases})
   string(REPLACE ":" ";" parts ${c})

@@ -124,6 +124,43 @@ TEST(ClosedLoop, CatadioptricCalibrationError) {
 // One camera period of command latency (the next frame simulated while the
 // navigator works, as a robot that sends its command after processing the
 // image): the same bounds as without.
+/// The perspective preset moved to `centre` on the robot (m), its orientation kept.
+std::string perspectiveAt(const std::vector<double>& centre, const std::string& path) {
+  vmnav::CameraRig rig = vmnav::loadCameraRig(std::string(VMNAV_TEST_SHARE_DIR) + "/cameras/perspective.yaml");
+  for (int i = 0; i < 3; ++i) rig.rMc[i][3] = centre[i];
+  rig.name = "perspective_moved";
+  vmnav::saveCameraRig(rig, path);
+  return path;
+}
+
+// Mixed cameras (docs/design.md §2.11): the catadioptric memory repeated by a
+// perspective robot whose camera is at the mirror's centre; the default mission.
+TEST(ClosedLoop, MixedCamerasSameCentre) {
+  const std::string cam = perspectiveAt({0.0, 0.0, 0.45}, kWork + "/perspective_at_mirror.yaml");
+  RunResult r = navigate("--memory " + quote(memory("catadioptric")) + " --camera " + quote(cam),
+                         kWork + "/run_mixed_same_centre");
+  printFigures("catadioptric memory, perspective robot at the mirror's centre", r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  checkMission(r.summary, 0.03, 1.5, 0.10);
+}
+
+// The same memory repeated by the shipped perspective camera, 0.15 m lower and
+// 0.10 m ahead of the mirror: the key rig (NavigatorOptions::key_rMc) carries
+// the offset. To the end of the first path (the default goal, after the second
+// path's turn, is not reached yet: README, "Mixed cameras").
+TEST(ClosedLoop, MixedCamerasLowerCamera) {
+  RunResult r = navigate("--memory " + quote(memory("catadioptric")) + " --camera perspective --goal P0:-1",
+                         kWork + "/run_mixed_lower");
+  printFigures("catadioptric memory, perspective robot 0.15 m lower, goal P0:-1", r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  ASSERT_FALSE(r.summary.is_null());
+  EXPECT_TRUE(r.summary.value("success", false)) << r.summary.value("stop_reason", std::string());
+  EXPECT_GE(r.summary.value("distance_m", 0.0), 10.0);
+  EXPECT_LE(r.summary.value("final_position_error_m", 1e9), 0.03);
+  EXPECT_LE(r.summary.value("final_heading_error_deg", 1e9), 1.5);
+  EXPECT_LE(r.summary.value("max_lateral_error_m", 1e9), 0.10);
+}
+
 TEST(ClosedLoop, CommandLatency) {
   RunResult r = navigate("--memory " + quote(memory("perspective")) + " --pipelined",
                          kWork + "/run_perspective_latency");
