@@ -92,19 +92,21 @@ int run(int argc, char** argv) {
                                        a.bag.bags.front() + " " + a.bag.camera_info_topic);
 #endif
   NavigatorOptions nopt = a.method.options();
-  if (!a.camera.empty() && needsVirtualViews(memory, nav_rig)) {
-    // Another camera than the memory's (docs/design.md §2.11): the key images
-    // are seen through it, from their own centre.
-    const std::string taught = memory.rig.name.empty() ? std::string("unnamed") : memory.rig.name;
-    VirtualMemory seen = viewThrough(memory, nav_rig);
-    std::cout << "mixed cameras: memory taught with '" << taught << "', robot camera '" << nav_rig.name
-              << "': key images seen through it (" << std::lround(100 * seen.overlap) << " % of its view covered, "
-              << formatValue(seen.scale) << " memory px per px, centres " << formatValue(seen.centre_offset)
-              << " m apart, " << std::lround(seen.mean_features) << " features per key image)\n";
-    memory = std::move(seen.memory);
-    nopt.key_rMc = seen.key_rMc;
+  // Another camera than the memory's (docs/design.md §2.11): the key images
+  // seen through it, or its frames seen through the memory's camera.
+  MixedCameraPlan plan;
+  if (!a.camera.empty()) plan = planMixedCameras(memory, nav_rig);
+  if (plan.mode != MixedCameraMode::kNone) {
+    std::cout << plan.describe() << " (memory '" << memory.rig.name << "', robot '" << nav_rig.name << "')\n";
+    if (plan.current_view && replay)
+      throw InputError(a.camera, "", "a replay with another camera than the memory's, seen through the memory's "
+                                     "camera, is not supported yet");
+    if (plan.key_views) memory = std::move(plan.key_views->memory);
+    nopt.key_rMc = plan.key_rMc;
   }
-  if (nav_rig.camera.width() != memory.rig.camera.width() || nav_rig.camera.height() != memory.rig.camera.height())
+  const CameraRig& checked_rig = plan.mode == MixedCameraMode::kNone ? nav_rig : plan.navigator_rig;
+  if (checked_rig.camera.width() != memory.rig.camera.width() ||
+      checked_rig.camera.height() != memory.rig.camera.height())
     throw InputError(a.camera, "", "camera image size differs from the memory's key images");
   nopt.tracker = parseTrackerKind(a.tracker);
   nopt.controller = parseControllerKind(a.controller);
@@ -119,7 +121,7 @@ int run(int argc, char** argv) {
   if (!a.images.empty())
     return replayImages(a, memory, nav_rig, nopt,
                         !a.goal.empty() ? resolveGoal(memory, a.goal) : defaultReplayGoal(memory, a.images));
-  return sim->navigate(a, memory, nav_rig, nopt);
+  return sim->navigate(a, memory, nav_rig, nopt, plan);
 }
 
 }  // namespace

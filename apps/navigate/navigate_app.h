@@ -14,6 +14,7 @@
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/core/output_dir.h"
 #include "vmnav/memory/visual_memory.h"
+#include "vmnav/memory/virtual_memory.h"
 #include "vmnav/navigate/navigator.h"
 #include "vmnav/robot/drive.h"
 
@@ -70,7 +71,11 @@ struct SimulatorCommands {
   /// throwing InputError as the simulator would.
   void (*checkOptions)(const Args& a);
   /// Runs the mission in the simulator (world, start, goal from `a`); returns the exit code.
-  int (*navigate)(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt);
+  /// `nav_rig`: the robot's camera as calibrated; `plan`: how it navigates on
+  /// `memory` when it is another camera than the memory's (the simulated robot
+  /// then carries `nav_rig`).
+  int (*navigate)(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig, const NavigatorOptions& nopt,
+                  const MixedCameraPlan& plan);
   /// The evaluation's outputs of a replay (log.csv, summary.json of
   /// MissionSummary), writing into `out`.
   std::unique_ptr<ReplayOutputs> (*replayOutputs)(const VisualMemory& memory, OutputDir& out);

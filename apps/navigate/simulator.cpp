@@ -77,7 +77,7 @@ std::unique_ptr<ReplayOutputs> replayOutputs(const VisualMemory& memory, OutputD
 void checkOptions(const Args& a) { (void)parseSensorModel(a.sensor, "--sensor"); }
 
 int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraRig& nav_rig,
-                        const NavigatorOptions& nopt) {
+                        const NavigatorOptions& nopt, const MixedCameraPlan& plan) {
   const SensorModel sensor = parseSensorModel(a.sensor, "--sensor");
   // Checked before the goal, so that a bad world file is reported as such.
   const World world = app::loadWorldOption(a.world);
@@ -101,9 +101,11 @@ int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraR
   cfg.memory = &memory;
   cfg.truth = truth ? &*truth : nullptr;
   // The simulated robot carries the memory's camera, or, with mixed cameras
-  // (the key images seen through another, NavigatorOptions::key_rMc), that one.
-  cfg.sim_rig = nopt.key_rMc ? nav_rig : memory.rig;
-  cfg.nav_rig = nav_rig;
+  // (docs/design.md §2.11), the one given; the navigator gets the plan's.
+  const bool mixed = plan.mode != MixedCameraMode::kNone;
+  cfg.sim_rig = mixed ? nav_rig : memory.rig;
+  cfg.nav_rig = mixed ? plan.navigator_rig : nav_rig;
+  cfg.current_view = plan.current_view;
   cfg.start = start;
   cfg.goal_key = goal;
   cfg.navigator = nopt;

@@ -10,6 +10,7 @@
 
 #include "vmnav/core/error.h"
 #include "vmnav/eval/mission_log.h"
+#include "vmnav/robot/virtual_view_source.h"
 #include "vmnav/eval/mission_video.h"
 #include "vmnav/eval/plots.h"
 #include "vmnav/navigate/mission_loop.h"
@@ -41,7 +42,10 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
     seq_source.emplace(sim);
     seq_drive.emplace(sim);
   }
-  ImageSource& source = stream ? static_cast<ImageSource&>(*stream) : *seq_source;
+  ImageSource& rendered = stream ? static_cast<ImageSource&>(*stream) : *seq_source;
+  std::optional<VirtualViewSource> seen;
+  if (cfg.current_view) seen.emplace(rendered, *cfg.current_view);
+  ImageSource& source = seen ? static_cast<ImageSource&>(*seen) : rendered;
   Drive& drive = stream ? static_cast<Drive&>(*stream) : *seq_drive;
   // The simulator's state at the frame being evaluated.
   auto currentState = [&]() { return stream ? stream->state() : frameState(sim); };

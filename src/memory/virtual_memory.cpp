@@ -1,6 +1,7 @@
 #include "vmnav/memory/virtual_memory.h"
 
 #include <cmath>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -90,6 +91,54 @@ VirtualMemory viewThrough(const VisualMemory& memory, const CameraRig& robot_rig
   for (const Junction& j : memory.junctions()) out.memory.addJunction(j);
   out.mean_features = memory.size() > 0 ? static_cast<double>(features) / memory.size() : 0.0;
   return out;
+}
+
+std::string toString(MixedCameraMode mode) {
+  switch (mode) {
+    case MixedCameraMode::kNone: return "none";
+    case MixedCameraMode::kKeyViews: return "key views";
+    case MixedCameraMode::kCurrentViews: return "current views";
+  }
+  return "none";
+}
+
+std::string MixedCameraPlan::describe() const {
+  std::string s = "mixed cameras: " + toString(mode);
+  if (mode == MixedCameraMode::kKeyViews) s += " (the key images seen through the robot's camera)";
+  if (mode == MixedCameraMode::kCurrentViews) s += " (the robot's frames seen through the memory's camera)";
+  s += ", " + std::to_string(static_cast<int>(std::lround(100.0 * overlap))) + " % of the view covered, centres " +
+       formatValue(centre_offset) + " m apart";
+  if (key_views) s += ", " + std::to_string(static_cast<long>(std::lround(key_views->mean_features))) +
+                      " features per key image";
+  return s;
+}
+
+MixedCameraPlan planMixedCameras(const VisualMemory& memory, const CameraRig& robot_rig, double min_overlap,
+                                 const VirtualMemoryOptions& options) {
+  MixedCameraPlan plan;
+  plan.navigator_rig = robot_rig;
+  if (!needsVirtualViews(memory, robot_rig)) return plan;
+  const Eigen::Vector3d c_mem(memory.rig.rMc[0][3], memory.rig.rMc[1][3], memory.rig.rMc[2][3]);
+  const Eigen::Vector3d c_rob(robot_rig.rMc[0][3], robot_rig.rMc[1][3], robot_rig.rMc[2][3]);
+  plan.centre_offset = (c_mem - c_rob).norm();
+  // The memory's camera model and orientation at the robot camera's centre.
+  CameraRig as_memory = memory.rig;
+  for (int i = 0; i < 3; ++i) as_memory.rMc[i][3] = robot_rig.rMc[i][3];
+  as_memory.name = robot_rig.name + " seen as " + memory.rig.name;
+  VirtualView current = VirtualView::betweenRigs(robot_rig, as_memory);
+  if (current.overlap() >= min_overlap) {
+    plan.mode = MixedCameraMode::kCurrentViews;
+    plan.navigator_rig = as_memory;
+    plan.key_rMc = memory.rig.rMc;
+    plan.overlap = current.overlap();
+    plan.current_view = std::move(current);
+    return plan;
+  }
+  plan.mode = MixedCameraMode::kKeyViews;
+  plan.key_views = viewThrough(memory, robot_rig, options);
+  plan.key_rMc = plan.key_views->key_rMc;
+  plan.overlap = plan.key_views->overlap;
+  return plan;
 }
 
 }  // namespace vmnav

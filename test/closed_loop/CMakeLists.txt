@@ -49,6 +49,7 @@ set(cl_cases
   "pattern_taught_memory:ClosedLoop.PatternTaughtMemory:teach_pattern"
   "mixed_cameras_same_centre:ClosedLoop.MixedCamerasSameCentre:teach_catadioptric"
   "mixed_cameras_lower_camera:ClosedLoop.MixedCamerasLowerCamera:teach_catadioptric"
+  "mixed_cameras_perspective_memory:ClosedLoop.MixedCamerasPerspectiveMemory:teach_perspective"
   "bad_inputs:ClosedLoop.BadInputs:teach_perspective")
 foreach(c ${cl_cases})
   string(REPLACE ":" ";" parts ${c})

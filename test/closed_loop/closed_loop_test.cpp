@@ -161,6 +161,16 @@ TEST(ClosedLoop, MixedCamerasLowerCamera) {
   EXPECT_LE(r.summary.value("max_lateral_error_m", 1e9), 0.10);
 }
 
+// The perspective memory repeated by the shipped catadioptric robot (0.15 m
+// higher, 0.10 m behind): its frames are seen through the memory's camera.
+TEST(ClosedLoop, MixedCamerasPerspectiveMemory) {
+  RunResult r = navigate("--memory " + quote(memory("perspective")) + " --camera catadioptric",
+                         kWork + "/run_mixed_perspective_memory");
+  printFigures("perspective memory, catadioptric robot", r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  checkMission(r.summary, 0.03, 1.5, 0.10);
+}
+
 TEST(ClosedLoop, CommandLatency) {
   RunResult r = navigate("--memory " + quote(memory("perspective")) + " --pipelined",
                          kWork + "/run_perspective_latency");

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "vmnav/camera/virtual_view.h"
 #include "vmnav/eval/ground_truth.h"
 #include "vmnav/eval/mission_evaluation.h"
 #include "vmnav/memory/visual_memory.h"
@@ -24,6 +25,9 @@ struct SimMissionConfig {
   const TeachGroundTruth* truth = nullptr;  ///< optional: evaluation only, never seen by the navigator
   CameraRig sim_rig;    ///< the camera the simulator renders with (the true one)
   CameraRig nav_rig;    ///< the camera as calibrated for navigation
+  /// Mixed cameras (docs/design.md §2.11): the frames of `sim_rig` warped into
+  /// `nav_rig` before the navigator sees them; empty: as rendered.
+  std::optional<VirtualView> current_view;
   Pose2D start;         ///< true start pose of the robot (m, rad)
   int goal_key = -1;    ///< goal key image id
   NavigatorOptions navigator;    ///< the navigator under test

@@ -10,11 +10,13 @@
 /// camera's centre: the navigator then estimates its state with that key rig and
 /// its own (NavigatorOptions::key_rMc).
 
+#include <optional>
 #include <string>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vmnav/camera/camera_rig.h"
+#include "vmnav/camera/virtual_view.h"
 #include "vmnav/memory/visual_memory.h"
 #include "vmnav/tracking/feature_detector.h"
 
@@ -54,5 +56,42 @@ VirtualMemory viewThrough(const VisualMemory& memory, const CameraRig& robot_rig
 /// that differs alone (another height) does not count: the navigator's key rig
 /// (NavigatorOptions::key_rMc) handles it.
 bool needsVirtualViews(const VisualMemory& memory, const CameraRig& robot_rig);
+
+/// How a robot with another camera than the memory's navigates on it (docs/design.md
+/// §2.11): the warp goes the way that keeps the view whole.
+enum class MixedCameraMode {
+  kNone,          ///< the same camera: nothing is warped
+  kKeyViews,      ///< the key images seen through the robot's camera (it does not see all the memory's)
+  kCurrentViews,  ///< the robot's frames seen through the memory's camera (it sees all of it)
+};
+
+/// "none", "key views", "current views".
+std::string toString(MixedCameraMode mode);
+
+/// What the navigator runs with, for a robot camera and a memory.
+struct MixedCameraPlan {
+  MixedCameraMode mode = MixedCameraMode::kNone;
+  /// The memory as navigation sees it: the key views (kKeyViews), else empty:
+  /// the memory itself (use the memory given to planMixedCameras()).
+  std::optional<VirtualMemory> key_views;
+  /// The camera the navigator is given: the robot's (kNone, kKeyViews), or the
+  /// memory's model and orientation at the robot camera's centre (kCurrentViews).
+  CameraRig navigator_rig;
+  /// The key images' camera in the key robot frame (NavigatorOptions::key_rMc);
+  /// empty with kNone.
+  std::optional<vpHomogeneousMatrix> key_rMc;
+  /// kCurrentViews: the warp of the robot's frames into the navigator's camera.
+  std::optional<VirtualView> current_view;
+  double overlap = 1.0;        ///< share of the navigated view that the other camera covers
+  double centre_offset = 0.0;  ///< distance between the two cameras' centres on the robot (m)
+  /// One line for reports: the two cameras, the mode, overlap and offset.
+  std::string describe() const;
+};
+
+/// The plan for `robot_rig` on `memory`: kNone unless needsVirtualViews();
+/// kCurrentViews when the robot's camera sees at least `min_overlap` of the
+/// memory camera's view, else kKeyViews (viewThrough()).
+MixedCameraPlan planMixedCameras(const VisualMemory& memory, const CameraRig& robot_rig, double min_overlap = 0.98,
+                                 const VirtualMemoryOptions& options = {});
 
 }  // namespace vmnav
