@@ -50,6 +50,7 @@ set(cl_cases
   "mixed_cameras_same_centre:ClosedLoop.MixedCamerasSameCentre:teach_catadioptric"
   "mixed_cameras_lower_camera:ClosedLoop.MixedCamerasLowerCamera:teach_catadioptric"
   "mixed_cameras_perspective_memory:ClosedLoop.MixedCamerasPerspectiveMemory:teach_perspective"
+  "mixed_cameras_two_perspective:ClosedLoop.MixedCamerasTwoPerspectiveCameras:teach_perspective"
   "bad_inputs:ClosedLoop.BadInputs:teach_perspective")
 foreach(c ${cl_cases})
   string(REPLACE ":" ";" parts ${c})

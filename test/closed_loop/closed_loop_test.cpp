@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -167,6 +168,24 @@ TEST(ClosedLoop, MixedCamerasPerspectiveMemory) {
   RunResult r = navigate("--memory " + quote(memory("perspective")) + " --camera catadioptric",
                          kWork + "/run_mixed_perspective_memory");
   printFigures("perspective memory, catadioptric robot", r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  checkMission(r.summary, 0.03, 1.5, 0.10);
+}
+
+// Two perspective cameras: the memory's 87 deg diagonal at 640x480, the robot's
+// 60 deg at 1280x720, 0.10 m higher.
+TEST(ClosedLoop, MixedCamerasTwoPerspectiveCameras) {
+  vmnav::CameraRig rig = vmnav::loadCameraRig(std::string(VMNAV_TEST_SHARE_DIR) + "/cameras/perspective.yaml");
+  const double half_diagonal = 0.5 * std::hypot(1280.0, 720.0);  // px
+  rig.camera = vmnav::CentralCamera::pinhole(1280, 720, half_diagonal / std::tan(30.0 * M_PI / 180.0));
+  rig.rMc[2][3] = 0.40;
+  rig.name = "perspective_60deg_720p";
+  const std::string cam = kWork + "/perspective_60deg_720p.yaml";
+  vmnav::saveCameraRig(rig, cam);
+  RunResult r = navigate("--memory " + quote(memory("perspective")) + " --camera " + quote(cam),
+                         kWork + "/run_mixed_two_perspective");
+  printFigures("perspective memory (87 deg, 640x480), perspective robot (60 deg, 1280x720, 0.10 m higher)",
+               r.summary);
   EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
   checkMission(r.summary, 0.03, 1.5, 0.10);
 }
