@@ -106,6 +106,10 @@ int navigateInSimulator(const Args& a, const VisualMemory& memory, const CameraR
   cfg.sim_rig = mixed ? nav_rig : memory.rig;
   cfg.nav_rig = mixed ? plan.navigator_rig : nav_rig;
   cfg.current_view = plan.current_view;
+  if (mixed) {
+    cfg.mixed_cameras = toString(plan.mode);
+    cfg.memory_camera = plan.memory_camera;
+  }
   cfg.start = start;
   cfg.goal_key = goal;
   cfg.navigator = nopt;

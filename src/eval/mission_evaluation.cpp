@@ -232,6 +232,11 @@ std::string MissionSummary::toJson() const {
   j["tracker"] = tracker;
   j["controller"] = controller;
   j["camera"] = camera;
+  if (!mixed_cameras.empty()) {
+    j["memory_camera"] = memory_camera;
+    j["robot_camera"] = robot_camera;
+    j["mixed_cameras"] = mixed_cameras;
+  }
   j["method"] = method;
   j["command_latency_s"] = command_latency_s;
   return j.dump(2);

@@ -123,6 +123,11 @@ SimMissionResult runSimMission(const SimMissionConfig& cfg) {
   evaluator.add(rest, sim.groundTruthPose(), sim.odometry());
   result.summary = evaluator.summarize(navigator, cfg.goal_key, wall);
   result.summary.camera = cfg.nav_rig.name;
+  if (!cfg.mixed_cameras.empty()) {
+    result.summary.mixed_cameras = cfg.mixed_cameras;
+    result.summary.memory_camera = cfg.memory_camera;
+    result.summary.robot_camera = cfg.sim_rig.name;
+  }
   result.summary.command_latency_s = cfg.pipelined ? 1.0 / cfg.simulator.camera_rate : 0.0;
 
   if (!cfg.out_dir.empty()) {

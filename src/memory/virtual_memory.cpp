@@ -117,6 +117,7 @@ MixedCameraPlan planMixedCameras(const VisualMemory& memory, const CameraRig& ro
                                  const VirtualMemoryOptions& options) {
   MixedCameraPlan plan;
   plan.navigator_rig = robot_rig;
+  plan.memory_camera = memory.rig.name;
   if (!needsVirtualViews(memory, robot_rig)) return plan;
   const Eigen::Vector3d c_mem(memory.rig.rMc[0][3], memory.rig.rMc[1][3], memory.rig.rMc[2][3]);
   const Eigen::Vector3d c_rob(robot_rig.rMc[0][3], robot_rig.rMc[1][3], robot_rig.rMc[2][3]);

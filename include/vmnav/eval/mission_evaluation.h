@@ -53,7 +53,11 @@ struct MissionSummary {
   bool commands_finite = true;          ///< no NaN or inf was ever sent
   std::string tracker;                  ///< tracker used (toString(TrackerKind))
   std::string controller;               ///< controller used (toString(ControllerKind))
-  std::string camera;                   ///< camera name
+  std::string camera;                   ///< camera name (the navigator's)
+  /// The memory's camera name when it differs from the robot's (mixed cameras,
+  /// docs/design.md §2.11), with the robot's camera and how the two were joined
+  /// ("key views", "current views"); empty otherwise.
+  std::string memory_camera, robot_camera, mixed_cameras;
   std::string method;                   ///< navigation method (e.g. "vmnav", "paper")
   /// Delay from a frame to the command computed from it acting on the robot (s):
   /// 0 in the sequential simulation, one camera period when pipelined.

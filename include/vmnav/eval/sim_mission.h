@@ -28,6 +28,10 @@ struct SimMissionConfig {
   /// Mixed cameras (docs/design.md §2.11): the frames of `sim_rig` warped into
   /// `nav_rig` before the navigator sees them; empty: as rendered.
   std::optional<VirtualView> current_view;
+  /// Mixed cameras: how the robot's camera and the memory's were joined ("key
+  /// views", "current views") and the memory's camera name, for the summary;
+  /// empty: one camera.
+  std::string mixed_cameras, memory_camera;
   Pose2D start;         ///< true start pose of the robot (m, rad)
   int goal_key = -1;    ///< goal key image id
   NavigatorOptions navigator;    ///< the navigator under test

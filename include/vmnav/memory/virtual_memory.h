@@ -82,6 +82,7 @@ struct MixedCameraPlan {
   std::optional<vpHomogeneousMatrix> key_rMc;
   /// kCurrentViews: the warp of the robot's frames into the navigator's camera.
   std::optional<VirtualView> current_view;
+  std::string memory_camera;   ///< the memory's camera name (reports)
   double overlap = 1.0;        ///< share of the navigated view that the other camera covers
   double centre_offset = 0.0;  ///< distance between the two cameras' centres on the robot (m)
   /// One line for reports: the two cameras, the mode, overlap and offset.
