@@ -1,11 +1,14 @@
-// Camera benchmarks: lifting and projection, per point.
+// Camera benchmarks: lifting and projection, per point; the virtual view of a
+// frame between the shipped cameras (mixed cameras, per frame).
 
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <vector>
 
+#include "vmnav/camera/camera_rig.h"
 #include "vmnav/camera/central_camera.h"
+#include "vmnav/camera/virtual_view.h"
 
 namespace {
 
@@ -80,5 +83,19 @@ void BM_Project(benchmark::State& state) {
 BENCHMARK(BM_Project)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1});
 
 }  // namespace
+
+/// One frame warped between the shipped rigs (docs/design.md §2.11). Arg 0: a
+/// panorama seen as the perspective camera (640x480 out, a key view or a
+/// current view), 1: a perspective frame seen as the panorama (640x640 out).
+void BM_VirtualViewWarp(benchmark::State& state) {
+  const CameraRig cata = loadCameraRig("catadioptric"), persp = loadCameraRig("perspective");
+  const bool to_perspective = state.range(0) == 0;
+  const VirtualView view =
+      to_perspective ? VirtualView::betweenRigs(cata, persp) : VirtualView::betweenRigs(persp, cata);
+  cv::Mat image(view.source().height(), view.source().width(), CV_8UC1);
+  cv::RNG(5).fill(image, cv::RNG::UNIFORM, 0, 255);
+  for (auto _ : state) benchmark::DoNotOptimize(view.warp(image));
+}
+BENCHMARK(BM_VirtualViewWarp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
