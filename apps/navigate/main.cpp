@@ -38,7 +38,9 @@ int run(int argc, char** argv) {
                  "or of the memory's only path");
   cli.add_option("--out", a.out, "run directory for log.csv, summary.json, plots")->capture_default_str();
   cli.add_option("--camera", a.camera,
-                 "camera file or preset (perspective, catadioptric) used by navigation; default: the memory's");
+                 "camera file or preset (perspective, catadioptric) used by navigation; default: the memory's. "
+                 "A calibration of the memory's camera, or another camera (model, size, field of view, place on the "
+                 "robot): the memory is then seen through virtual views (docs/design.md §2.11)");
   cli.add_option("--tracker", a.tracker, "correspondence source: features or pattern")->capture_default_str();
   cli.add_option("--controller", a.controller, "steering law: chained (the method) or bearing (baseline)")
       ->capture_default_str();
