@@ -17,6 +17,7 @@
 #include "common/method_options.h"
 #include "common/world_option.h"
 #include "vmnav/camera/camera_rig.h"
+#include "vmnav/memory/virtual_memory.h"
 #include "vmnav/core/output_dir.h"
 #include "vmnav/eval/generated_world_trials.h"
 #include "vmnav/eval/ground_truth.h"
@@ -164,7 +165,8 @@ int run(int argc, char** argv) {
   cli.add_option("--seed", a.seed, "base seed; trial i draws from (seed, i) alone")->capture_default_str();
   cli.add_option("--camera", a.camera,
                  "the true camera (preset perspective, catadioptric, or a file); the navigator gets it with the "
-                 "drawn calibration error; default: the memory's");
+                 "drawn calibration error; default: the memory's. Another camera than the memory's (model, size, "
+                 "field of view, place on the robot) is joined to it through virtual views (docs/design.md §2.11)");
   a.world.add(cli);
   a.world.addChange(cli);
   cli.add_option("--groundtruth", a.groundtruth,
@@ -258,8 +260,14 @@ int run(int argc, char** argv) {
   } else {
     VisualMemory memory = loadMemory(a.memory);
     rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
-    if (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height())
+    // Another camera than the memory's is seen through virtual views, per
+    // trial (docs/design.md §2.11); a calibration of it must have its size.
+    if (!needsVirtualViews(memory, rig) &&
+        (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height()))
       throw InputError(a.camera, "", "camera image size differs from the memory's key images");
+    if (needsVirtualViews(memory, rig))
+      std::cout << planMixedCameras(memory, rig).describe() << " (memory '" << memory.rig.name << "', robot '"
+                << rig.name << "')\n";
     const World world = a.world.load();
     const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
     if (!fs::exists(gt))

@@ -8,17 +8,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 
 namespace vmnav {
 
 namespace {
-
-Eigen::Matrix3d rotationOf(const vpHomogeneousMatrix& M) {
-  Eigen::Matrix3d R;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) R(i, j) = M[i][j];
-  return R;
-}
 
 }  // namespace
 
@@ -77,9 +71,7 @@ VirtualView VirtualView::betweenRigs(const CameraRig& source, const CameraRig& t
   // tRs = tRr rRs = (rRt)^T rRs.
   const Eigen::Matrix3d rRs = rotationOf(source.rMc), rRt = rotationOf(target.rMc);
   VirtualView view(source.camera, target.camera, rRt.transpose() * rRs);
-  const Eigen::Vector3d ts(source.rMc[0][3], source.rMc[1][3], source.rMc[2][3]);
-  const Eigen::Vector3d tt(target.rMc[0][3], target.rMc[1][3], target.rMc[2][3]);
-  view.centre_offset_ = (ts - tt).norm();
+  view.centre_offset_ = (translationOf(source.rMc) - translationOf(target.rMc)).norm();
   return view;
 }
 

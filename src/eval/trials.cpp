@@ -18,6 +18,7 @@
 
 #include "vmnav/core/error.h"
 #include "vmnav/eval/sim_mission.h"
+#include "vmnav/memory/virtual_memory.h"
 
 namespace fs = std::filesystem;
 
@@ -300,9 +301,24 @@ TrialResult runTrial(const TrialInputs& inputs, const TrialsOptions& options, co
   cfg.truth = inputs.truth;
   cfg.sim_rig = inputs.rig;
   cfg.nav_rig = perturbedRig(inputs.rig, draw);
+  // Another camera than the memory's (docs/design.md §2.11): joined through
+  // the robot's camera as the navigator believes it, this trial's.
+  // Whether it is another camera is a property of the true one (a hand-eye
+  // error turns the believed camera without making it another).
+  const MixedCameraPlan plan = needsVirtualViews(*inputs.memory, inputs.rig)
+                                   ? planMixedCameras(*inputs.memory, cfg.nav_rig)
+                                   : MixedCameraPlan{};
+  if (plan.mode != MixedCameraMode::kNone) {
+    if (plan.key_views) cfg.memory = &plan.key_views->memory;
+    cfg.nav_rig = plan.navigator_rig;
+    cfg.current_view = plan.current_view;
+    cfg.mixed_cameras = toString(plan.mode);
+    cfg.memory_camera = plan.memory_camera;
+  }
   cfg.start = draw.start;
   cfg.goal_key = draw.goal_key;
   cfg.navigator = options.navigator;
+  cfg.navigator.key_rMc = plan.key_rMc;
   cfg.pipelined = options.pipelined;
   cfg.navigator.seed = draw.seed;
   r.mission_timeout_s =
@@ -383,7 +399,10 @@ std::vector<TrialResult> runTrials(const TrialInputs& inputs, const TrialsOption
   if (!inputs.world || !inputs.memory || !inputs.truth)
     throw InputError("trials", "", "world, memory and ground truth are all required");
   const CentralCamera& cam = inputs.rig.camera;
-  if (cam.width() != inputs.memory->rig.camera.width() || cam.height() != inputs.memory->rig.camera.height())
+  // Another camera is seen through virtual views (runTrial); a calibration of
+  // the memory's camera must have its image size.
+  if (!needsVirtualViews(*inputs.memory, inputs.rig) &&
+      (cam.width() != inputs.memory->rig.camera.width() || cam.height() != inputs.memory->rig.camera.height()))
     throw InputError(inputs.rig.source.empty() ? inputs.rig.name : inputs.rig.source, "",
                      "camera image size " + std::to_string(cam.width()) + "x" + std::to_string(cam.height()) +
                          " differs from the memory's key images");

@@ -8,18 +8,12 @@
 #include "core/option_errors_internal.h"
 #include "vmnav/camera/virtual_view.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/visp_eigen.h"
 #include "vmnav/memory/global_descriptor.h"
 
 namespace vmnav {
 
 namespace {
-
-Eigen::Matrix3d rotationOf(const vpHomogeneousMatrix& M) {
-  Eigen::Matrix3d R;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) R(i, j) = M[i][j];
-  return R;
-}
 
 // Focal lengths further apart than this are two cameras, not two calibrations
 // of one (relative).
@@ -61,9 +55,7 @@ VirtualMemory viewThrough(const VisualMemory& memory, const CameraRig& robot_rig
   out.key_rMc = key_rig.rMc;
   out.overlap = view.overlap();
   out.scale = view.scale();
-  const Eigen::Vector3d c_mem(memory.rig.rMc[0][3], memory.rig.rMc[1][3], memory.rig.rMc[2][3]);
-  const Eigen::Vector3d c_rob(robot_rig.rMc[0][3], robot_rig.rMc[1][3], robot_rig.rMc[2][3]);
-  out.centre_offset = (c_mem - c_rob).norm();
+  out.centre_offset = (translationOf(memory.rig.rMc) - translationOf(robot_rig.rMc)).norm();
   cv::Mat mask;
   cv::erode(view.validMask() & key_rig.camera.fieldOfViewMask(), mask, cv::Mat(), cv::Point(-1, -1),
             options.border);
@@ -119,9 +111,7 @@ MixedCameraPlan planMixedCameras(const VisualMemory& memory, const CameraRig& ro
   plan.navigator_rig = robot_rig;
   plan.memory_camera = memory.rig.name;
   if (!needsVirtualViews(memory, robot_rig)) return plan;
-  const Eigen::Vector3d c_mem(memory.rig.rMc[0][3], memory.rig.rMc[1][3], memory.rig.rMc[2][3]);
-  const Eigen::Vector3d c_rob(robot_rig.rMc[0][3], robot_rig.rMc[1][3], robot_rig.rMc[2][3]);
-  plan.centre_offset = (c_mem - c_rob).norm();
+  plan.centre_offset = (translationOf(memory.rig.rMc) - translationOf(robot_rig.rMc)).norm();
   // The memory's camera model and orientation at the robot camera's centre.
   CameraRig as_memory = memory.rig;
   for (int i = 0; i < 3; ++i) as_memory.rMc[i][3] = robot_rig.rMc[i][3];

@@ -134,14 +134,22 @@ std::string perspectiveAt(const std::vector<double>& centre, const std::string& 
   return path;
 }
 
-// Mixed cameras (docs/design.md §2.11): the catadioptric memory repeated by a
-// perspective robot whose camera is at the mirror's centre; the default mission.
+/// A mixed-camera mission (docs/design.md §2.11): the memory of `memory_camera`
+/// repeated with `args` (--camera ...), its figures printed under `label`.
+RunResult mixedMission(const std::string& memory_camera, const std::string& args, const std::string& run,
+                       const std::string& label) {
+  RunResult r = navigate("--memory " + quote(memory(memory_camera)) + " " + args, kWork + "/" + run);
+  printFigures(label, r.summary);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  return r;
+}
+
+// The catadioptric memory repeated by a perspective robot whose camera is at
+// the mirror's centre; the default mission.
 TEST(ClosedLoop, MixedCamerasSameCentre) {
   const std::string cam = perspectiveAt({0.0, 0.0, 0.45}, kWork + "/perspective_at_mirror.yaml");
-  RunResult r = navigate("--memory " + quote(memory("catadioptric")) + " --camera " + quote(cam),
-                         kWork + "/run_mixed_same_centre");
-  printFigures("catadioptric memory, perspective robot at the mirror's centre", r.summary);
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  const RunResult r = mixedMission("catadioptric", "--camera " + quote(cam), "run_mixed_same_centre",
+                                   "catadioptric memory, perspective robot at the mirror's centre");
   checkMission(r.summary, 0.03, 1.5, 0.10);
 }
 
@@ -150,10 +158,8 @@ TEST(ClosedLoop, MixedCamerasSameCentre) {
 // the offset. To the end of the first path (the default goal, after the second
 // path's turn, is not reached yet: README, "Mixed cameras").
 TEST(ClosedLoop, MixedCamerasLowerCamera) {
-  RunResult r = navigate("--memory " + quote(memory("catadioptric")) + " --camera perspective --goal P0:-1",
-                         kWork + "/run_mixed_lower");
-  printFigures("catadioptric memory, perspective robot 0.15 m lower, goal P0:-1", r.summary);
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  const RunResult r = mixedMission("catadioptric", "--camera perspective --goal P0:-1", "run_mixed_lower",
+                                   "catadioptric memory, perspective robot 0.15 m lower, goal P0:-1");
   ASSERT_FALSE(r.summary.is_null());
   EXPECT_TRUE(r.summary.value("success", false)) << r.summary.value("stop_reason", std::string());
   EXPECT_GE(r.summary.value("distance_m", 0.0), 10.0);
@@ -165,10 +171,11 @@ TEST(ClosedLoop, MixedCamerasLowerCamera) {
 // The perspective memory repeated by the shipped catadioptric robot (0.15 m
 // higher, 0.10 m behind): its frames are seen through the memory's camera.
 TEST(ClosedLoop, MixedCamerasPerspectiveMemory) {
-  RunResult r = navigate("--memory " + quote(memory("perspective")) + " --camera catadioptric",
-                         kWork + "/run_mixed_perspective_memory");
-  printFigures("perspective memory, catadioptric robot", r.summary);
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  const RunResult r = mixedMission("perspective", "--camera catadioptric", "run_mixed_perspective_memory",
+                                   "perspective memory, catadioptric robot");
+  EXPECT_EQ(r.summary.value("mixed_cameras", std::string()), "current views");
+  EXPECT_EQ(r.summary.value("memory_camera", std::string()), "perspective");
+  EXPECT_EQ(r.summary.value("robot_camera", std::string()), "catadioptric");
   checkMission(r.summary, 0.03, 1.5, 0.10);
 }
 
@@ -182,11 +189,10 @@ TEST(ClosedLoop, MixedCamerasTwoPerspectiveCameras) {
   rig.name = "perspective_60deg_720p";
   const std::string cam = kWork + "/perspective_60deg_720p.yaml";
   vmnav::saveCameraRig(rig, cam);
-  RunResult r = navigate("--memory " + quote(memory("perspective")) + " --camera " + quote(cam),
-                         kWork + "/run_mixed_two_perspective");
-  printFigures("perspective memory (87 deg, 640x480), perspective robot (60 deg, 1280x720, 0.10 m higher)",
-               r.summary);
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  const RunResult r =
+      mixedMission("perspective", "--camera " + quote(cam), "run_mixed_two_perspective",
+                   "perspective memory (87 deg, 640x480), perspective robot (60 deg, 1280x720, 0.10 m higher)");
+  EXPECT_EQ(r.summary.value("mixed_cameras", std::string()), "key views");
   checkMission(r.summary, 0.03, 1.5, 0.10);
 }
 

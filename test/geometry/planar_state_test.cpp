@@ -110,6 +110,23 @@ TEST(PlanarState, HomographyFromMotionMatchesTheSceneAndRoundTrips) {
   }
 }
 
+/// The homography of a noisy scene, as checkNoisy and the two-rig test fit it:
+/// RANSAC at 5 times the noise, and its inlier rays.
+RayHomographyResult fitNoisy(const SceneSpec& spec, const PlanarScene& sc, std::vector<Eigen::Vector3d>& key,
+                             std::vector<Eigen::Vector3d>& cur) {
+  RayHomographyOptions ro;
+  ro.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
+  const RayHomographyResult r = estimateRayHomography(sc.cur_rays, sc.key_rays, ro);
+  key.clear();
+  cur.clear();
+  for (std::size_t i = 0; i < r.inliers.size(); ++i) {
+    if (!r.inliers[i]) continue;
+    key.push_back(sc.key_rays[i]);
+    cur.push_back(sc.cur_rays[i]);
+  }
+  return r;
+}
+
 /// Two rigs with one orientation and different centres (mixed cameras: a
 /// virtual key view from the key camera's centre, docs/design.md §2.11): the key
 /// camera 0.15 m higher and 0.10 m behind the current one. Exact data, known and
@@ -142,18 +159,9 @@ TEST(PlanarState, TwoRigsWithDifferentCentres) {
         Eigen::Matrix3d h = h_true;
         std::vector<Eigen::Vector3d> key = sc.key_rays, cur = sc.cur_rays;
         if (noisy) {  // as checkNoisy does
-          RayHomographyOptions ro;
-          ro.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
-          const RayHomographyResult r = estimateRayHomography(sc.cur_rays, sc.key_rays, ro);
+          const RayHomographyResult r = fitNoisy(spec, sc, key, cur);
           ASSERT_TRUE(r.ok) << rig.label;
           h = r.cHk;
-          key.clear();
-          cur.clear();
-          for (std::size_t i = 0; i < r.inliers.size(); ++i) {
-            if (!r.inliers[i]) continue;
-            key.push_back(sc.key_rays[i]);
-            cur.push_back(sc.cur_rays[i]);
-          }
         }
         PlanarStateOptions o;
         o.rMc = toVisp(rig.rMc);
@@ -218,16 +226,9 @@ void checkNoisy(const Rig& rig, bool known_normal) {
     const SceneSpec spec = sceneFor(rig, c, 100 + ci);
     const PlanarScene sc = test::makePlanarScene(spec);
     ASSERT_EQ(sc.key_rays.size(), 200u) << rig.label << " case " << ci;
-    RayHomographyOptions ro;
-    ro.inlier_angle = 5.0 * spec.noise_px * spec.camera.maxAnglePerPixel();
-    const RayHomographyResult r = estimateRayHomography(sc.cur_rays, sc.key_rays, ro);
-    ASSERT_TRUE(r.ok) << r.reason;
     std::vector<Eigen::Vector3d> key, cur;
-    for (std::size_t i = 0; i < r.inliers.size(); ++i) {
-      if (!r.inliers[i]) continue;
-      key.push_back(sc.key_rays[i]);
-      cur.push_back(sc.cur_rays[i]);
-    }
+    const RayHomographyResult r = fitNoisy(spec, sc, key, cur);
+    ASSERT_TRUE(r.ok) << r.reason;
     PlanarStateOptions o;
     o.rMc = toVisp(rig.rMc);
     o.dk = spec.dk;

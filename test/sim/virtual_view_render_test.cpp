@@ -220,5 +220,39 @@ TEST_F(VirtualViewRender, AMemorySeenThroughAnotherCamera) {
   }
 }
 
+TEST_F(VirtualViewRender, TheWarpGoesTheWayThatKeepsTheViewWhole) {
+  VisualMemory cata_memory(cata), persp_memory(loadCameraRig("perspective"));
+  std::vector<KeyImage> keys(1);
+  keys[0].image = cata_img;
+  keys[0].features = detectFeatures(cata_img, cata.camera.fieldOfViewMask());
+  cata_memory.addPath("P0", keys);
+  keys[0].image = persp_img;
+  keys[0].features = detectFeatures(persp_img, persp.camera.fieldOfViewMask());
+  persp_memory.addPath("P0", keys);
+  const CameraRig persp_rig = loadCameraRig("perspective");
+  // One camera, or a calibration of it (5 % focal): nothing is warped.
+  EXPECT_EQ(planMixedCameras(persp_memory, persp_rig).mode, MixedCameraMode::kNone);
+  CameraRig recalibrated = persp_rig;
+  recalibrated.camera = persp_rig.camera.perturbed(1.05, 1.05, 3.0, -3.0, 1.0);
+  EXPECT_EQ(planMixedCameras(persp_memory, recalibrated).mode, MixedCameraMode::kNone);
+  // A panorama covers the perspective view: the robot's frames are warped.
+  const MixedCameraPlan p2c = planMixedCameras(persp_memory, cata);
+  ASSERT_EQ(p2c.mode, MixedCameraMode::kCurrentViews);
+  EXPECT_FALSE(p2c.key_views);
+  ASSERT_TRUE(p2c.current_view);
+  EXPECT_EQ(p2c.navigator_rig.camera.parameters(), persp_rig.camera.parameters());
+  for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(p2c.navigator_rig.rMc[i][3], cata.rMc[i][3]);  // the robot's centre
+  ASSERT_TRUE(p2c.key_rMc);
+  EXPECT_DOUBLE_EQ((*p2c.key_rMc)[2][3], persp_rig.rMc[2][3]);  // the memory's camera
+  EXPECT_GT(p2c.overlap, 0.98);
+  // A perspective view does not cover the panorama: the key images are warped.
+  const MixedCameraPlan c2p = planMixedCameras(cata_memory, persp_rig);
+  ASSERT_EQ(c2p.mode, MixedCameraMode::kKeyViews);
+  ASSERT_TRUE(c2p.key_views);
+  EXPECT_FALSE(c2p.current_view);
+  EXPECT_EQ(c2p.key_views->memory.size(), 1u);
+  EXPECT_NE(c2p.describe().find("key views"), std::string::npos) << c2p.describe();
+}
+
 }  // namespace
 }  // namespace vmnav

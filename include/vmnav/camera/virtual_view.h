@@ -62,9 +62,11 @@ class VirtualView {
   /// The target pixel that sees source pixel `px_s` (nullopt outside the overlap).
   std::optional<Eigen::Vector2d> toTarget(const Eigen::Vector2d& px_s) const;
 
-  /// The cameras and rotation in use.
+  /// The source camera.
   const CentralCamera& source() const { return source_; }
+  /// The target camera.
   const CentralCamera& target() const { return target_; }
+  /// The rotation of the source camera frame in the target camera frame.
   const Eigen::Matrix3d& tRs() const { return tRs_; }
 
  private:

@@ -55,9 +55,10 @@ struct MissionSummary {
   std::string controller;               ///< controller used (toString(ControllerKind))
   std::string camera;                   ///< camera name (the navigator's)
   /// The memory's camera name when it differs from the robot's (mixed cameras,
-  /// docs/design.md §2.11), with the robot's camera and how the two were joined
-  /// ("key views", "current views"); empty otherwise.
-  std::string memory_camera, robot_camera, mixed_cameras;
+  /// docs/design.md §2.11); empty otherwise.
+  std::string memory_camera;
+  std::string robot_camera;   ///< the robot's camera name with mixed cameras; empty otherwise
+  std::string mixed_cameras;  ///< how the two cameras were joined ("key views", "current views"); empty: one camera
   std::string method;                   ///< navigation method (e.g. "vmnav", "paper")
   /// Delay from a frame to the command computed from it acting on the robot (s):
   /// 0 in the sequential simulation, one camera period when pipelined.

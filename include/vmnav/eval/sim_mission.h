@@ -29,9 +29,9 @@ struct SimMissionConfig {
   /// `nav_rig` before the navigator sees them; empty: as rendered.
   std::optional<VirtualView> current_view;
   /// Mixed cameras: how the robot's camera and the memory's were joined ("key
-  /// views", "current views") and the memory's camera name, for the summary;
-  /// empty: one camera.
-  std::string mixed_cameras, memory_camera;
+  /// views", "current views"), for the summary; empty: one camera.
+  std::string mixed_cameras;
+  std::string memory_camera;  ///< mixed cameras: the memory's camera name, for the summary
   Pose2D start;         ///< true start pose of the robot (m, rad)
   int goal_key = -1;    ///< goal key image id
   NavigatorOptions navigator;    ///< the navigator under test

@@ -70,7 +70,7 @@ std::string toString(MixedCameraMode mode);
 
 /// What the navigator runs with, for a robot camera and a memory.
 struct MixedCameraPlan {
-  MixedCameraMode mode = MixedCameraMode::kNone;
+  MixedCameraMode mode = MixedCameraMode::kNone;  ///< which way the views are warped
   /// The memory as navigation sees it: the key views (kKeyViews), else empty:
   /// the memory itself (use the memory given to planMixedCameras()).
   std::optional<VirtualMemory> key_views;
