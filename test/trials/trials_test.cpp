@@ -213,7 +213,7 @@ TEST(Trials, BadInputsExitWith2AndLeaveTheOutput) {
   const std::string memory = kClDir + "/memory_perspective";
   for (const std::string& args :
        {"--memory " + quote(kWork + "/missing"), "--memory " + quote(memory) + " --trials 0",
-        "--memory " + quote(memory) + " --jobs 0", "--memory " + quote(memory) + " --camera catadioptric",
+        "--memory " + quote(memory) + " --jobs 0", "--memory " + quote(memory) + " --camera " + quote(kWork + "/missing_camera.yaml"),
         "--memory " + quote(memory) + " --groundtruth " + quote(kWork + "/missing_gt"),
         "--memory " + quote(memory) + " --trials 3 --only 5"}) {
     EXPECT_EQ(trials(args, out), 2) << args;
