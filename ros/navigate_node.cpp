@@ -42,6 +42,7 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include "node_camera_info.h"
 #include "node_lifecycle.h"
 #include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
@@ -73,7 +74,6 @@ double threadCpu() {
 /// A message's stamp (s), or the ROS time now when the driver leaves it zero.
 double stampOf(const std_msgs::Header& header) { return vmnav::ros_messages::stampOr(header, ros::Time::now()); }
 
-using vmnav::ros_messages::calibrationOf;
 using vmnav::ros_messages::yawOf;
 
 /// A list of numbers parameter: a YAML list (rosparam, launch files), or a
@@ -137,17 +137,8 @@ class NavigateNode {
     // the memory's; its intrinsics replaced by camera_info when
     // ~use_camera_info, its rMc by ~rMc when given.
     vmnav::CameraRig rig = camera.empty() ? memory_.rig : vmnav::loadCameraRig(camera);
-    bool use_camera_info = false;
-    double camera_info_wait = 5.0;
-    pnh_.param("use_camera_info", use_camera_info, false);
-    pnh_.param("camera_info_wait", camera_info_wait, 5.0);
-    if (use_camera_info) {
-      const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera_info", nh_,
-                                                                            ros::Duration(camera_info_wait));
-      if (!info)
-        throw vmnav::InputError(nh_.resolveName("camera_info"), "",
-                                "no CameraInfo within ~camera_info_wait = " + std::to_string(camera_info_wait) + " s");
-      rig.camera = vmnav::cameraFromPinhole(calibrationOf(*info), nh_.resolveName("camera_info"));
+    if (auto camera = vmnav::ros_node::cameraFromCameraInfo(nh_, pnh_)) {
+      rig.camera = *camera;
       rig.name = "camera_info";
     }
     handEyeParam(pnh_, rig.rMc);

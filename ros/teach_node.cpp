@@ -37,6 +37,7 @@
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 
+#include "node_camera_info.h"
 #include "node_lifecycle.h"
 #include "ros_messages.h"
 #include "vmnav/camera/camera_rig.h"
@@ -51,7 +52,6 @@ namespace {
 /// A message's stamp (s), or the ROS time now when the driver leaves it zero.
 double stampOf(const std_msgs::Header& header) { return vmnav::ros_messages::stampOr(header, ros::Time::now()); }
 
-using vmnav::ros_messages::calibrationOf;
 using vmnav::ros_messages::yawOf;
 
 class TeachNode {
@@ -73,17 +73,8 @@ class TeachNode {
     pnh_.param("seed", seed, 1);
     if (path_name.empty()) throw vmnav::InputError("~path_name", "", "empty: give the path a name");
     rig_ = vmnav::loadCameraRig(camera);
-    bool use_camera_info = false;
-    double camera_info_wait = 5.0;
-    pnh_.param("use_camera_info", use_camera_info, false);
-    pnh_.param("camera_info_wait", camera_info_wait, 5.0);
-    if (use_camera_info) {
-      const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera_info", nh_,
-                                                                            ros::Duration(camera_info_wait));
-      if (!info)
-        throw vmnav::InputError(nh_.resolveName("camera_info"), "",
-                                "no CameraInfo within ~camera_info_wait = " + std::to_string(camera_info_wait) + " s");
-      rig_.camera = vmnav::cameraFromPinhole(calibrationOf(*info), nh_.resolveName("camera_info"));
+    if (auto camera = vmnav::ros_node::cameraFromCameraInfo(nh_, pnh_)) {
+      rig_.camera = *camera;
     }
     options_.tracker = vmnav::parseTrackerKind(tracker);
     options_.homography.seed = static_cast<std::uint64_t>(seed);

@@ -262,12 +262,13 @@ int run(int argc, char** argv) {
     rig = a.camera.empty() ? memory.rig : loadCameraRig(a.camera);
     // Another camera than the memory's is seen through virtual views, per
     // trial (docs/design.md §2.11); a calibration of it must have its size.
-    if (!needsVirtualViews(memory, rig) &&
+    const bool mixed = needsVirtualViews(memory, rig);
+    if (!mixed &&
         (rig.camera.width() != memory.rig.camera.width() || rig.camera.height() != memory.rig.camera.height()))
       throw InputError(a.camera, "", "camera image size differs from the memory's key images");
-    if (needsVirtualViews(memory, rig))
-      std::cout << planMixedCameras(memory, rig).describe() << " (memory '" << memory.rig.name << "', robot '"
-                << rig.name << "')\n";
+    if (mixed)
+      std::cout << "mixed cameras: memory '" << memory.rig.name << "', robot '" << rig.name
+                << "': joined in each trial through the robot's camera as the trial calibrates it\n";
     const World world = a.world.load();
     const std::string gt = a.groundtruth.empty() ? groundTruthDirFor(a.memory) : a.groundtruth;
     if (!fs::exists(gt))

@@ -60,6 +60,7 @@ VirtualView::VirtualView(const CentralCamera& source, const CentralCamera& targe
       }
     }
   }
+  invalid_ = valid_ == 0;
   overlap_ = seen > 0 ? static_cast<double>(valid) / seen : 0.0;
   if (!scales.empty()) {
     std::nth_element(scales.begin(), scales.begin() + scales.size() / 2, scales.end());
@@ -90,7 +91,7 @@ cv::Mat VirtualView::warp(const cv::Mat& image) const {
   }
   cv::Mat out;
   cv::remap(src, out, map_x_, map_y_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-  out.setTo(cv::Scalar::all(0), valid_ == 0);
+  out.setTo(cv::Scalar::all(0), invalid_);
   return out;
 }
 

@@ -76,18 +76,15 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
 }
 
 KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options)
-    : rig_(rig), key_rMc_(rig.rMc), options_(options) {
-  options_.validate();
-  rRc_ = rotationOf(rig_.rMc);
-}
+    : KeyStateEstimator(rig, options, rig.rMc) {}
 
 KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options,
                                      const vpHomogeneousMatrix& key_rMc)
-    : KeyStateEstimator(rig, options) {
+    : rig_(rig), key_rMc_(key_rMc), options_(options) {
+  options_.validate();
+  rRc_ = rotationOf(rig_.rMc);
   if ((rotationOf(key_rMc) - rRc_).norm() > 1e-9)
     throw InputError("", "key_rMc", "the key camera must have the current camera's orientation on the robot");
-  key_rMc_ = key_rMc;
-  two_rigs_ = true;
 }
 
 KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, double dk, bool dk_estimated,
@@ -186,7 +183,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     }
     PlanarStateOptions sopt;
     sopt.rMc = rig_.rMc;
-    if (two_rigs_) sopt.key_rMc = key_rMc_;
+    sopt.key_rMc = key_rMc_;
     sopt.refine_planar = options_.refine_planar;
     sopt.dk = dk_estimated && dk > 0 ? dk : options_.nominal_dk;
     // On the floor subset, prefer the decomposition whose normal is the floor's.

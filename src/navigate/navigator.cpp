@@ -64,8 +64,7 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
       rig(r),
       key_rig(keyRigOf(r, o)),
       options(o),
-      estimator(o.key_rMc ? KeyStateEstimator(r, o.estimatorOptions(), *o.key_rMc)
-                          : KeyStateEstimator(r, o.estimatorOptions())),
+      estimator(r, o.estimatorOptions(), key_rig.rMc),
       follower(m, o.route),
       gate(o.gates),
       reckoning(o.dead_reckoning),

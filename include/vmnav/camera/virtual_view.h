@@ -74,6 +74,7 @@ class VirtualView {
   Eigen::Matrix3d tRs_;
   cv::Mat map_x_, map_y_;  // CV_32F, target size: source pixel of each target pixel (-1: none)
   cv::Mat valid_;
+  cv::Mat invalid_;  // valid_ == 0, once: warp() clears those pixels every frame
   double overlap_ = 0.0;
   double scale_ = 1.0;
   double centre_offset_ = 0.0;

@@ -133,7 +133,6 @@ class KeyStateEstimator {
  private:
   CameraRig rig_;
   vpHomogeneousMatrix key_rMc_;  // the key camera in the key robot frame (rig_.rMc with one rig)
-  bool two_rigs_ = false;
   KeyStateEstimatorOptions options_;
   Eigen::Matrix3d rRc_;
   Eigen::Vector3d previous_normal_ = Eigen::Vector3d::Zero();
