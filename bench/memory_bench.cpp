@@ -119,9 +119,12 @@ void BM_LocalizeDescriptorStage(benchmark::State& state, const std::string& came
   state.SetLabel(camera + ", query descriptor + fast stage + exact shortlist");
 }
 
+// Args: key images, threads (1: the sequential localizer of before, side by side).
 void BM_Localize(benchmark::State& state, const std::string& camera) {
   BenchMemory& bm = cached(camera, static_cast<int>(state.range(0)));
-  const Localizer loc(bm.memory);
+  LocalizerOptions options;
+  options.threads = static_cast<int>(state.range(1));
+  const Localizer loc(bm.memory, options);
   int found = 0;
   std::string reason;
   for (auto _ : state) {
@@ -131,7 +134,8 @@ void BM_Localize(benchmark::State& state, const std::string& camera) {
     benchmark::DoNotOptimize(r.key_id);
   }
   state.counters["found"] = benchmark::Counter(found, benchmark::Counter::kAvgIterations);
-  state.SetLabel(camera + ", full: descriptor stages + ORB on the query + 6 verifications" +
+  state.SetLabel(camera + ", full: descriptor stages + ORB on the query + 6 verifications, " +
+                 std::to_string(options.threads) + " thread(s)" +
                  (reason.empty() ? "" : " (" + reason + ")"));
 }
 
@@ -151,11 +155,13 @@ BENCHMARK_CAPTURE(BM_QueryFeatures, catadioptric, std::string("catadioptric"))->
 BENCHMARK_CAPTURE(BM_LocalizeDescriptorStage, perspective, std::string("perspective"))
     ->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Localize, perspective, std::string("perspective"))
-    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+    ->Args({1000, 1})->Args({1000, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_LocalizeDescriptorStage, catadioptric, std::string("catadioptric"))
     ->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Localize, catadioptric, std::string("catadioptric"))
-    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+    ->Args({1000, 1})->Args({1000, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // 100 000 key images in 1 000 paths of 100, a ring of end-to-start junctions and
 // random end-to-middle ones: a route across the whole memory.

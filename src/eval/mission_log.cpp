@@ -10,7 +10,7 @@ MissionLogWriter::MissionLogWriter(const std::string& path) : path_(path), out_(
   if (!out_) throw InputError(path, "", "cannot write log file");
   out_ << "time_s,frame,phase,target_key,route_pos,correspondences,inliers,estimate_ok,s_est_m,y_est_m,"
           "theta_est_rad,v_mps,omega_radps,switched,dropped,event,frame_ms,s_true_m,y_true_m,theta_true_rad,"
-          "x_true_m,y_world_true_m,yaw_true_rad,lateral_error_true_m,decided_by\n";
+          "x_true_m,y_world_true_m,yaw_true_rad,lateral_error_true_m,decided_by,plane\n";
   out_ << std::setprecision(9);
 }
 
@@ -38,7 +38,7 @@ void MissionLogWriter::write(const NavigationStepReport& r, const LogTruth& trut
   else
     out_ << ",,,";
   if (truth.lateral) out_ << *truth.lateral;
-  out_ << ',' << cell(r.decided_by) << '\n';
+  out_ << ',' << cell(r.decided_by) << ',' << r.plane << '\n';
 }
 
 void MissionLogWriter::close() {

@@ -12,6 +12,7 @@
 
 #include "core/option_errors_internal.h"
 #include "verification_internal.h"
+#include "vmnav/core/parallel_for.h"
 #include "vmnav/core/error.h"
 
 namespace vmnav {
@@ -80,6 +81,7 @@ void LocalizerOptions::validate() const {
   e.require(max_shift_fraction >= 0.0 && max_shift_fraction <= 0.5, "max_shift_fraction", max_shift_fraction,
             "in [0, 0.5]");
   e.require(min_inliers >= 4, "min_inliers", min_inliers, ">= 4");
+  e.require(threads >= 1, "threads", threads, ">= 1");
   e.require(confident_inliers >= min_inliers, "confident_inliers", confident_inliers, ">= min_inliers");
   e.require(eligible_inlier_fraction >= 0.0 && eligible_inlier_fraction <= 1.0, "eligible_inlier_fraction",
             eligible_inlier_fraction, "in [0, 1]");
@@ -194,28 +196,37 @@ LocalizationResult Localizer::localize(const cv::Mat& image) const {
   const CentralCamera& cam = memory_.rig.camera;
   const cv::Mat qd = computeGlobalDescriptor(image, cam, memory_.descriptor_options);  // validates the image
   LocalizationResult res;
-  std::vector<LocalizationCandidate> cands = rank(qd);
+  // The ranking by the global descriptor and the query's features are
+  // independent: computed side by side.
+  std::vector<LocalizationCandidate> cands;
+  KeyFeatures qf;
+  FeatureDetectorOptions detection = options_.orb;
+  detection.erode_mask = false;  // index_->fov_mask is eroded already
+  const unsigned threads = static_cast<unsigned>(options_.threads);
+  parallelFor(2, threads, [&](std::size_t task) {
+    if (task == 0)
+      cands = rank(qd);
+    else
+      qf = detectFeatures(image, index_->fov_mask, detection);
+  });
   if (cands.empty()) {
     res.reason = "the memory has no key image";
     return res;
   }
-  FeatureDetectorOptions detection = options_.orb;
-  detection.erode_mask = false;  // index_->fov_mask is eroded already
-  const KeyFeatures qf = detectFeatures(image, index_->fov_mask, detection);
   res.query_features = static_cast<int>(qf.keypoints.size());
   const internal::LiftedFeatures ql = internal::liftFeatures(qf, cam);
   const int k = std::min<int>(options_.rerank, static_cast<int>(cands.size()));
-  for (int i = 0; i < k; ++i) {
+  parallelFor(static_cast<std::size_t>(k), threads, [&](std::size_t i) {
     LocalizationCandidate& c = cands[i];
     const KeyImage& key = memory_.keyImage(c.key_id);
     c.verified = true;
-    if (key.features.keypoints.empty() || qf.keypoints.empty()) continue;
+    if (key.features.keypoints.empty() || qf.keypoints.empty()) return;
     const internal::LiftedFeatures kl = internal::liftFeatures(key.features, cam);
     const internal::PairEvidence ev =
         internal::verifyPair(ql, kl, options_.matching, options_.homography, options_.min_inliers);
     c.matches = ev.matches;
     c.inliers = ev.inliers;
-  }
+  });
   // Geometry gates, appearance ranks: among the candidates with enough inliers
   // (at least min_inliers and eligible_inlier_fraction of the most), the best
   // global score wins. A homography alone can be fooled by a repeated texture

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "navigate/navigator_internal.h"
+#include "vmnav/core/error.h"
 #include "vmnav/geometry/floor_motion.h"
 
 namespace vmnav {
@@ -59,6 +60,7 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   const KeyStateEstimate est = estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
                                                   static_cast<std::uint64_t>(report.frame_index), prediction, key.nk);
   if (!est.ok) return false;
+  report.plane = est.floor_plane ? "floor" : est.key_plane ? "key" : "other";
   GateContext context;
   context.final_target = final_target;
   context.prediction = prediction;
@@ -76,7 +78,8 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   const GateDecision decision = gate.check(est.state, context);
   appendDecision(report, decision.decided_by);
   if (!decision.accepted) {
-    appendEvent(report, "estimate rejected (" + decision.reason + ")");
+    appendEvent(report, "estimate rejected (" + decision.reason + ": s " + formatValue(est.state.s) + " m, y " +
+                            formatValue(est.state.y) + " m, theta " + formatValue(est.state.theta) + " rad)");
     return false;
   }
   start_heading.clear();

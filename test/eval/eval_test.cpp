@@ -211,6 +211,7 @@ TEST(MissionLog, RowsHaveEveryColumn) {
   r.timestamp = 1.5;
   r.event = "a, b";  // commas never break the columns
   r.decided_by = "gate; floor_check_deferred";
+  r.plane = "key";
   r.estimate_ok = true;
   r.state = {-0.4, 0.02, 0.01};
   log.write(r, {});
@@ -224,10 +225,15 @@ TEST(MissionLog, RowsHaveEveryColumn) {
   std::string line;
   int rows = 0;
   while (std::getline(in, line)) {
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 24) << line;
-    // The last column names which check decided (appended after the truth).
-    const std::string last = line.substr(line.rfind(',') + 1);
-    EXPECT_EQ(last, rows == 0 ? "decided_by" : "gate; floor_check_deferred") << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 25) << line;
+    // The last two columns name which check decided and the estimate's plane
+    // (appended after the truth).
+    const std::size_t plane_comma = line.rfind(',');
+    const std::size_t decided_comma = line.rfind(',', plane_comma - 1);
+    EXPECT_EQ(line.substr(decided_comma + 1, plane_comma - decided_comma - 1),
+              rows == 0 ? "decided_by" : "gate; floor_check_deferred")
+        << line;
+    EXPECT_EQ(line.substr(plane_comma + 1), rows == 0 ? "plane" : "key") << line;
     ++rows;
   }
   EXPECT_EQ(rows, 3);

@@ -247,7 +247,49 @@ TEST(Localizer, AmbiguousPlacesAreNotConfident) {
   EXPECT_TRUE(r.key_id == 2 || r.key_id == 6);
   EXPECT_FALSE(r.confident);
   EXPECT_NE(r.reason.find("ambiguous"), std::string::npos) << r.reason;
+}
 
+TEST(Localizer, TheAnswerDoesNotDependOnTheThreads) {
+  const CameraRig rig = test::smallPinholeRig(320, 240, 220.0);
+  VisualMemory m(rig);
+  const FeatureDetectorOptions orb = FeatureDetectorOptions::memoryDefaults();
+  const cv::Mat detect = featureDetectionMask(rig.camera.fieldOfViewMask(), orb);
+  std::vector<KeyImage> keys;
+  for (unsigned i = 0; i < 16; ++i) {
+    KeyImage k;
+    k.image = test::texturedImage(300 + i, 320, 240);
+    k.features = detectFeatures(k.image, detect, orb);
+    k.global_descriptor = computeGlobalDescriptor(k.image, rig.camera, m.descriptor_options);
+    keys.push_back(k);
+  }
+  m.addPath("a", keys);
+  LocalizerOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  one.rerank = three.rerank = 8;  // more verifications than threads
+  const Localizer sequential(m, one), parallel(m, three);
+  for (int target : {2, 9, 15}) {
+    cv::Mat q;
+    const cv::Mat warp = (cv::Mat_<double>(2, 3) << 1.01, 0.02, 4, -0.02, 1.01, -2);
+    cv::warpAffine(m.keyImage(target).image, q, warp, cv::Size(320, 240), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    const LocalizationResult a = sequential.localize(q), b = parallel.localize(q);
+    ASSERT_TRUE(a.found) << a.reason;
+    EXPECT_EQ(a.key_id, target);
+    EXPECT_EQ(b.key_id, a.key_id);
+    EXPECT_EQ(b.confident, a.confident);
+    EXPECT_EQ(b.score, a.score);
+    EXPECT_EQ(b.query_features, a.query_features);
+    ASSERT_EQ(b.candidates.size(), a.candidates.size());
+    for (std::size_t i = 0; i < a.candidates.size(); ++i) {
+      EXPECT_EQ(b.candidates[i].key_id, a.candidates[i].key_id);
+      EXPECT_EQ(b.candidates[i].inliers, a.candidates[i].inliers);
+      EXPECT_EQ(b.candidates[i].matches, a.candidates[i].matches);
+      EXPECT_EQ(b.candidates[i].global_score, a.candidates[i].global_score);
+    }
+  }
+  LocalizerOptions bad;
+  bad.threads = 0;
+  EXPECT_NE(messageOf([&] { bad.validate(); }).find("threads = 0"), std::string::npos);
 }
 
 }  // namespace

@@ -56,6 +56,11 @@ struct LocalizerOptions {
   /// Verification (inlier angle, RANSAC). Only the inlier count matters here, so
   /// the defaults trade precision for speed: no refinement, 0.99 confidence, at
   /// most 500 samples.
+  /// Threads of one localization (>= 1): the query's features are detected
+  /// while its global descriptor ranks the memory, and the candidates are
+  /// verified in parallel. The answer does not depend on it (every verification
+  /// has its own seed and result slot).
+  int threads = 2;
   RayHomographyOptions homography = [] {
     RayHomographyOptions o;
     o.refine = false;

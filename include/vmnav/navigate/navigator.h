@@ -68,6 +68,11 @@ struct NavigationStepReport {
   int inliers = 0;                     ///< homography inliers
   bool estimate_ok = false;            ///< the state below was measured this frame
   bool floor_plane = false;            ///< the homography was the floor's (metric scale from rMc)
+  /// The plane of this frame's estimate, accepted or rejected: "floor" (metric
+  /// from rMc), "key" (the key image's taught plane, metric from dk), "other"
+  /// (another plane, scaled with dk: its distance is not known); empty when no
+  /// estimate was computed.
+  std::string plane;
   PlanarState state;                   ///< estimated (s, y, theta) wrt the target
   VelocityCommand command;             ///< what to send (finite, within limits)
   bool switched = false;               ///< the target advanced this frame
