@@ -97,6 +97,10 @@ void BagRunOptions::validate() const {
   std::string bad;
   if (image_topic.empty()) bad += "image_topic: must be given; ";
   if (expected_width < 0) bad += "expected_width: must be >= 0, got " + std::to_string(expected_width) + "; ";
+  if (!std::isfinite(segment_start) || segment_start < 0)
+    bad += "segment_start: must be finite and >= 0 s, got " + formatValue(segment_start) + "; ";
+  if (std::isnan(segment_end) || !(segment_end > segment_start))
+    bad += "segment_end: must be after segment_start, got " + formatValue(segment_end) + "; ";
   if (expected_height < 0) bad += "expected_height: must be >= 0, got " + std::to_string(expected_height) + "; ";
   if (!bad.empty()) throw InputError("BagRunOptions", "", bad.substr(0, bad.size() - 2));
 }
@@ -124,7 +128,24 @@ BagRun::BagRun(const std::string& path, const BagRunOptions& options) : impl_(st
   if (!options.odometry_topic.empty())
     d.odometry.emplace(readPoses(d.bag, path, "--odom-topic", options.odometry_topic),
                        path + " " + options.odometry_topic);
-  d.images = std::make_unique<rosbag::View>(d.bag, rosbag::TopicQuery(options.image_topic));
+  const bool whole = options.segment_start == 0.0 && std::isinf(options.segment_end);
+  if (whole) {
+    d.images = std::make_unique<rosbag::View>(d.bag, rosbag::TopicQuery(options.image_topic));
+  } else {
+    rosbag::View all(d.bag);
+    const ros::Time begin = all.getBeginTime();
+    const double span = (all.getEndTime() - begin).toSec();
+    const ros::Time from = begin + ros::Duration(options.segment_start);
+    const ros::Time to = std::isinf(options.segment_end) || options.segment_end > span
+                             ? all.getEndTime()
+                             : begin + ros::Duration(options.segment_end);
+    d.images = std::make_unique<rosbag::View>(d.bag, rosbag::TopicQuery(options.image_topic), from, to);
+    if (d.images->size() == 0)
+      throw InputError(path, "--segments",
+                       "no image on '" + options.image_topic + "' between " + formatValue(options.segment_start) +
+                           " s and " + formatValue(options.segment_end) + " s (the bag spans " + formatValue(span) +
+                           " s)");
+  }
   d.count = static_cast<int>(d.images->size());
   d.it = d.images->begin();
 }

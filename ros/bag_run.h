@@ -5,6 +5,7 @@
 /// holds nothing of ROS: the apps include it when vmnav is built with ROS
 /// (VMNAV_WITH_ROSBAG).
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,12 @@ struct BagRunOptions {
   /// The wheel odometry: nav_msgs/Odometry (x, y and the yaw of `pose.pose`, on
   /// the images' clock). Empty: the run has no odometry.
   std::string odometry_topic;
+  /// The span of the bag read, in seconds after its first message by record
+  /// time (as `rosbag play --start` and `--duration`): the images recorded in
+  /// [segment_start, segment_end] (robot/run_segments.h). The odometry is read
+  /// whole. Default: the whole bag.
+  double segment_start = 0.0;
+  double segment_end = std::numeric_limits<double>::infinity();  ///< see segment_start (s)
   int expected_width = 0;   ///< when > 0, every image must have this width (px)
   int expected_height = 0;  ///< when > 0, every image must have this height (px)
   /// Throws InputError naming every bad field.
@@ -38,7 +45,7 @@ struct BagRunOptions {
 /// naming the bag, the topic option and the value, on a bag that cannot be
 /// opened, a topic the bag does not hold (the message lists those it holds), a
 /// topic of another type, a topic without messages, odometry stamps that do not
-/// increase. An image that cannot be converted to mono8 or has the wrong size
+/// increase, a segment that holds no image. An image that cannot be converted to mono8 or has the wrong size
 /// throws InputError from next(), naming its index and stamp.
 class BagRun : public ImageSource {
  public:

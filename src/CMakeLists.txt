@@ -63,7 +63,8 @@ vmnav_add_module(geometry
 vmnav_add_module(control
   PUBLIC core geometry)
 vmnav_add_module(robot
-  PUBLIC core ${OpenCV_LIBS})
+  PUBLIC core ${OpenCV_LIBS}
+  PRIVATE ${VMNAV_YAML_TARGET})
 vmnav_add_module(tracking
   PUBLIC camera geometry ${OpenCV_LIBS} Eigen3::Eigen
   PRIVATE core)

@@ -44,6 +44,10 @@ int run(int argc, char** argv) {
             "with --odometry does from the same data: images of --image-topic, odometry of --odom-topic");
   cli.add_option("--path-name", a.path_names, "with --bag: the name of each bag's path, in order (repeatable); "
                                               "default: the bag's file name without .bag");
+  cli.add_option("--segments", a.segments,
+                 "with one --bag holding several paths one after another: a YAML file naming each path and its "
+                 "span, in s after the bag's first message as rosbag play --start counts them "
+                 "(paths: [{name: P0, start: 0, end: 61.5}, ...]; README, \"On a ROS robot\")");
   cli.add_option("--truth-topic", a.truth_topic,
                  "with --bag: a nav_msgs/Odometry topic of true poses in the world (evaluation only, e.g. the "
                  "simulator's, or motion capture), written to <out>_groundtruth");
@@ -66,8 +70,10 @@ int run(int argc, char** argv) {
     throw InputError("--odometry", "", "needs --images (the simulator has its own odometry)");
   if (a.bag.given() && !a.images.empty()) throw InputError("--bag", "", "give --images or --bag, not both");
   if (!a.bag.given() && (!a.path_names.empty() || !a.truth_topic.empty() || !a.bag.odom_topic.empty() ||
-                         !a.bag.camera_info_topic.empty()))
-    throw InputError("--path-name/--truth-topic/--odom-topic/--camera-info-topic", "", "need --bag");
+                         !a.bag.camera_info_topic.empty() || !a.segments.empty()))
+    throw InputError("--path-name/--truth-topic/--odom-topic/--camera-info-topic/--segments", "", "need --bag");
+  if (!a.segments.empty() && !a.path_names.empty())
+    throw InputError("--segments", "", "names the paths itself: not with --path-name");
   if (!a.record_bag.empty() && (a.bag.given() || !a.images.empty()))
     throw InputError("--record-bag", "", "records the simulator's drive: not with --images or --bag");
   if (!a.record_bag.empty() && !app::kWithRosbag)

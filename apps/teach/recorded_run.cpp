@@ -14,6 +14,7 @@
 #include "vmnav/memory/memory_storage.h"
 #include "vmnav/robot/image_sequence.h"
 #include "vmnav/robot/odometry_track.h"
+#include "vmnav/robot/run_segments.h"
 #include "vmnav/robot/tum_odometry.h"
 
 namespace fs = std::filesystem;
@@ -107,17 +108,37 @@ int teachBags(const Args& a, CameraRig rig, const TeachOptions& topt) {
   bopt.odometry_topic = a.bag.odom_topic;
   bopt.expected_width = rig.camera.width();
   bopt.expected_height = rig.camera.height();
-  // Every bag and topic checked before any image is read.
+  // Every bag, topic and segment checked before any image is read.
   std::vector<std::unique_ptr<BagRun>> runs;
+  std::vector<std::string> names;
   std::vector<std::vector<Odometry>> truth;
-  for (const std::string& b : a.bag.bags) {
-    runs.push_back(std::make_unique<BagRun>(b, bopt));
-    if (!a.truth_topic.empty()) truth.push_back(readBagPoses(b, a.truth_topic, "--truth-topic"));
+  if (!a.segments.empty()) {
+    if (a.bag.bags.size() != 1)
+      throw InputError("--segments", "", "cuts one bag into paths: give one --bag, not " +
+                                             std::to_string(a.bag.bags.size()));
+    const std::string& b = a.bag.bags.front();
+    std::vector<Odometry> poses;
+    if (!a.truth_topic.empty()) poses = readBagPoses(b, a.truth_topic, "--truth-topic");
+    for (const RunSegment& seg : loadRunSegments(a.segments)) {
+      BagRunOptions o = bopt;
+      o.segment_start = seg.start;
+      o.segment_end = seg.end;
+      runs.push_back(std::make_unique<BagRun>(b, o));  // refuses a segment without images
+      names.push_back(seg.name);
+      if (!a.truth_topic.empty()) truth.push_back(poses);
+    }
+  } else {
+    for (std::size_t i = 0; i < a.bag.bags.size(); ++i) {
+      const std::string& b = a.bag.bags[i];
+      runs.push_back(std::make_unique<BagRun>(b, bopt));
+      names.push_back(a.path_names.empty() ? app::BagArgs::pathName(b) : a.path_names[i]);
+      if (!a.truth_topic.empty()) truth.push_back(readBagPoses(b, a.truth_topic, "--truth-topic"));
+    }
   }
   std::vector<RecordedPath> recorded;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     BagRun& run = *runs[i];
-    const std::string name = a.path_names.empty() ? app::BagArgs::pathName(run.path()) : a.path_names[i];
+    const std::string& name = names[i];
     app::Progress progress(app::stderrIsTerminal());
     StreamRecordingStats st;
     const OdometryTrack* track = run.odometry() ? &*run.odometry() : nullptr;

@@ -27,6 +27,7 @@ struct Args {
   std::string odometry;  // TUM file; empty: no odometry
   app::BagArgs bag;
   std::vector<std::string> path_names;  // with --bag: one per bag; empty: the bags' names
+  std::string segments;  // with one --bag: the paths as time segments of it (robot/run_segments.h)
   std::string truth_topic;  // with --bag: ground-truth poses (evaluation only)
   std::string record_bag;   // simulator: also write the drive to <dir>/<path>.bag
   std::string sensor = "ideal";

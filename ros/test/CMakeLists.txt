@@ -21,7 +21,7 @@ set_tests_properties(ros_navigate_node_stop PROPERTIES LABELS ros TIMEOUT 180 RU
 if(VMNAV_ROS_BAG_BUILT AND TARGET vmnav-teach AND TARGET vmnav-navigate)
   set(bag_work ${CMAKE_CURRENT_BINARY_DIR}/bag_work)
   set(bag_steps record:ros_bag_record_teach_drive teach:ros_bag_teach navigate:ros_bag_navigate_default_mission
-                replay:ros_bag_replay bad:ros_bag_bad_inputs)
+                replay:ros_bag_replay bad:ros_bag_bad_inputs segments:ros_bag_segments)
   foreach(s IN LISTS bag_steps)
     string(REPLACE ":" ";" parts ${s})
     list(GET parts 0 step)
@@ -34,7 +34,7 @@ if(VMNAV_ROS_BAG_BUILT AND TARGET vmnav-teach AND TARGET vmnav-navigate)
   endforeach()
   set_tests_properties(ros_bag_record_teach_drive PROPERTIES FIXTURES_SETUP ros_bags)
   set_tests_properties(ros_bag_teach PROPERTIES FIXTURES_REQUIRED ros_bags FIXTURES_SETUP ros_bag_memory)
-  set_tests_properties(ros_bag_navigate_default_mission ros_bag_replay ros_bag_bad_inputs PROPERTIES
+  set_tests_properties(ros_bag_navigate_default_mission ros_bag_replay ros_bag_bad_inputs ros_bag_segments PROPERTIES
     FIXTURES_REQUIRED "ros_bags;ros_bag_memory")
 
   # vmnav_teach_node taught live from P2.bag over a real master (rosbag play),

@@ -9,6 +9,9 @@ files. Steps, one ctest each (ros/test/CMakeLists.txt):
            goal reached within 2 cm and 1 deg.
   replay   vmnav-navigate --bag replays a recorded path offline.
   bad      bad --bag inputs: exit 2, one line on stderr, nothing written.
+  segments P1.bag and P2.bag written one after the other into one bag (stamps
+           shifted), taught with --segments: the same paths as from the two
+           bags (key images and dk); bad segment files exit 2.
 
 Figures are printed ("[figures] ..."); timings are printed, not asserted.
 
@@ -145,6 +148,91 @@ def step_bad(teach, navigate, work):
     check(ok, "a bad input did not exit with 2 and one line, or wrote its output")
 
 
+def concatenate_bags(sources, target, gap):
+    """Writes the bags `sources` one after the other into `target`, each shifted
+    in time (record time and header stamps) to begin `gap` s after the previous
+    one ends. Returns each source's span in the target, in s after its start."""
+    import rosbag
+    import rospy
+    spans, t0, cursor = [], None, None
+    with rosbag.Bag(target, "w") as out:
+        for src in sources:
+            with rosbag.Bag(src) as b:
+                begin, end = b.get_start_time(), b.get_end_time()
+                shift = 0.0 if cursor is None else cursor + gap - begin
+                if t0 is None:
+                    t0 = begin
+                d = rospy.Duration.from_sec(shift)
+                for topic, msg, t in b.read_messages():
+                    if hasattr(msg, "header"):
+                        msg.header.stamp = msg.header.stamp + d
+                    out.write(topic, msg, t + d)
+                spans.append((begin + shift - t0, end + shift - t0))
+                cursor = end + shift
+    return spans
+
+
+def step_segments(teach, work):
+    combined = os.path.join(work, "P1_P2.bag")
+    t = time.monotonic()
+    spans = concatenate_bags([os.path.join(work, "bags", n + ".bag") for n in ("P1", "P2")], combined, 3.0)
+    print("[timing] concatenating P1.bag and P2.bag: %.1f s; spans in it: %s" % (time.monotonic() - t, spans))
+    cut = (spans[0][1] + spans[1][0]) / 2  # in the gap
+    segments = os.path.join(work, "segments.yaml")
+    with open(segments, "w") as f:
+        f.write("# P1.bag then P2.bag, 3 s apart\npaths:\n  - {name: P1, start: 0, end: %.3f}\n"
+                "  - {name: P2, start: %.3f, end: %.3f}\n" % (cut, cut, spans[1][1] + 1.0))
+    out = os.path.join(work, "memory_segments")
+    p = run([teach, "--bag", combined, "--segments", segments] + TOPICS + ["--camera", "perspective", "--out", out],
+            "vmnav-teach --bag P1_P2.bag --segments")
+    sys.stdout.write(p.stdout)
+    check(p.returncode == 0, "vmnav-teach --segments: " + p.stderr)
+    ref = load_memory(os.path.join(work, "memory_bag"))
+    seg = load_memory(out)
+    check(sorted(seg) == ["P1", "P2"], "paths: %s" % sorted(seg))
+    for name in ("P1", "P2"):
+        r, g = ref[name], seg[name]
+        check(len(r) == len(g), "%s: %d key images from its own bag, %d from its segment" % (name, len(r), len(g)))
+        dk_dev = max(abs(kg["dk"] - kr["dk"]) / kr["dk"] for kr, kg in zip(r, g))
+        print("[figures] %s: key images from its bag %d, from its segment %d; dk deviation max %.2e %%"
+              % (name, len(r), len(g), 100 * dk_dev))
+        check(dk_dev <= 1e-6, "%s: dk differs by %.2e" % (name, dk_dev))
+    # Bad segment files: exit 2, one line naming the file and the field, nothing written.
+    def bad_file(name, text):
+        path = os.path.join(work, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+    cases = [
+        ("overlapping", bad_file("overlap.yaml", "paths:\n  - {name: A, start: 0, end: 10}\n"
+                                                 "  - {name: B, start: 5, end: 20}\n"), "paths[1].start"),
+        ("end before start", bad_file("order.yaml", "paths:\n  - {name: A, start: 4, end: 2}\n"), "paths[0].end"),
+        ("two names alike", bad_file("names.yaml", "paths:\n  - {name: A, start: 0, end: 2}\n"
+                                                   "  - {name: A, start: 3, end: 5}\n"), "paths[1].name"),
+        ("missing end", bad_file("missing.yaml", "paths:\n  - {name: A, start: 0}\n"), "paths[0]"),
+        ("not a number", bad_file("nan.yaml", "paths:\n  - {name: A, start: zero, end: 2}\n"), "paths[0].start"),
+        ("unknown field", bad_file("typo.yaml", "paths:\n  - {name: A, begin: 0, end: 2}\n"), "begin"),
+        ("no image in the segment", bad_file("late.yaml", "paths:\n  - {name: A, start: 500, end: 600}\n"),
+         "no image"),
+        ("missing file", os.path.join(work, "no_such_segments.yaml"), "no_such_segments.yaml"),
+    ]
+    ok = True
+    for i, (what, path, needle) in enumerate(cases):
+        dest = os.path.join(work, "bad_segments_%d" % i)
+        p = run([teach, "--bag", combined, "--segments", path] + TOPICS + ["--out", dest], what)
+        lines = p.stderr.strip().splitlines()
+        good = p.returncode == 2 and len(lines) == 1 and needle in p.stderr and not os.path.exists(dest)
+        print("%s %s: %s" % ("ok  " if good else "FAIL", what, p.stderr.strip()))
+        ok = ok and good
+    p = run([teach, "--bag", combined, "--bag", combined, "--segments", segments] + TOPICS +
+            ["--out", os.path.join(work, "bad_segments_two_bags")], "two bags")
+    good = p.returncode == 2 and "one --bag" in p.stderr
+    print("%s two bags: %s" % ("ok  " if good else "FAIL", p.stderr.strip()))
+    ok = ok and good
+    check(ok, "a bad segment file did not exit with 2 and one line, or wrote its output")
+    os.remove(combined)
+
+
 def main():
     step, teach, navigate, work = sys.argv[1:5]
     os.makedirs(work, exist_ok=True)
@@ -158,6 +246,8 @@ def main():
         step_replay(navigate, work)
     elif step == "bad":
         step_bad(teach, navigate, work)
+    elif step == "segments":
+        step_segments(teach, work)
     else:
         check(False, "unknown step " + step)
     print("PASS")
