@@ -1,5 +1,6 @@
 #include "vmnav/memory/virtual_memory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -75,6 +76,14 @@ VirtualMemory viewThrough(const VisualMemory& memory, const CameraRig& robot_rig
       v.features = detectFeatures(v.image, mask, options.detector);
       v.global_descriptor = computeGlobalDescriptor(v.image, key_rig.camera, memory.descriptor_options);
       if (!k.nk.isZero()) v.nk = view.tRs() * k.nk;  // the plane's normal in the turned key camera frame
+      // The share of the taught features the robot's camera sees.
+      if (!k.features.keypoints.empty()) {
+        std::size_t seen = 0;
+        for (const cv::KeyPoint& kp : k.features.keypoints)
+          if (view.toTarget(Eigen::Vector2d(kp.pt.x, kp.pt.y))) ++seen;
+        v.view_share = static_cast<double>(seen) / static_cast<double>(k.features.keypoints.size());
+      }
+      out.min_view_share = std::min(out.min_view_share, v.view_share);
       features += static_cast<long>(v.features.keypoints.size());
       keys.push_back(std::move(v));
     }
@@ -100,8 +109,11 @@ std::string MixedCameraPlan::describe() const {
   if (mode == MixedCameraMode::kCurrentViews) s += " (the robot's frames seen through the memory's camera)";
   s += ", " + std::to_string(static_cast<int>(std::lround(100.0 * overlap))) + " % of the view covered, centres " +
        formatValue(centre_offset) + " m apart";
-  if (key_views) s += ", " + std::to_string(static_cast<long>(std::lround(key_views->mean_features))) +
-                      " features per key image";
+  if (key_views)
+    s += ", " + std::to_string(static_cast<long>(std::lround(key_views->mean_features))) +
+         " features per key image, at least " +
+         std::to_string(static_cast<int>(std::lround(100.0 * key_views->min_view_share))) +
+         " % of a key image's taught features in view";
   return s;
 }
 

@@ -22,6 +22,11 @@ void DeadReckoning::measured(const PlanarState& state, const Odometry& odometry,
   time_ = time;
 }
 
+PlanarState DeadReckoning::predictedAt(const Odometry& odometry) const {
+  const PlanarPose p = compose(pose_, between(odometry_.oPr, odometry.oPr));
+  return {p.x, p.y, p.yaw};
+}
+
 void DeadReckoning::propagate(const Odometry& odometry) {
   if (!valid_) return;
   const PlanarPose d = between(odometry_.oPr, odometry.oPr);

@@ -17,6 +17,31 @@ namespace {
 double priorDistance(const PlanarState& a, const PlanarState& b) {
   return std::abs(wrapAngle(a.theta - b.theta)) + std::hypot(a.s - b.s, a.y - b.y);
 }
+
+/// The direction of travel (rad) of least robust epipolar cost for the heading
+/// `theta`, searched every degree over a half turn, turned by pi when that
+/// brings it nearer `phi_ref`.
+double bestEpipolarDirection(const std::vector<Eigen::Vector3d>& key_level,
+                             const std::vector<Eigen::Vector3d>& cur_level, double theta, double phi_ref,
+                             const PlanarEpipolarOptions& options) {
+  const double c2 = options.residual_scale * options.residual_scale;
+  constexpr int kSteps = 180;
+  double best_cost = std::numeric_limits<double>::infinity(), best_phi = phi_ref;
+  for (int k = 0; k < kSteps; ++k) {
+    const double phi = M_PI * k / kSteps;
+    double cost = 0.0;
+    for (std::size_t i = 0; i < key_level.size(); ++i) {
+      if (!key_level[i].allFinite() || !cur_level[i].allFinite()) continue;
+      const double e = planarEpipolarResidual(key_level[i], cur_level[i], theta, phi);
+      cost += std::log1p(e * e / c2);
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_phi = phi;
+    }
+  }
+  return std::abs(wrapAngle(best_phi - phi_ref)) <= M_PI / 2 ? best_phi : wrapAngle(best_phi + M_PI);
+}
 }  // namespace
 
 void KeyStateEstimatorOptions::validate() const {
@@ -44,7 +69,8 @@ void KeyStateEstimatorOptions::validate() const {
   e.throwIfAny();
 }
 
-bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state) const {
+bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state,
+                                       const PlanarState* prior) const {
   // Camera centres in the key robot frame: the key's at r_tc, the current one at
   // P + Rz(theta) r_tc for a robot at P = (s, y).
   const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]), k_tc(key_rMc_[0][3], key_rMc_[1][3]);
@@ -53,7 +79,12 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   };
   const Eigen::Vector2d P0(state.s, state.y);
   const Eigen::Vector2d p0 = P0 + rot(state.theta, r_tc) - k_tc;
-  const double baseline = p0.norm();
+  // The range: the prior's when asked (the plane's distance is not known), else
+  // the homography's.
+  const double baseline =
+      prior && options_.epipolar_range_from_prior
+          ? (Eigen::Vector2d(prior->s, prior->y) + rot(prior->theta, r_tc) - k_tc).norm()
+          : p0.norm();
   if (!(baseline >= options_.epipolar_min_baseline) || baseline <= 0) return false;
   std::vector<Eigen::Vector3d> key_level, cur_level;
   key_level.reserve(pairs.size());
@@ -62,10 +93,17 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
     key_level.push_back(rRc_ * pairs.key_rays[i]);
     cur_level.push_back(rRc_ * pairs.cur_rays[i]);
   }
-  const double phi0 = std::atan2(p0.y(), p0.x());
+  // The direction of travel is searched over every azimuth (the homography's
+  // may be a wrong decomposition's mirror image), then refined. The constraint
+  // does not tell p from -p: the one nearer the reference direction (the
+  // prior's, else the homography's) is kept.
+  const Eigen::Vector2d ref =
+      prior ? Eigen::Vector2d(prior->s, prior->y) + rot(prior->theta, r_tc) - k_tc : p0;
+  const double phi_ref = ref.norm() > 0 ? std::atan2(ref.y(), ref.x()) : std::atan2(p0.y(), p0.x());
+  const double phi0 = bestEpipolarDirection(key_level, cur_level, state.theta, phi_ref, options_.epipolar);
   const PlanarEpipolarResult r = refinePlanarEpipolar(key_level, cur_level, state.theta, phi0, options_.epipolar);
   if (!r.ok || std::abs(wrapAngle(r.theta - state.theta)) > options_.epipolar_max_theta_change ||
-      std::abs(wrapAngle(r.phi - phi0)) > options_.epipolar_max_direction_change)
+      std::abs(wrapAngle(r.phi - phi_ref)) > options_.epipolar_max_direction_change)
     return false;
   const Eigen::Vector2d p1 = baseline * Eigen::Vector2d(std::cos(r.phi), std::sin(r.phi));
   const Eigen::Vector2d P1 = k_tc + p1 - rot(r.theta, r_tc);
@@ -258,7 +296,10 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     // The planar epipolar refinement's baseline is horizontal: not with two
     // centres at different heights.
     const bool level = std::abs(key_rMc_[2][3] - rig_.rMc[2][3]) < 1e-9;
-    if (options_.refine_epipolar && !is_floor && level) out.epipolar_refined = refineEpipolar(pairs, out.state);
+    // On an unknown plane only: the floor's and the taught plane's distances are
+    // known, and their homographies measure the motion whole.
+    if (options_.refine_epipolar && !is_floor && !used_key_plane && level)
+      out.epipolar_refined = refineEpipolar(pairs, out.state, prior);
     out.inliers = H.num_inliers;
     out.floor_plane = is_floor;
     out.key_plane = used_key_plane;

@@ -64,7 +64,7 @@ Navigator::Impl::Impl(const VisualMemory& m, const CameraRig& r, const Navigator
       rig(r),
       key_rig(keyRigOf(r, o)),
       options(o),
-      estimator(r, o.estimatorOptions(), key_rig.rMc),
+      estimator(r, o.estimatorOptions(r.camera), key_rig.rMc),
       follower(m, o.route),
       gate(o.gates),
       reckoning(o.dead_reckoning),
@@ -209,7 +209,7 @@ void Navigator::Impl::followStep(const Frame& frame, const Odometry& odometry, d
     return;
   }
   ok = advanceTargets(ok, frame, odometry, report);
-  const bool dead_reckoning = !ok && visualProgress() && reckoning.canSteer();
+  const bool dead_reckoning = !ok && visualProgress() && reckoning.canSteer() && unshared_view.empty();
   if (!ok && !dead_reckoning) ok = skipTarget(ok, frame, odometry, report);
   if (dead_reckoning) {
     deadReckonStep(dt, report);
@@ -354,7 +354,8 @@ void Navigator::Impl::noEstimateStep(const cv::Mat& image, NavigationStepReport&
 void Navigator::Impl::relocalizeOrGiveUp(const cv::Mat& image, NavigationStepReport& report) {
   report.command = stopCommand();
   if (relocalizations >= options.max_relocalizations) {
-    const std::string limit = "tracking lost, relocalization budget exhausted";
+    const std::string limit = "tracking lost, relocalization budget exhausted" +
+                              (unshared_view.empty() ? std::string() : "; " + unshared_view);
     if (!image.empty() && deferToGoalEstimate(image, limit, report)) return;
     stopWith(StopReason::kLost, report, limit);
     appendDecision(report, "relocalization_limit");

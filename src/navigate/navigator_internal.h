@@ -160,6 +160,10 @@ struct Navigator::Impl {
   bool goal_estimate_fresh = false;
   bool regained = false;       // a view of the goal was regained: approach it along its axis
   bool deferred_goal = false;  // the relocalization limit deferred: the goal decided on goal_estimate
+  // Mixed cameras: why the target's view is too little shared with the robot's
+  // camera to steer on ("" when it is not), and whether log.csv has been told.
+  std::string unshared_view;
+  bool report_unshared = false;
 };
 
 }  // namespace vmnav

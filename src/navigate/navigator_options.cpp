@@ -36,7 +36,7 @@ constexpr AdditionName kAdditionNames[] = {
     {Addition::kInPlaceTurn, "in_place_turn"},  {Addition::kGoalProfile, "goal_profile"},
     {Addition::kBlocked, "blocked"},            {Addition::kRouteStart, "route_start"},
     {Addition::kSkipTarget, "skip_target"},     {Addition::kRegainView, "regain_view"},
-    {Addition::kStartHeading, "start_heading"},
+    {Addition::kStartHeading, "start_heading"}, {Addition::kEpipolar, "epipolar"},
 };
 }  // namespace
 
@@ -92,6 +92,7 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
     case Addition::kSkipTarget: o.skip_unusable_target = from.skip_unusable_target; break;
     case Addition::kRegainView: o.regain.enabled = from.regain.enabled; break;
     case Addition::kStartHeading: o.start_heading.enabled = from.start_heading.enabled; break;
+    case Addition::kEpipolar: o.wide_camera_epipolar = from.wide_camera_epipolar; break;
   }
 }
 
@@ -123,6 +124,7 @@ NavigatorOptions NavigatorOptions::paper() {
   o.skip_unusable_target = false;
   o.regain.enabled = false;                        // lost on the goal: stop and relocalize
   o.start_heading.enabled = false;                 // the localizer's heading is not used
+  o.wide_camera_epipolar = false;                  // the homography's motion, whatever the plane
   return o;
 }
 
@@ -134,6 +136,14 @@ KeyStateEstimatorOptions NavigatorOptions::estimatorOptions() const {
   KeyStateEstimatorOptions eo = estimator;
   eo.homography.seed = seed;
   eo.floor_motion = false;  // on the goal only: Navigator::setTarget()
+  return eo;
+}
+
+KeyStateEstimatorOptions NavigatorOptions::estimatorOptions(const CentralCamera& camera) const {
+  KeyStateEstimatorOptions eo = estimatorOptions();
+  // Points on every side of a panorama separate a lateral translation from a
+  // rotation; a perspective view's do not (docs/design.md §2.10.16).
+  if (wide_camera_epipolar && !camera.isPerspective()) eo.refine_epipolar = true;
   return eo;
 }
 

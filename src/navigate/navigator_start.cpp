@@ -33,7 +33,8 @@ bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry,
     return true;
   }
   if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout) {
-    const std::string limit = "no key image found for " + formatValue(options.relocalize_timeout) + " s";
+    const std::string limit = "no key image found for " + formatValue(options.relocalize_timeout) + " s" +
+                              (unshared_view.empty() ? std::string() : "; " + unshared_view);
     if (phase == NavigationPhase::kLocalizing) {
       stopWith(StopReason::kNotLocalized, report, limit);
     } else if (!report.dropped_frame && deferToGoalEstimate(frame.image, limit, report)) {

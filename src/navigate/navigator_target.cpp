@@ -2,6 +2,7 @@
 // estimating the state against it, the prediction, the guided floor matching.
 
 #include <algorithm>
+#include <cmath>
 
 #include "navigate/navigator_internal.h"
 #include "vmnav/core/error.h"
@@ -19,6 +20,18 @@ void Navigator::Impl::setTarget(int position) {
   target.features = key.features;
   source->setTarget(target);
   estimator.reset();
+  // A key view of another camera that keeps fewer features than the estimate
+  // needs (docs/design.md §2.11): said in log.csv, and never steered on by
+  // dead reckoning, a guess.
+  unshared_view.clear();
+  report_unshared = false;
+  if (key.view_share < 1.0 && static_cast<int>(key.features.keypoints.size()) < options.min_correspondences) {
+    unshared_view = "key image " + std::to_string(key.id) + ": the robot's camera sees " +
+                    std::to_string(static_cast<int>(std::lround(100.0 * key.view_share))) + " % of its view (" +
+                    std::to_string(key.features.keypoints.size()) + " features in it, " +
+                    std::to_string(options.min_correspondences) + " needed)";
+    report_unshared = true;
+  }
   const bool final_target = follower.finalTarget();
   const bool floor_on_goal = options.floor_motion_on_goal && options.estimator.prefer_floor_plane && final_target;
   estimator.setFloorMotion(floor_on_goal);
@@ -43,6 +56,10 @@ void Navigator::Impl::setTarget(int position) {
 
 bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report) {
   const KeyImage& key = memory.keyImage(follower.targetKey());
+  if (report_unshared) {
+    appendEvent(report, unshared_view + ": too little shared view to steer on");
+    report_unshared = false;
+  }
   CorrespondenceResult corr = source->update(image);
   report.target_key = key.id;
   report.route_position = follower.position();
@@ -57,10 +74,14 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   const bool regaining = phase == NavigationPhase::kRegaining;
   const PlanarState prior = regaining ? regain.predicted() : reckoning.predicted();
   const PlanarState* prediction = (regaining ? regain.hasPrior() : reckoning.valid()) ? &prior : nullptr;
-  const KeyStateEstimate est = estimator.estimate(corr.pairs, key.dk, key.dk_estimated,
-                                                  static_cast<std::uint64_t>(report.frame_index), prediction, key.nk);
+  // The estimator's prior is the prediction at this frame (the gates keep the
+  // last frame's, within their tolerance of it).
+  const PlanarState prior_now = regaining || !prediction ? prior : reckoning.predictedAt(odometry);
+  const KeyStateEstimate est =
+      estimator.estimate(corr.pairs, key.dk, key.dk_estimated, static_cast<std::uint64_t>(report.frame_index),
+                         prediction ? &prior_now : nullptr, key.nk);
   if (!est.ok) return false;
-  report.plane = est.floor_plane ? "floor" : est.key_plane ? "key" : "other";
+  report.plane = est.floor_plane ? "floor" : est.key_plane ? "key" : est.epipolar_refined ? "epipolar" : "other";
   GateContext context;
   context.final_target = final_target;
   context.prediction = prediction;

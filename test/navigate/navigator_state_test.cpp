@@ -458,4 +458,13 @@ TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
   EXPECT_FALSE(NavigatorOptions::paper().regain.enabled);
   EXPECT_EQ(p.start_heading.enabled, v.start_heading.enabled);
   EXPECT_FALSE(NavigatorOptions::paper().start_heading.enabled);
+  EXPECT_EQ(p.wide_camera_epipolar, v.wide_camera_epipolar);
+  EXPECT_FALSE(NavigatorOptions::paper().wide_camera_epipolar);
+  // The epipolar refinement: for a catadioptric camera only, and off without the addition.
+  const CameraRig cata = loadCameraRig("catadioptric"), persp = loadCameraRig("perspective");
+  EXPECT_TRUE(v.estimatorOptions(cata.camera).refine_epipolar);
+  EXPECT_FALSE(v.estimatorOptions(persp.camera).refine_epipolar);
+  NavigatorOptions off = NavigatorOptions::vmnav();
+  setAddition(off, Addition::kEpipolar, false);
+  EXPECT_FALSE(off.estimatorOptions(cata.camera).refine_epipolar);
 }

@@ -195,6 +195,15 @@ TEST_F(VirtualViewRender, AMemorySeenThroughAnotherCamera) {
     EXPECT_LT((k.nk - view.tRs() * o.nk).norm(), 1e-12);
     EXPECT_EQ(k.odo_from_previous, o.odo_from_previous);
     EXPECT_FALSE(k.global_descriptor.empty());
+    // The share of the panorama's taught features in the perspective view: its
+    // features mapped one by one.
+    std::size_t seen = 0;
+    for (const cv::KeyPoint& kp : o.features.keypoints) seen += view.toTarget({kp.pt.x, kp.pt.y}).has_value();
+    EXPECT_DOUBLE_EQ(k.view_share, static_cast<double>(seen) / o.features.keypoints.size());
+    EXPECT_GT(k.view_share, 0.05);
+    EXPECT_LT(k.view_share, 0.6);  // a perspective view sees a part of the panorama
+    EXPECT_GE(k.view_share, v.min_view_share);
+    EXPECT_EQ(o.view_share, 1.0);  // the memory's own camera sees all of its key images
   }
   // The perspective robot at the first key pose, its camera at the key
   // camera's centre, sees what the virtual key image shows.

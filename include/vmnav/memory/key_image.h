@@ -36,6 +36,12 @@ struct KeyImage {
   /// fixed when it sees the same plane, which removes the yaw / lateral ambiguity
   /// of a distant plane and gives the state the metric scale of `dk`.
   Eigen::Vector3d nk = Eigen::Vector3d::Zero();
+  /// Share of this key image's features that the navigating camera can see
+  /// (0..1): 1 for the memory's own camera; for a key view of another camera
+  /// (memory/virtual_memory.h), the share of the taught features that fall in
+  /// its view. Navigation reports a key image it cannot steer on for lack of
+  /// shared view (NavigatorOptions::min_view_share). Not stored.
+  double view_share = 1.0;
 };
 
 /// An ordered sequence of key images taught in one go (paper's Ψ_p). Its weight

@@ -53,14 +53,14 @@ struct LocalizerOptions {
   FeatureDetectorOptions orb = FeatureDetectorOptions::memoryDefaults();
   /// Query-to-key descriptor matching (see FeatureMatchOptions::memoryDefaults()).
   FeatureMatchOptions matching = FeatureMatchOptions::memoryDefaults();
-  /// Verification (inlier angle, RANSAC). Only the inlier count matters here, so
-  /// the defaults trade precision for speed: no refinement, 0.99 confidence, at
-  /// most 500 samples.
   /// Threads of one localization (>= 1): the query's features are detected
   /// while its global descriptor ranks the memory, and the candidates are
   /// verified in parallel. The answer does not depend on it (every verification
   /// has its own seed and result slot).
   int threads = 2;
+  /// Verification (inlier angle, RANSAC). Only the inlier count matters here, so
+  /// the defaults trade precision for speed: no refinement, 0.99 confidence, at
+  /// most 500 samples.
   RayHomographyOptions homography = [] {
     RayHomographyOptions o;
     o.refine = false;

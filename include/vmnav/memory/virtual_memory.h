@@ -40,6 +40,9 @@ struct VirtualMemory {
   double scale = 1.0;           ///< memory px per robot px, median (< 1: the virtual views are magnified)
   double centre_offset = 0.0;   ///< distance between the two cameras' centres on the robot (m)
   double mean_features = 0.0;   ///< features per virtual key image, mean
+  /// Key images whose view the robot's camera shares least: KeyImage::view_share,
+  /// minimum over the memory (0..1).
+  double min_view_share = 1.0;
 };
 
 /// `memory` seen through the camera of `robot_rig` (its model and its orientation

@@ -52,8 +52,12 @@ class DeadReckoning {
   bool valid() const { return valid_; }
   /// There is a prediction and it was carried less than `max_distance`.
   bool canSteer() const { return valid_ && travel_ < options_.max_distance; }
-  /// The predicted state (meaningful when valid()).
+  /// The predicted state (meaningful when valid()), at the last call's odometry.
   PlanarState predicted() const { return {pose_.x, pose_.y, pose_.yaw}; }
+  /// The predicted state moved by the odometric motion from the last call to
+  /// `odometry` (the prediction at a new frame, before measured() or
+  /// propagate() is called for it; meaningful when valid()).
+  PlanarState predictedAt(const Odometry& odometry) const;
   /// Distance driven since the last estimate (m).
   double travel() const { return travel_; }
   /// Time of the last estimate (s).

@@ -49,20 +49,31 @@ struct KeyStateEstimatorOptions {
   /// repeats, and its points can agree with a motion one tile away.
   double floor_max_prior_gap = 0.3;
   double nominal_dk = 2.0;             ///< plane distance when the key image has no estimate (m)
-  /// Refine the heading and the direction of travel of a (non-floor) homography
-  /// estimate on every correspondence with the planar-motion epipolar constraint
-  /// (planar_epipolar.h); the distance travelled stays the homography's. Removes
-  /// the lateral/rotation confusion of a distant dominant plane when the field of
-  /// view is wide. Off by default: with a perspective camera the epipolar
-  /// constraint confuses them too (bas-relief ambiguity), see the rendered-view test.
+  /// Refine the heading and the direction of travel of a homography estimate on
+  /// an unknown plane (neither the floor nor the key image's taught plane) on
+  /// every correspondence with the planar-motion epipolar constraint
+  /// (planar_epipolar.h). Removes the lateral/rotation confusion of a plane
+  /// whose distance is not known when the field of view is wide (docs/design.md
+  /// §2.10.16). Off here: with a perspective camera the epipolar constraint
+  /// confuses them too (bas-relief ambiguity, see the rendered-view test); the
+  /// navigator turns it on for catadioptric cameras
+  /// (NavigatorOptions::wide_camera_epipolar).
   bool refine_epipolar = false;
+  /// With `refine_epipolar` and a prior: the distance between the two camera
+  /// centres is the prior's, not the homography's, whose scale is the taught
+  /// plane's distance dk applied to another plane. The homography then gives the
+  /// heading and, with the epipolar refinement, the direction of travel; the
+  /// odometry gives the range.
+  bool epipolar_range_from_prior = true;
   PlanarEpipolarOptions epipolar;      ///< the refinement
   /// Refine only when the cameras are this far apart (m): closer, the direction
   /// of travel is not observable and the homography is accurate anyway.
   double epipolar_min_baseline = 0.15;
   /// The refinement is rejected when it moves theta by more than this (rad) ...
   double epipolar_max_theta_change = 0.15;
-  /// ... or the direction of travel by more than this (rad).
+  /// ... or puts the direction of travel (searched over every azimuth, then
+  /// refined) farther than this from the prior's, or from the homography's
+  /// without a prior (rad).
   double epipolar_max_direction_change = 0.6;
   /// The fitted plane is the key image's taught plane when their normals are
   /// within this angle (rad, about 17 deg).
@@ -88,7 +99,9 @@ struct KeyStateEstimate {
   bool floor_plane = false;     ///< the floor's homography was used (metric scale from rMc)
   double dk_used = 0.0;         ///< plane distance used (m)
   double median_bearing = 0.0;  ///< median azimuth offset (current - key) of the inliers about z_r (rad)
-  bool epipolar_refined = false;  ///< the state was refined with the epipolar constraint
+  /// The state was refined with the epipolar constraint (an unknown plane:
+  /// heading and direction of travel from every pair, the range from the prior).
+  bool epipolar_refined = false;
   bool key_plane = false;         ///< the key image's taught plane (normal fixed) was used
   std::vector<std::size_t> inlier_indices;  ///< into the correspondences
 };
@@ -136,8 +149,9 @@ class KeyStateEstimator {
   KeyStateEstimatorOptions options_;
   Eigen::Matrix3d rRc_;
   Eigen::Vector3d previous_normal_ = Eigen::Vector3d::Zero();
-  /// refine_epipolar on `state`; true when the refinement was accepted.
-  bool refineEpipolar(const Correspondences& pairs, PlanarState& state) const;
+  /// refine_epipolar on `state` (the range from `prior` when given and
+  /// `epipolar_range_from_prior`); true when the refinement was accepted.
+  bool refineEpipolar(const Correspondences& pairs, PlanarState& state, const PlanarState* prior) const;
 };
 
 }  // namespace vmnav

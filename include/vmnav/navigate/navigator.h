@@ -70,8 +70,10 @@ struct NavigationStepReport {
   bool floor_plane = false;            ///< the homography was the floor's (metric scale from rMc)
   /// The plane of this frame's estimate, accepted or rejected: "floor" (metric
   /// from rMc), "key" (the key image's taught plane, metric from dk), "other"
-  /// (another plane, scaled with dk: its distance is not known); empty when no
-  /// estimate was computed.
+  /// (another plane, scaled with dk: its distance is not known), "epipolar"
+  /// (another plane, its heading and direction of travel refined by the
+  /// epipolar constraint, its range from odometry); empty when no estimate was
+  /// computed.
   std::string plane;
   PlanarState state;                   ///< estimated (s, y, theta) wrt the target
   VelocityCommand command;             ///< what to send (finite, within limits)

@@ -67,6 +67,7 @@ enum class Addition {
   kSkipTarget,          ///< `skip_target`: the next key image when the target gives no estimate
   kRegainView,          ///< `regain_view`: lost on or near the goal, back off and scan to see it again
   kStartHeading,        ///< `start_heading`: the localizer's heading: turn onto the start key image, gate the first estimates
+  kEpipolar,            ///< `epipolar`: with a catadioptric camera, an unknown plane's estimate refined by the epipolar constraint, its range from odometry
 };
 
 /// Every Addition, in the order above.
@@ -150,6 +151,13 @@ struct NavigatorOptions {
   /// When the target gives no estimate for hold_time and no prediction can
   /// steer, try the next key image of the route (departure `skip_target`).
   bool skip_unusable_target = true;
+  /// With a catadioptric camera, an estimate on an unknown plane (neither the
+  /// floor nor the taught plane) takes its heading and direction of travel from
+  /// the planar epipolar constraint on every pair and its range from the
+  /// odometric prediction (KeyStateEstimatorOptions::refine_epipolar and
+  /// epipolar_range_from_prior; docs/design.md §2.10.16, departure `epipolar`).
+  /// A perspective camera keeps `estimator.refine_epipolar` as given.
+  bool wide_camera_epipolar = true;
   double hold_time = 0.4;          ///< keep the last command this long without an estimate (s)
   double lost_timeout = 1.0;       ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0; ///< relocalization attempts this long before giving up (s)
@@ -163,6 +171,9 @@ struct NavigatorOptions {
 
   /// The estimator's options as the navigator runs it (seed from `seed`).
   KeyStateEstimatorOptions estimatorOptions() const;
+  /// estimatorOptions() for a robot with `camera`: `wide_camera_epipolar` turns
+  /// the epipolar refinement on for a catadioptric camera.
+  KeyStateEstimatorOptions estimatorOptions(const CentralCamera& camera) const;
   /// Throws InputError naming every bad field (and those of the nested options).
   void validate() const;
 };
