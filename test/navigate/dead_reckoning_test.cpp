@@ -31,6 +31,24 @@ TEST(DeadReckoning, FollowsTheWheelsFromTheLastEstimate) {
   EXPECT_EQ(dr.estimateTime(), 2.0);
 }
 
+TEST(DeadReckoning, PredictedAtMovesByTheNewOdometryWithoutChangingThePrediction) {
+  DeadReckoning dr;
+  dr.measured({-1.0, 0.1, 0.2}, odo(5.0, 5.0, M_PI / 2), 2.0);
+  dr.propagate(odo(5.0, 5.1, M_PI / 2));
+  const PlanarState before = dr.predicted();
+  // The next frame: 0.05 m further and turned 0.1 rad.
+  const PlanarState at = dr.predictedAt(odo(5.0, 5.15, M_PI / 2 + 0.1));
+  EXPECT_EQ(dr.predicted().s, before.s);  // unchanged
+  EXPECT_NEAR(dr.travel(), 0.1, 1e-12);
+  DeadReckoning moved = dr;
+  moved.propagate(odo(5.0, 5.15, M_PI / 2 + 0.1));
+  EXPECT_NEAR(at.s, moved.predicted().s, 1e-12);
+  EXPECT_NEAR(at.y, moved.predicted().y, 1e-12);
+  EXPECT_NEAR(at.theta, moved.predicted().theta, 1e-12);
+  EXPECT_NEAR(at.theta, 0.3, 1e-12);
+  EXPECT_GT(at.s, before.s);
+}
+
 TEST(DeadReckoning, TurningInPlaceChangesOnlyTheHeading) {
   DeadReckoning dr;
   dr.measured({-0.3, 0.0, 0.0}, odo(0, 0, 0), 0.0);

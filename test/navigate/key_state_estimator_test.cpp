@@ -100,3 +100,73 @@ TEST(KeyStateEstimator, CatadioptricRenderedViews) { checkCamera("catadioptric",
 TEST(KeyStateEstimator, PerspectiveRenderedViewsEpipolar) {
   checkCamera("perspective", 0.01, 0.03, 3.0, 30.0, true);
 }
+
+// The epipolar refinement of an unknown plane's estimate, as the navigator runs
+// it with a catadioptric camera (docs/design.md §2.10.16): the range from a
+// prior that is 4 % long (odometric drift), the heading and direction of travel
+// from every pair. The estimate's range is the prior's, its direction the true
+// one within the bound; the taught plane and the floor are left as measured.
+TEST(KeyStateEstimator, CatadioptricUnknownPlaneEpipolarWithTheRangeOfThePrior) {
+  const World world = loadWorld(resolveDataFile("default", "worlds", ".yaml"));
+  const CameraRig rig = loadCameraRig("catadioptric");
+  Renderer renderer(world, rig.camera);
+  KeyStateEstimatorOptions eo;
+  eo.refine_epipolar = true;
+  KeyStateEstimator estimator(rig, eo);
+  const Pose2D keys[] = {{3.4, 2.4, M_PI / 2}, {6.0, 3.8, 0.0}, {9.5, 5.2, M_PI / 2}};
+  const Offset offsets[] = {{-0.8, 0.0, 0.0}, {-0.5, 0.2, 10.0}, {-0.5, -0.2, -10.0}, {-0.3, 0.1, 15.0},
+                            {-1.0, -0.3, 5.0}, {-0.6, 0.0, -15.0}};
+  const Eigen::Vector2d r_tc(rig.rMc[0][3], rig.rMc[1][3]);
+  int refined = 0;
+  double worst_dir = 0, worst_range = 0;
+  for (const Pose2D& k : keys) {
+    const cv::Mat key_img = renderer.renderGray(toHomogeneous(k) * rig.rMc);
+    TrackingTarget target;
+    target.key_id = 0;
+    target.image = key_img;
+    target.features = detectFeatures(key_img, rig.camera.fieldOfViewMask());
+    for (const Offset& o : offsets) {
+      const double c = std::cos(k.yaw), s = std::sin(k.yaw), th = o.theta_deg * M_PI / 180;
+      const Pose2D cur{k.x + c * o.s - s * o.y, k.y + s * o.s + c * o.y, k.yaw + th};
+      FeatureCorrespondenceOptions fo;
+      fo.output_all_tracked = true;
+      FeatureCorrespondenceSource source(rig.camera, fo);
+      source.setTarget(target);
+      const CorrespondenceResult corr = source.update(renderer.renderGray(toHomogeneous(cur) * rig.rMc));
+      // The camera centres' displacement, true and as the prior has it (4 % long).
+      const Eigen::Vector2d p_true = Eigen::Vector2d(o.s, o.y) +
+                                     Eigen::Vector2d(std::cos(th) * r_tc.x() - std::sin(th) * r_tc.y(),
+                                                     std::sin(th) * r_tc.x() + std::cos(th) * r_tc.y()) -
+                                     r_tc;
+      const PlanarState prior{o.s * 1.04, o.y * 1.04, th};
+      estimator.reset();
+      const KeyStateEstimate est = estimator.estimate(corr.pairs, 2.0, false, 0, &prior);
+      ASSERT_TRUE(est.ok);
+      if (!est.epipolar_refined) continue;
+      EXPECT_FALSE(est.floor_plane);
+      EXPECT_FALSE(est.key_plane);
+      ++refined;
+      const Eigen::Vector2d p_est =
+          Eigen::Vector2d(est.state.s, est.state.y) +
+          Eigen::Vector2d(std::cos(est.state.theta) * r_tc.x() - std::sin(est.state.theta) * r_tc.y(),
+                          std::sin(est.state.theta) * r_tc.x() + std::cos(est.state.theta) * r_tc.y()) -
+          r_tc;
+      const Eigen::Vector2d p_prior = Eigen::Vector2d(prior.s, prior.y) + Eigen::Vector2d(
+          std::cos(th) * r_tc.x() - std::sin(th) * r_tc.y(), std::sin(th) * r_tc.x() + std::cos(th) * r_tc.y()) - r_tc;
+      const double dir_err = std::abs(std::remainder(std::atan2(p_est.y(), p_est.x()) -
+                                                          std::atan2(p_true.y(), p_true.x()), 2 * M_PI)) * 180 / M_PI;
+      const double range_err = std::abs(p_est.norm() - p_prior.norm());
+      std::printf("[figures] key(%.1f,%.1f) offset s=%+.2f y=%+.2f th=%+5.1f: est s=%+.3f y=%+.3f, direction "
+                  "error %.2f deg, range %.4f m (prior %.4f, true %.4f)\n",
+                  k.x, k.y, o.s, o.y, o.theta_deg, est.state.s, est.state.y, dir_err, p_est.norm(), p_prior.norm(),
+                  p_true.norm());
+      worst_dir = std::max(worst_dir, dir_err);
+      worst_range = std::max(worst_range, range_err);
+      EXPECT_LE(dir_err, 0.5);  // measured: at most 0.19 deg
+      EXPECT_LE(range_err, 1e-9);
+    }
+  }
+  std::printf("[figures] %d estimates refined, worst direction error %.2f deg, worst range gap to the prior %.1e m\n",
+              refined, worst_dir, worst_range);
+  EXPECT_GE(refined, 3);
+}
