@@ -27,7 +27,7 @@ ros_packages=(
   libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
   libcv-bridge-dev libimage-transport-dev
   python3-rospy python3-rostopic python3-std-msgs python3-std-srvs python3-sensor-msgs python3-nav-msgs
-  python3-geometry-msgs
+  python3-geometry-msgs python3-rosbag
 )
 # Slurm on one node, for the cluster test of the trial campaigns
 # (test/cluster/, scripts/slurm/); also without recommends.
