@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include "core/option_errors_internal.h"
 #include "vmnav/core/error.h"
 #include "vmnav/core/planar_pose.h"
@@ -20,19 +22,29 @@ double priorDistance(const PlanarState& a, const PlanarState& b) {
 
 /// The direction of travel (rad) of least robust epipolar cost for the heading
 /// `theta`, searched every degree over a half turn, turned by pi when that
-/// brings it nearer `phi_ref`.
+/// brings it nearer `phi_ref`. Each pair's coplanarity normal depends on theta
+/// alone (planarEpipolarResidual()): it is computed once, not at every step.
 double bestEpipolarDirection(const std::vector<Eigen::Vector3d>& key_level,
                              const std::vector<Eigen::Vector3d>& cur_level, double theta, double phi_ref,
                              const PlanarEpipolarOptions& options) {
   const double c2 = options.residual_scale * options.residual_scale;
+  const double ct = std::cos(theta), st = std::sin(theta);
+  std::vector<Eigen::Vector2d> normals;
+  normals.reserve(key_level.size());
+  for (std::size_t i = 0; i < key_level.size(); ++i) {
+    if (!key_level[i].allFinite() || !cur_level[i].allFinite()) continue;
+    const Eigen::Vector3d& c = cur_level[i];
+    const Eigen::Vector3d n = key_level[i].cross(Eigen::Vector3d(ct * c.x() - st * c.y(), st * c.x() + ct * c.y(), c.z()));
+    normals.emplace_back(n.x(), n.y());
+  }
   constexpr int kSteps = 180;
   double best_cost = std::numeric_limits<double>::infinity(), best_phi = phi_ref;
   for (int k = 0; k < kSteps; ++k) {
     const double phi = M_PI * k / kSteps;
+    const double cp = std::cos(phi), sp = std::sin(phi);
     double cost = 0.0;
-    for (std::size_t i = 0; i < key_level.size(); ++i) {
-      if (!key_level[i].allFinite() || !cur_level[i].allFinite()) continue;
-      const double e = planarEpipolarResidual(key_level[i], cur_level[i], theta, phi);
+    for (const Eigen::Vector2d& n : normals) {
+      const double e = n.x() * cp + n.y() * sp;
       cost += std::log1p(e * e / c2);
     }
     if (cost < best_cost) {
@@ -77,14 +89,13 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   auto rot = [](double a, const Eigen::Vector2d& v) {
     return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
   };
-  const Eigen::Vector2d P0(state.s, state.y);
-  const Eigen::Vector2d p0 = P0 + rot(state.theta, r_tc) - k_tc;
-  // The range: the prior's when asked (the plane's distance is not known), else
-  // the homography's.
-  const double baseline =
-      prior && options_.epipolar_range_from_prior
-          ? (Eigen::Vector2d(prior->s, prior->y) + rot(prior->theta, r_tc) - k_tc).norm()
-          : p0.norm();
+  const Eigen::Vector2d p0 = Eigen::Vector2d(state.s, state.y) + rot(state.theta, r_tc) - k_tc;
+  // The prior's displacement of the camera centre gives the range when asked
+  // (the plane's distance is not known), else the homography's does, and the
+  // reference direction.
+  const Eigen::Vector2d ref =
+      prior ? Eigen::Vector2d(Eigen::Vector2d(prior->s, prior->y) + rot(prior->theta, r_tc) - k_tc) : p0;
+  const double baseline = prior && options_.epipolar_range_from_prior ? ref.norm() : p0.norm();
   if (!(baseline >= options_.epipolar_min_baseline) || baseline <= 0) return false;
   std::vector<Eigen::Vector3d> key_level, cur_level;
   key_level.reserve(pairs.size());
@@ -97,8 +108,6 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   // may be a wrong decomposition's mirror image), then refined. The constraint
   // does not tell p from -p: the one nearer the reference direction (the
   // prior's, else the homography's) is kept.
-  const Eigen::Vector2d ref =
-      prior ? Eigen::Vector2d(prior->s, prior->y) + rot(prior->theta, r_tc) - k_tc : p0;
   const double phi_ref = ref.norm() > 0 ? std::atan2(ref.y(), ref.x()) : std::atan2(p0.y(), p0.x());
   const double phi0 = bestEpipolarDirection(key_level, cur_level, state.theta, phi_ref, options_.epipolar);
   const PlanarEpipolarResult r = refinePlanarEpipolar(key_level, cur_level, state.theta, phi0, options_.epipolar);

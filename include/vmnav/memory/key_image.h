@@ -39,8 +39,8 @@ struct KeyImage {
   /// Share of this key image's features that the navigating camera can see
   /// (0..1): 1 for the memory's own camera; for a key view of another camera
   /// (memory/virtual_memory.h), the share of the taught features that fall in
-  /// its view. Navigation reports a key image it cannot steer on for lack of
-  /// shared view (NavigatorOptions::min_view_share). Not stored.
+  /// its view. Navigation reports a key view left with fewer features than an
+  /// estimate needs (NavigatorOptions::min_correspondences). Not stored.
   double view_share = 1.0;
 };
 
