@@ -23,7 +23,7 @@ trials="${3:-20}"
 seed="${4:-2}"
 jobs="${VMNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 sensor="${VMNAV_SENSOR:-ideal}"
-additions="taught_arc longitudinal_switch floor planes gates dead_reckoning progress_check goal_checks in_place_turn goal_profile blocked route_start skip_target regain_view start_heading epipolar"
+additions="taught_arc longitudinal_switch floor planes gates dead_reckoning progress_check goal_checks in_place_turn goal_profile blocked route_start skip_target regain_view start_heading epipolar epipolar_alone"
 rows="${5:-}"
 if [ -z "$rows" ]; then
   rows="paper vmnav"

@@ -1,6 +1,7 @@
 #include "vmnav/geometry/planar_epipolar.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/Dense>
@@ -92,13 +93,30 @@ PlanarEpipolarResult refinePlanarEpipolar(const std::vector<Eigen::Vector3d>& ke
   }
   double sse = 0.0;
   int inliers = 0;
-  for (std::size_t i : use) {
-    const double e =
-        planarEpipolarResidual(key_level[i].normalized(), cur_level[i].normalized(), theta, phi);
-    if (std::abs(e) < 3.0 * options.residual_scale) {
-      ++inliers;
-      sse += e * e;
+  Eigen::Matrix2d JtJ = Eigen::Matrix2d::Zero();  // the inliers' normal equations
+  {
+    const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
+    for (std::size_t i : use) {
+      const Eigen::Vector3d a = key_level[i].normalized();
+      const Eigen::Vector3d b = cur_level[i].normalized();
+      const Eigen::Vector3d rb(ct * b.x() - st * b.y(), st * b.x() + ct * b.y(), b.z());
+      const Eigen::Vector3d drb(-st * b.x() - ct * b.y(), ct * b.x() - st * b.y(), 0.0);
+      const Eigen::Vector3d n = a.cross(rb), dn = a.cross(drb);
+      const double e = n.x() * cp + n.y() * sp;
+      if (std::abs(e) < 3.0 * options.residual_scale) {
+        ++inliers;
+        sse += e * e;
+        const Eigen::Vector2d J(dn.x() * cp + dn.y() * sp, -n.x() * sp + n.y() * cp);
+        JtJ += J * J.transpose();
+      }
     }
+  }
+  {
+    // Covariance residual_scale^2 (J^T J)^-1; a singular system: infinite.
+    const double det = JtJ.determinant();
+    const double inf = std::numeric_limits<double>::infinity();
+    out.theta_sigma = det > 0 ? options.residual_scale * std::sqrt(JtJ(1, 1) / det) : inf;
+    out.phi_sigma = det > 0 ? options.residual_scale * std::sqrt(JtJ(0, 0) / det) : inf;
   }
   out.theta = std::atan2(std::sin(theta), std::cos(theta));
   out.phi = std::atan2(std::sin(phi), std::cos(phi));

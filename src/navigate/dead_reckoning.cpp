@@ -41,6 +41,14 @@ void DeadReckoning::restart(const PlanarState& state) {
   travel_ = 0.0;
 }
 
+void DeadReckoning::carry(const PlanarState& state, const Odometry& odometry, double travel, double time) {
+  pose_ = {state.s, state.y, state.theta};
+  odometry_ = odometry;
+  valid_ = true;
+  travel_ = travel;
+  time_ = time;
+}
+
 void DeadReckoning::transfer(const PlanarPose& kPn, bool keep) {
   pose_ = compose(inverse(kPn), pose_);
   valid_ = valid_ && keep;

@@ -26,7 +26,7 @@ double priorDistance(const PlanarState& a, const PlanarState& b) {
 /// alone (planarEpipolarResidual()): it is computed once, not at every step.
 double bestEpipolarDirection(const std::vector<Eigen::Vector3d>& key_level,
                              const std::vector<Eigen::Vector3d>& cur_level, double theta, double phi_ref,
-                             const PlanarEpipolarOptions& options) {
+                             const PlanarEpipolarOptions& options, double* cost_out = nullptr) {
   const double c2 = options.residual_scale * options.residual_scale;
   const double ct = std::cos(theta), st = std::sin(theta);
   std::vector<Eigen::Vector2d> normals;
@@ -52,6 +52,7 @@ double bestEpipolarDirection(const std::vector<Eigen::Vector3d>& key_level,
       best_phi = phi;
     }
   }
+  if (cost_out) *cost_out = best_cost;
   return std::abs(wrapAngle(best_phi - phi_ref)) <= M_PI / 2 ? best_phi : wrapAngle(best_phi + M_PI);
 }
 }  // namespace
@@ -69,6 +70,8 @@ void KeyStateEstimatorOptions::validate() const {
             "> 0");
   e.require(std::isfinite(max_key_normal_angle) && max_key_normal_angle > 0 && max_key_normal_angle < 1.6,
             "max_key_normal_angle", max_key_normal_angle, "in (0, 1.6) rad");
+  e.require(std::isfinite(epipolar_alone_max_lateral_sigma) && epipolar_alone_max_lateral_sigma > 0,
+            "epipolar_alone_max_lateral_sigma", epipolar_alone_max_lateral_sigma, "> 0 m");
   e.require(std::isfinite(epipolar_min_baseline) && epipolar_min_baseline >= 0, "epipolar_min_baseline",
             epipolar_min_baseline, ">= 0 m");
   e.require(std::isfinite(epipolar_max_theta_change) && epipolar_max_theta_change > 0, "epipolar_max_theta_change",
@@ -81,8 +84,8 @@ void KeyStateEstimatorOptions::validate() const {
   e.throwIfAny();
 }
 
-bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state,
-                                       const PlanarState* prior) const {
+bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState& state, const PlanarState* prior,
+                                       bool search_theta, PlanarEpipolarResult* result) const {
   // Camera centres in the key robot frame: the key's at r_tc, the current one at
   // P + Rz(theta) r_tc for a robot at P = (s, y).
   const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]), k_tc(key_rMc_[0][3], key_rMc_[1][3]);
@@ -96,7 +99,9 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   const Eigen::Vector2d ref =
       prior ? Eigen::Vector2d(Eigen::Vector2d(prior->s, prior->y) + rot(prior->theta, r_tc) - k_tc) : p0;
   const double baseline = prior && options_.epipolar_range_from_prior ? ref.norm() : p0.norm();
-  if (!(baseline >= options_.epipolar_min_baseline) || baseline <= 0) return false;
+  // Without a homography the refinement is the only estimate: its own
+  // uncertainty decides (estimateEpipolarAlone()), not the baseline's bound.
+  if (!(search_theta || baseline >= options_.epipolar_min_baseline) || !(baseline > 0)) return false;
   std::vector<Eigen::Vector3d> key_level, cur_level;
   key_level.reserve(pairs.size());
   cur_level.reserve(pairs.size());
@@ -109,8 +114,27 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   // does not tell p from -p: the one nearer the reference direction (the
   // prior's, else the homography's) is kept.
   const double phi_ref = ref.norm() > 0 ? std::atan2(ref.y(), ref.x()) : std::atan2(p0.y(), p0.x());
-  const double phi0 = bestEpipolarDirection(key_level, cur_level, state.theta, phi_ref, options_.epipolar);
-  const PlanarEpipolarResult r = refinePlanarEpipolar(key_level, cur_level, state.theta, phi0, options_.epipolar);
+  double theta0 = state.theta;
+  double phi0 = bestEpipolarDirection(key_level, cur_level, theta0, phi_ref, options_.epipolar);
+  if (search_theta) {
+    // No homography gave the heading: every degree within the allowed change
+    // of the prior's, each with its best direction.
+    const double step = M_PI / 180.0;
+    const int half = static_cast<int>(std::floor(options_.epipolar_max_theta_change / step));
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = -half; k <= half; ++k) {
+      double cost = 0.0;
+      const double th = state.theta + k * step;
+      const double ph = bestEpipolarDirection(key_level, cur_level, th, phi_ref, options_.epipolar, &cost);
+      if (cost < best) {
+        best = cost;
+        theta0 = th;
+        phi0 = ph;
+      }
+    }
+  }
+  const PlanarEpipolarResult r = refinePlanarEpipolar(key_level, cur_level, theta0, phi0, options_.epipolar);
+  if (result) *result = r;
   if (!r.ok || std::abs(wrapAngle(r.theta - state.theta)) > options_.epipolar_max_theta_change ||
       std::abs(wrapAngle(r.phi - phi_ref)) > options_.epipolar_max_direction_change)
     return false;
@@ -120,6 +144,49 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   state.y = P1.y();
   state.theta = r.theta;
   return true;
+}
+
+double KeyStateEstimator::medianBearingOf(const Correspondences& pairs, const std::vector<std::size_t>& in_idx) const {
+  std::vector<double> bearings;
+  bearings.reserve(in_idx.size());
+  for (std::size_t i : in_idx) {
+    const Eigen::Vector3d rc = rRc_ * pairs.cur_rays[i], rk = rRc_ * pairs.key_rays[i];
+    bearings.push_back(wrapAngle(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
+  }
+  if (bearings.empty()) return 0.0;
+  std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
+  return bearings[bearings.size() / 2];
+}
+
+KeyStateEstimate KeyStateEstimator::estimateEpipolarAlone(const Correspondences& pairs,
+                                                          const PlanarState* prior) const {
+  KeyStateEstimate out;
+  const bool level = std::abs(key_rMc_[2][3] - rig_.rMc[2][3]) < 1e-9;
+  if (!options_.refine_epipolar || !options_.epipolar_without_plane || !prior || !level) return out;
+  PlanarState state = *prior;
+  PlanarEpipolarResult r;
+  if (!refineEpipolar(pairs, state, prior, /*search_theta=*/true, &r)) return out;
+  // The sideways uncertainty at the prior's range (the camera centres' distance).
+  const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]), k_tc(key_rMc_[0][3], key_rMc_[1][3]);
+  const Eigen::Vector2d ref = Eigen::Vector2d(prior->s, prior->y) +
+                              Eigen::Rotation2Dd(prior->theta) * r_tc - k_tc;
+  if (!(ref.norm() * r.phi_sigma < options_.epipolar_alone_max_lateral_sigma)) return out;
+  out.ok = true;
+  out.state = state;
+  out.epipolar_refined = true;
+  out.epipolar_alone = true;
+  // The inliers at the solution: pairs with parallax (the others fit any
+  // direction) within three residual scales.
+  const Eigen::AngleAxisd Rz(r.theta, Eigen::Vector3d::UnitZ());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const Eigen::Vector3d a = (rRc_ * pairs.key_rays[i]).normalized(), b = (rRc_ * pairs.cur_rays[i]).normalized();
+    if (!a.allFinite() || !b.allFinite() || a.cross(Rz * b).norm() < options_.epipolar.min_parallax) continue;
+    if (std::abs(planarEpipolarResidual(a, b, r.theta, r.phi)) < 3.0 * options_.epipolar.residual_scale)
+      out.inlier_indices.push_back(i);
+  }
+  out.inliers = static_cast<int>(out.inlier_indices.size());
+  out.median_bearing = medianBearingOf(pairs, out.inlier_indices);
+  return out;
 }
 
 KeyStateEstimator::KeyStateEstimator(const CameraRig& rig, const KeyStateEstimatorOptions& options)
@@ -138,7 +205,11 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
                                              std::uint64_t seed_offset, const PlanarState* prior,
                                              const Eigen::Vector3d& key_normal) {
   KeyStateEstimate out;
-  if (static_cast<int>(pairs.size()) < options_.min_inliers) return out;
+  // Fewer pairs than a homography needs: only the epipolar constraint alone may
+  // still give an estimate.
+  if (static_cast<int>(pairs.size()) < options_.min_inliers) {
+    return estimateEpipolarAlone(pairs, prior);
+  }
   RayHomographyOptions hopt = options_.homography;
   hopt.seed = options_.homography.seed + seed_offset;
   // The floor's distance to the key camera (the plane distance of the floor),
@@ -146,17 +217,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
   const double camera_height = key_rMc_[2][3];
   const bool above_floor = camera_height > 0.05 && rig_.rMc[2][3] > 0.05;
 
-  auto medianBearing = [&](const std::vector<std::size_t>& in_idx) {
-    std::vector<double> bearings;
-    bearings.reserve(in_idx.size());
-    for (std::size_t i : in_idx) {
-      const Eigen::Vector3d rc = rRc_ * pairs.cur_rays[i], rk = rRc_ * pairs.key_rays[i];
-      bearings.push_back(wrapAngle(std::atan2(rc.y(), rc.x()) - std::atan2(rk.y(), rk.x())));
-    }
-    if (bearings.empty()) return 0.0;
-    std::nth_element(bearings.begin(), bearings.begin() + bearings.size() / 2, bearings.end());
-    return bearings[bearings.size() / 2];
-  };
+  auto medianBearing = [&](const std::vector<std::size_t>& in_idx) { return medianBearingOf(pairs, in_idx); };
   // A floor estimate far from the prior is not used (a tiled floor repeats).
   auto nearPrior = [&](const PlanarState& st) {
     return !prior || (std::abs(st.s - prior->s) <= options_.floor_max_prior_gap &&
@@ -334,7 +395,8 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     previous_normal_ = fallback_normal;
     return *fallback;
   }
-  return KeyStateEstimate{};
+  // No plane: the epipolar constraint alone, when asked (docs/design.md §2.10.17).
+  return estimateEpipolarAlone(pairs, prior);
 }
 
 }  // namespace vmnav

@@ -202,8 +202,11 @@ void Navigator::Impl::followStep(const Frame& frame, const Odometry& odometry, d
   // Dead reckoning bridges short gaps only (docs/design.md §2.5): without a
   // visual estimate for lost_timeout the prediction is dropped and the lost
   // timer counts from the last visual estimate.
-  if (!ok && reckoning.expire(frame.timestamp, options.lost_timeout))
+  if (!ok && reckoning.expire(frame.timestamp, options.lost_timeout)) {
     last_estimate_time = std::min(last_estimate_time, reckoning.estimateTime());
+    // Kept for a relocalization that answers the same path (docs/design.md §2.10.4).
+    carried.keep(follower.targetKey(), reckoning.predicted(), reckoning.odometry(), reckoning.travel());
+  }
   if (phase == NavigationPhase::kAligning) {
     alignStep(ok, frame.timestamp, report);
     return;

@@ -13,6 +13,7 @@
 #include "vmnav/control/taught_arc_law.h"
 #include "vmnav/memory/localizer.h"
 #include "vmnav/navigate/blocked_detector.h"
+#include "vmnav/navigate/carried_prediction.h"
 #include "vmnav/navigate/dead_reckoning.h"
 #include "vmnav/navigate/estimate_gate.h"
 #include "vmnav/navigate/goal_acceptance.h"
@@ -70,6 +71,14 @@ struct Navigator::Impl {
   bool localizeAndPlan(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report);
   /// One frame of the turn onto the start key image's heading (departure
   /// `start_heading`): in place, on the localizer's heading carried by odometry.
+  /// After a relocalization: the prediction kept when the robot stopped, moved
+  /// into the new target's frame when the target lies on its path, near it, and
+  /// within the dead-reckoning distance (docs/design.md §2.10.4).
+  void carryPrediction(const Odometry& odometry, NavigationStepReport& report);
+  /// A relocalization that found nothing: while the prediction kept at the stop
+  /// is within the dead-reckoning distance, follow the route on it again
+  /// (docs/design.md §2.10.4); false when there is none to drive on.
+  bool resumeOnKeptPrediction(const Odometry& odometry, NavigationStepReport& report);
   void turnStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
   void setTarget(int position);
   /// Tracks the target in `image` and estimates the state; true when accepted.
@@ -122,6 +131,7 @@ struct Navigator::Impl {
   RouteFollower follower;
   EstimateGate gate;
   DeadReckoning reckoning;
+  CarriedPrediction carried;         // the prediction when the robot stopped to relocalize
   GoalAcceptance goal_check;
   BlockedDetector blocked;
   std::unique_ptr<SteeringLaw> law;  // along the route and on the approach of the goal

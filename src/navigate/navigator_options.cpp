@@ -37,6 +37,7 @@ constexpr AdditionName kAdditionNames[] = {
     {Addition::kBlocked, "blocked"},            {Addition::kRouteStart, "route_start"},
     {Addition::kSkipTarget, "skip_target"},     {Addition::kRegainView, "regain_view"},
     {Addition::kStartHeading, "start_heading"}, {Addition::kEpipolar, "epipolar"},
+    {Addition::kEpipolarAlone, "epipolar_alone"},
 };
 }  // namespace
 
@@ -76,7 +77,10 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
       break;
     case Addition::kPlanes: o.estimator.max_planes = from.estimator.max_planes; break;
     case Addition::kGates: o.gates.enabled = from.gates.enabled; break;
-    case Addition::kDeadReckoning: o.dead_reckoning.max_distance = from.dead_reckoning.max_distance; break;
+    case Addition::kDeadReckoning:
+      o.dead_reckoning.max_distance = from.dead_reckoning.max_distance;
+      o.dead_reckoning.through_relocalization = from.dead_reckoning.through_relocalization;
+      break;
     case Addition::kProgressCheck: o.route.min_progress_fraction = from.route.min_progress_fraction; break;
     case Addition::kGoalChecks:
       o.goal.enabled = from.goal.enabled;
@@ -93,6 +97,7 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
     case Addition::kRegainView: o.regain.enabled = from.regain.enabled; break;
     case Addition::kStartHeading: o.start_heading.enabled = from.start_heading.enabled; break;
     case Addition::kEpipolar: o.wide_camera_epipolar = from.wide_camera_epipolar; break;
+    case Addition::kEpipolarAlone: o.wide_camera_epipolar_alone = from.wide_camera_epipolar_alone; break;
   }
 }
 
@@ -116,6 +121,7 @@ NavigatorOptions NavigatorOptions::paper() {
   o.floor_motion_on_goal = false;
   o.gates.enabled = false;
   o.dead_reckoning.max_distance = 0.0;
+  o.dead_reckoning.through_relocalization = false;
   o.goal.enabled = false;
   o.goal.retries = 0;
   o.align.tolerance = 0.0;                         // no in-place turn
@@ -125,6 +131,7 @@ NavigatorOptions NavigatorOptions::paper() {
   o.regain.enabled = false;                        // lost on the goal: stop and relocalize
   o.start_heading.enabled = false;                 // the localizer's heading is not used
   o.wide_camera_epipolar = false;                  // the homography's motion, whatever the plane
+  o.wide_camera_epipolar_alone = false;            // no plane: no estimate
   return o;
 }
 
@@ -143,7 +150,10 @@ KeyStateEstimatorOptions NavigatorOptions::estimatorOptions(const CentralCamera&
   KeyStateEstimatorOptions eo = estimatorOptions();
   // Points on every side of a panorama separate a lateral translation from a
   // rotation; a perspective view's do not (docs/design.md §2.10.16).
-  if (wide_camera_epipolar && !camera.isPerspective()) eo.refine_epipolar = true;
+  if (wide_camera_epipolar && !camera.isPerspective()) {
+    eo.refine_epipolar = true;
+    eo.epipolar_without_plane = wide_camera_epipolar_alone;
+  }
   return eo;
 }
 

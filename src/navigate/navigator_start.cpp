@@ -7,6 +7,7 @@
 
 #include "navigate/navigator_internal.h"
 #include "vmnav/core/error.h"
+#include "vmnav/core/planar_pose.h"
 
 namespace vmnav {
 
@@ -30,6 +31,12 @@ bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry,
                               "'s heading (the localizer's: " + formatValue(start_heading.carried(odometry)) +
                               " rad)");
     }
+    return true;
+  }
+  if (phase == NavigationPhase::kRelocalizing && !report.dropped_frame && resumeOnKeptPrediction(odometry, report)) {
+    phase = NavigationPhase::kFollowing;
+    lost_since = -1;
+    last_estimate_time = frame.timestamp;
     return true;
   }
   if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout) {
@@ -74,10 +81,49 @@ bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, const Odometry& odom
   setTarget(0);
   for (const LocalizationCandidate& c : loc.candidates)
     if (c.key_id == follower.targetKey() && c.heading_measured) start_heading.measured(c.heading, odometry);
+  carryPrediction(odometry, report);
   localized_on_goal = follower.finalTarget();
   goal_estimate_fresh = false;
   law->reset();
   return true;
+}
+
+bool Navigator::Impl::resumeOnKeptPrediction(const Odometry& odometry, NavigationStepReport& report) {
+  const DeadReckoningOptions& dr = options.dead_reckoning;
+  if (!carried.valid() || !dr.through_relocalization || dr.max_distance <= 0 || follower.route().size() == 0)
+    return false;
+  double travel = 0.0;
+  const std::optional<PlanarState> state = carried.in(memory, follower.targetKey(), odometry, &travel);
+  if (!state || travel >= dr.max_distance) return false;
+  carried.clear();
+  reckoning.carry(*state, odometry, travel, report.timestamp);
+  report.target_key = follower.targetKey();
+  report.route_position = follower.position();
+  appendEvent(report, "driving on the prediction kept at the stop (" + formatValue(travel) + " m of " +
+                          formatValue(dr.max_distance) + " m since the last estimate)");
+  return true;
+}
+
+void Navigator::Impl::carryPrediction(const Odometry& odometry, NavigationStepReport& report) {
+  if (!carried.valid()) return;
+  const CarriedPrediction kept = carried;
+  carried.clear();
+  const DeadReckoningOptions& dr = options.dead_reckoning;
+  if (!dr.through_relocalization || dr.max_distance <= 0) return;
+  double travel = 0.0;
+  const std::optional<PlanarState> state = kept.in(memory, follower.targetKey(), odometry, &travel);
+  if (!state) return;
+  // Within the distance dead reckoning may drive on, the localizer's key image
+  // near where the prediction puts the robot, and its heading (when measured)
+  // agreeing with the prediction's.
+  if (travel >= dr.max_distance || std::hypot(state->s, state->y) > dr.max_distance) return;
+  if (start_heading.valid() &&
+      std::abs(wrapAngle(state->theta - start_heading.carried(odometry))) > options.start_heading.max_gap)
+    return;
+  reckoning.carry(*state, odometry, travel, report.timestamp);
+  appendEvent(report, "prediction carried through the relocalization (s " + formatValue(state->s) + " m, y " +
+                          formatValue(state->y) + " m, theta " + formatValue(state->theta) + " rad, " +
+                          formatValue(travel) + " m since the last estimate)");
 }
 
 void Navigator::Impl::turnStep(const Frame& frame, const Odometry& odometry, double dt,

@@ -81,7 +81,11 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
       estimator.estimate(corr.pairs, key.dk, key.dk_estimated, static_cast<std::uint64_t>(report.frame_index),
                          prediction ? &prior_now : nullptr, key.nk);
   if (!est.ok) return false;
-  report.plane = est.floor_plane ? "floor" : est.key_plane ? "key" : est.epipolar_refined ? "epipolar" : "other";
+  report.plane = est.floor_plane       ? "floor"
+                 : est.key_plane        ? "key"
+                 : est.epipolar_alone   ? "epipolar_alone"
+                 : est.epipolar_refined ? "epipolar"
+                                        : "other";
   GateContext context;
   context.final_target = final_target;
   context.prediction = prediction;
@@ -120,6 +124,7 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
 void Navigator::Impl::updatePrediction(bool ok, const Odometry& odometry, double time, const PlanarState& state) {
   if (ok) {
     reckoning.measured(state, odometry, time);
+    carried.clear();
     if (finalTarget()) {
       has_goal_estimate = true;
       goal_estimate_fresh = true;

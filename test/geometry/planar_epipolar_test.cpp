@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "vmnav/core/error.h"
 #include "vmnav/geometry/planar_epipolar.h"
@@ -76,6 +79,48 @@ TEST(PlanarEpipolar, RecoversHeadingAndDirectionOverSeededScenes) {
               rms_theta, rms_phi);
   EXPECT_LT(rms_theta, 1e-3);
   EXPECT_LT(rms_phi, 5e-3);
+}
+
+// The reported standard deviations take each residual's as residual_scale
+// (0.002): with ray noise below it they bound the true error, and they grow
+// when the pairs constrain the motion less (fewer, or bunched in one direction).
+TEST(PlanarEpipolar, SigmasBoundTheErrorAndGrowWhenThePairsBunch) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> th(-0.4, 0.4), fwd(0.3, 1.5), side(-0.3, 0.3);
+  int within = 0, bunched_larger = 0;
+  std::vector<double> ratios;
+  const int scenes = 100;
+  for (int k = 0; k < scenes; ++k) {
+    const double theta = th(rng);
+    const Eigen::Vector2d p(fwd(rng), side(rng));
+    const double phi = std::atan2(p.y(), p.x());
+    const Scene s = makeScene(rng, theta, p, 120, 0.1, 0.0005);
+    const PlanarEpipolarResult r = refinePlanarEpipolar(s.key, s.cur, theta, phi);
+    ASSERT_TRUE(r.ok) << r.reason;
+    ASSERT_TRUE(std::isfinite(r.phi_sigma) && r.phi_sigma > 0);
+    ASSERT_TRUE(std::isfinite(r.theta_sigma) && r.theta_sigma > 0);
+    if (std::abs(wrap(r.phi - phi)) <= 3 * r.phi_sigma && std::abs(wrap(r.theta - theta)) <= 3 * r.theta_sigma)
+      ++within;
+    // The pairs within 8 deg of the key view's axis only: fewer and bunched.
+    Scene narrow;
+    for (std::size_t i = 0; i < s.key.size(); ++i)
+      if (std::abs(std::atan2(s.key[i].y(), s.key[i].x())) < 8 * M_PI / 180) {
+        narrow.key.push_back(s.key[i]);
+        narrow.cur.push_back(s.cur[i]);
+      }
+    PlanarEpipolarOptions o;
+    o.min_inliers = 3;
+    const PlanarEpipolarResult rn = refinePlanarEpipolar(narrow.key, narrow.cur, theta, phi, o);
+    if (!rn.ok || rn.phi_sigma > r.phi_sigma) ++bunched_larger;
+    ratios.push_back(rn.ok ? rn.phi_sigma / r.phi_sigma : std::numeric_limits<double>::infinity());
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  std::printf("[figures] %d of %d scenes within 3 sigma; the bunched pairs' direction sigma larger in %d, "
+              "%.1f times (median)\n",
+              within, scenes, bunched_larger, ratios[ratios.size() / 2]);
+  EXPECT_GE(within, 97);
+  EXPECT_GE(bunched_larger, 90);
+  EXPECT_GE(ratios[ratios.size() / 2], 2.0);
 }
 
 TEST(PlanarEpipolar, BadInputs) {

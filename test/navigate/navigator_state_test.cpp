@@ -176,8 +176,47 @@ TEST(NavigatorStates, DeadReckonsThenRelocalizesAfterALongLoss) {
   ASSERT_TRUE(m.sawPhase(NavigationPhase::kRelocalizing));
   for (const auto& r : m.log)
     if (r.phase == NavigationPhase::kRelocalizing) EXPECT_EQ(r.command.v, 0.0);
-  EXPECT_EQ(m.nav->relocalizations(), 1);
+  // Blind, the localizer finds nothing: the robot drives on the prediction kept
+  // at the stop while the dead-reckoning distance lasts (docs/design.md §2.10.4),
+  // stopping to relocalize at each second without an estimate.
+  int stops = 0, resumes = 0;
+  for (const auto& r : m.log) {
+    stops += r.event.find("lost: stopped") != std::string::npos;
+    resumes += r.event.find("driving on the prediction kept at the stop") != std::string::npos;
+  }
+  EXPECT_GE(resumes, 1);
+  EXPECT_EQ(m.nav->relocalizations(), stops);
+  EXPECT_LE(stops, 3);  // 3 s blind
   EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+}
+
+// The prediction kept at the stop is not driven on beyond the dead-reckoning
+// distance: blind for good, the robot ends `lost` having driven at most that
+// far since its last estimate (and the hold_time that follows any estimate).
+TEST(NavigatorStates, TheKeptPredictionIsBoundedByTheDeadReckoningDistance) {
+  NavigatorOptions o;
+  Mission m(o);
+  m.robot = {-0.1, 0.0, 0.0};
+  m.nav->setGoal(m.key(4));
+  double last_estimate_x = m.robot.x;
+  for (int i = 0; i < 60; ++i) {
+    const double x = m.robot.x;  // the pose of the frame
+    if (m.step().estimate_ok) last_estimate_x = x;
+  }
+  ASSERT_GT(last_estimate_x, 0.0);
+  m.faults.blind = true;
+  double max_x = last_estimate_x;
+  for (int i = 0; i < 120.0 / kDt && !m.nav->finished(); ++i) {
+    m.step();
+    max_x = std::max(max_x, m.robot.x);
+  }
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kLost) << m.log.back().event;
+  // The bound: the dead-reckoning distance, then the last command held for
+  // hold_time at cruise speed before stopping (as after any estimate).
+  const double bound = o.dead_reckoning.max_distance + o.hold_time * o.control.speed + 0.02;
+  std::printf("[figures] blind for good: driven %.3f m past the last estimate (bound %.2f m)\n",
+              max_x - last_estimate_x, bound);
+  EXPECT_LE(max_x - last_estimate_x, bound);
 }
 
 namespace {
@@ -467,4 +506,14 @@ TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
   NavigatorOptions off = NavigatorOptions::vmnav();
   setAddition(off, Addition::kEpipolar, false);
   EXPECT_FALSE(off.estimatorOptions(cata.camera).refine_epipolar);
+  EXPECT_EQ(p.wide_camera_epipolar_alone, v.wide_camera_epipolar_alone);
+  EXPECT_FALSE(NavigatorOptions::paper().wide_camera_epipolar_alone);
+  // The estimate without a plane: with a catadioptric camera, and only with both additions.
+  EXPECT_TRUE(v.estimatorOptions(cata.camera).epipolar_without_plane);
+  EXPECT_FALSE(v.estimatorOptions(persp.camera).epipolar_without_plane);
+  EXPECT_FALSE(off.estimatorOptions(cata.camera).epipolar_without_plane);
+  NavigatorOptions alone_off = NavigatorOptions::vmnav();
+  setAddition(alone_off, Addition::kEpipolarAlone, false);
+  EXPECT_TRUE(alone_off.estimatorOptions(cata.camera).refine_epipolar);
+  EXPECT_FALSE(alone_off.estimatorOptions(cata.camera).epipolar_without_plane);
 }

@@ -40,6 +40,12 @@ struct PlanarEpipolarResult {
   double phi = 0.0;     ///< azimuth of the camera displacement in the key level axes (rad)
   int inliers = 0;      ///< pairs within 3 residual scales at the solution
   double rms = 0.0;     ///< RMS residual of the inliers (dimensionless)
+  /// Standard deviations of theta and phi (rad) at the solution: the inliers'
+  /// normal equations, each residual's standard deviation taken as
+  /// `residual_scale`. Large when the pairs constrain the motion poorly (all in
+  /// one direction, or at one depth).
+  double theta_sigma = 0.0;
+  double phi_sigma = 0.0;   ///< see theta_sigma (rad)
   std::string reason;   ///< why not ok
 };
 

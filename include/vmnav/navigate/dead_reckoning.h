@@ -16,6 +16,11 @@ struct DeadReckoningOptions {
   /// most this distance driven since the last estimate (m); 0: never (the
   /// prediction still serves as a prior of the estimator and the gates).
   double max_distance = 0.8;
+  /// Carry the prediction through a relocalization stop when the localizer
+  /// answers a key image of the same path, near where the prediction puts the
+  /// robot (navigate/carried_prediction.h, docs/design.md §2.10.4): the robot
+  /// has not moved since, and `max_distance` still bounds what it drives on it.
+  bool through_relocalization = true;
   /// Throws InputError naming every bad field and value.
   void validate() const;
 };
@@ -38,6 +43,11 @@ class DeadReckoning {
   /// counting the distance driven from zero again; the odometry and time of the
   /// last estimate are kept.
   void restart(const PlanarState& state);
+  /// A prediction carried from elsewhere (through a relocalization stop,
+  /// navigate/carried_prediction.h): `state` at `odometry`, `travel` m already
+  /// driven since the last visual estimate (canSteer() counts on from it), its
+  /// age counted from `time` (s) for expire(). Not a visual estimate.
+  void carry(const PlanarState& state, const Odometry& odometry, double travel, double time);
   /// Expresses the prediction in the next key frame: `kPn` is the pose of the
   /// next key image in the current one (taught odometry). With `keep` false, the
   /// prediction is dropped (the taught odometry does not link the two).
@@ -58,6 +68,8 @@ class DeadReckoning {
   /// `odometry` (the prediction at a new frame, before measured() or
   /// propagate() is called for it; meaningful when valid()).
   PlanarState predictedAt(const Odometry& odometry) const;
+  /// The odometry of the prediction (the last call's).
+  const Odometry& odometry() const { return odometry_; }
   /// Distance driven since the last estimate (m).
   double travel() const { return travel_; }
   /// Time of the last estimate (s).

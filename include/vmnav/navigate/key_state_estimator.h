@@ -66,8 +66,28 @@ struct KeyStateEstimatorOptions {
   /// odometry gives the range.
   bool epipolar_range_from_prior = true;
   PlanarEpipolarOptions epipolar;      ///< the refinement
-  /// Refine only when the cameras are this far apart (m): closer, the direction
-  /// of travel is not observable and the homography is accurate anyway.
+  /// With `refine_epipolar` and a prior, a frame whose pairs fit no plane (no
+  /// homography with `min_inliers`, the bare rooms' 20-40 pairs spread over
+  /// furniture, walls and floor at every depth) still gives an estimate: the
+  /// heading and the direction of travel from the planar epipolar constraint
+  /// alone (the heading searched within `epipolar_max_theta_change` of the
+  /// prior's, the direction over every azimuth, then refined), the range from
+  /// the prior (docs/design.md §2.10.17). Needs `epipolar.min_inliers` pairs
+  /// within its residual bound and a direction certain enough
+  /// (`epipolar_alone_max_lateral_sigma`), at any baseline: near the key
+  /// image the sideways error it can make shrinks with the range.
+  bool epipolar_without_plane = false;
+  /// An estimate from the epipolar constraint alone is refused when its
+  /// direction of travel is this uncertain or more, as a sideways distance at
+  /// its range (m): range × the standard deviation of the direction (from the
+  /// refinement's normal equations at the inliers' residual scale). Pairs
+  /// bunched in one direction, or at one depth, constrain it poorly. 3 cm: the
+  /// position tolerance asked of a mission; less certain sideways than that,
+  /// the estimate steers no better than the odometry.
+  double epipolar_alone_max_lateral_sigma = 0.03;
+  /// Refine a homography's estimate only when the cameras are this far apart
+  /// (m): closer, the direction of travel is poorly observable and the
+  /// homography is accurate anyway.
   double epipolar_min_baseline = 0.15;
   /// The refinement is rejected when it moves theta by more than this (rad) ...
   double epipolar_max_theta_change = 0.15;
@@ -102,6 +122,10 @@ struct KeyStateEstimate {
   /// The state was refined with the epipolar constraint (an unknown plane:
   /// heading and direction of travel from every pair, the range from the prior).
   bool epipolar_refined = false;
+  /// No plane was fitted: the heading and direction of travel are the epipolar
+  /// constraint's alone, the range the prior's (`epipolar_refined` is true too;
+  /// KeyStateEstimatorOptions::epipolar_without_plane).
+  bool epipolar_alone = false;
   bool key_plane = false;         ///< the key image's taught plane (normal fixed) was used
   std::vector<std::size_t> inlier_indices;  ///< into the correspondences
 };
@@ -151,7 +175,16 @@ class KeyStateEstimator {
   Eigen::Vector3d previous_normal_ = Eigen::Vector3d::Zero();
   /// refine_epipolar on `state` (the range from `prior` when given and
   /// `epipolar_range_from_prior`); true when the refinement was accepted.
-  bool refineEpipolar(const Correspondences& pairs, PlanarState& state, const PlanarState* prior) const;
+  /// With `search_theta`, the heading is searched within
+  /// `epipolar_max_theta_change` of `state.theta` too (no homography gave it).
+  /// `result`, when given, receives the refinement's result.
+  bool refineEpipolar(const Correspondences& pairs, PlanarState& state, const PlanarState* prior,
+                      bool search_theta = false, PlanarEpipolarResult* result = nullptr) const;
+  /// epipolar_without_plane: the estimate from the epipolar constraint alone
+  /// about `prior` (not ok when it does not apply or is refused).
+  KeyStateEstimate estimateEpipolarAlone(const Correspondences& pairs, const PlanarState* prior) const;
+  /// The median azimuth offset (current - key, about z_r, rad) of the pairs `in_idx`.
+  double medianBearingOf(const Correspondences& pairs, const std::vector<std::size_t>& in_idx) const;
 };
 
 }  // namespace vmnav

@@ -72,8 +72,9 @@ struct NavigationStepReport {
   /// from rMc), "key" (the key image's taught plane, metric from dk), "other"
   /// (another plane, scaled with dk: its distance is not known), "epipolar"
   /// (another plane, its heading and direction of travel refined by the
-  /// epipolar constraint, its range from odometry); empty when no estimate was
-  /// computed.
+  /// epipolar constraint, its range from odometry), "epipolar_alone" (no plane:
+  /// the epipolar constraint alone, its range from odometry); empty when no
+  /// estimate was computed.
   std::string plane;
   PlanarState state;                   ///< estimated (s, y, theta) wrt the target
   VelocityCommand command;             ///< what to send (finite, within limits)

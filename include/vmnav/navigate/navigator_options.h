@@ -68,6 +68,7 @@ enum class Addition {
   kRegainView,          ///< `regain_view`: lost on or near the goal, back off and scan to see it again
   kStartHeading,        ///< `start_heading`: the localizer's heading: turn onto the start key image, gate the first estimates
   kEpipolar,            ///< `epipolar`: with a catadioptric camera, an unknown plane's estimate refined by the epipolar constraint, its range from odometry
+  kEpipolarAlone,       ///< `epipolar_alone`: with a catadioptric camera, a frame that fits no plane estimated from the epipolar constraint alone, its range from odometry
 };
 
 /// Every Addition, in the order above.
@@ -158,6 +159,12 @@ struct NavigatorOptions {
   /// epipolar_range_from_prior; docs/design.md §2.10.16, departure `epipolar`).
   /// A perspective camera keeps `estimator.refine_epipolar` as given.
   bool wide_camera_epipolar = true;
+  /// With a catadioptric camera and `wide_camera_epipolar`, a frame whose pairs
+  /// fit no plane is estimated from the planar epipolar constraint alone, its
+  /// range from the odometric prediction
+  /// (KeyStateEstimatorOptions::epipolar_without_plane; docs/design.md
+  /// §2.10.17, departure `epipolar_alone`).
+  bool wide_camera_epipolar_alone = true;
   double hold_time = 0.4;          ///< keep the last command this long without an estimate (s)
   double lost_timeout = 1.0;       ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0; ///< relocalization attempts this long before giving up (s)
@@ -172,7 +179,8 @@ struct NavigatorOptions {
   /// The estimator's options as the navigator runs it (seed from `seed`).
   KeyStateEstimatorOptions estimatorOptions() const;
   /// estimatorOptions() for a robot with `camera`: `wide_camera_epipolar` turns
-  /// the epipolar refinement on for a catadioptric camera.
+  /// the epipolar refinement on for a catadioptric camera, and with it
+  /// `wide_camera_epipolar_alone` the estimate without a plane.
   KeyStateEstimatorOptions estimatorOptions(const CentralCamera& camera) const;
   /// Throws InputError naming every bad field (and those of the nested options).
   void validate() const;
