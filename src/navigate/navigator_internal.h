@@ -75,10 +75,6 @@ struct Navigator::Impl {
   /// into the new target's frame when the target lies on its path, near it, and
   /// within the dead-reckoning distance (docs/design.md §2.10.4).
   void carryPrediction(const Odometry& odometry, NavigationStepReport& report);
-  /// A relocalization that found nothing: while the prediction kept at the stop
-  /// is within the dead-reckoning distance, follow the route on it again
-  /// (docs/design.md §2.10.4); false when there is none to drive on.
-  bool resumeOnKeptPrediction(const Odometry& odometry, NavigationStepReport& report);
   void turnStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
   void setTarget(int position);
   /// Tracks the target in `image` and estimates the state; true when accepted.

@@ -33,12 +33,6 @@ bool Navigator::Impl::localizeStep(const Frame& frame, const Odometry& odometry,
     }
     return true;
   }
-  if (phase == NavigationPhase::kRelocalizing && !report.dropped_frame && resumeOnKeptPrediction(odometry, report)) {
-    phase = NavigationPhase::kFollowing;
-    lost_since = -1;
-    last_estimate_time = frame.timestamp;
-    return true;
-  }
   if (!finished() && frame.timestamp - lost_since > options.relocalize_timeout) {
     const std::string limit = "no key image found for " + formatValue(options.relocalize_timeout) + " s" +
                               (unshared_view.empty() ? std::string() : "; " + unshared_view);
@@ -85,22 +79,6 @@ bool Navigator::Impl::localizeAndPlan(const cv::Mat& image, const Odometry& odom
   localized_on_goal = follower.finalTarget();
   goal_estimate_fresh = false;
   law->reset();
-  return true;
-}
-
-bool Navigator::Impl::resumeOnKeptPrediction(const Odometry& odometry, NavigationStepReport& report) {
-  const DeadReckoningOptions& dr = options.dead_reckoning;
-  if (!carried.valid() || !dr.through_relocalization || dr.max_distance <= 0 || follower.route().size() == 0)
-    return false;
-  double travel = 0.0;
-  const std::optional<PlanarState> state = carried.in(memory, follower.targetKey(), odometry, &travel);
-  if (!state || travel >= dr.max_distance) return false;
-  carried.clear();
-  reckoning.carry(*state, odometry, travel, report.timestamp);
-  report.target_key = follower.targetKey();
-  report.route_position = follower.position();
-  appendEvent(report, "driving on the prediction kept at the stop (" + formatValue(travel) + " m of " +
-                          formatValue(dr.max_distance) + " m since the last estimate)");
   return true;
 }
 

@@ -176,47 +176,38 @@ TEST(NavigatorStates, DeadReckonsThenRelocalizesAfterALongLoss) {
   ASSERT_TRUE(m.sawPhase(NavigationPhase::kRelocalizing));
   for (const auto& r : m.log)
     if (r.phase == NavigationPhase::kRelocalizing) EXPECT_EQ(r.command.v, 0.0);
-  // Blind, the localizer finds nothing: the robot drives on the prediction kept
-  // at the stop while the dead-reckoning distance lasts (docs/design.md §2.10.4),
-  // stopping to relocalize at each second without an estimate.
-  int stops = 0, resumes = 0;
-  for (const auto& r : m.log) {
-    stops += r.event.find("lost: stopped") != std::string::npos;
-    resumes += r.event.find("driving on the prediction kept at the stop") != std::string::npos;
-  }
-  EXPECT_GE(resumes, 1);
-  EXPECT_EQ(m.nav->relocalizations(), stops);
-  EXPECT_LE(stops, 3);  // 3 s blind
+  EXPECT_EQ(m.nav->relocalizations(), 1);
   EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
+  // The robot stood still while it relocalized: the prediction it had is
+  // carried into the answered key image's frame (docs/design.md §2.10.4).
+  int carried = 0;
+  for (const auto& r : m.log) carried += r.event.find("prediction carried through the relocalization") != std::string::npos;
+  EXPECT_EQ(carried, 1);
 }
 
-// The prediction kept at the stop is not driven on beyond the dead-reckoning
-// distance: blind for good, the robot ends `lost` having driven at most that
-// far since its last estimate (and the hold_time that follows any estimate).
-TEST(NavigatorStates, TheKeptPredictionIsBoundedByTheDeadReckoningDistance) {
-  NavigatorOptions o;
-  Mission m(o);
-  m.robot = {-0.1, 0.0, 0.0};
-  m.nav->setGoal(m.key(4));
-  double last_estimate_x = m.robot.x;
-  for (int i = 0; i < 60; ++i) {
-    const double x = m.robot.x;  // the pose of the frame
-    if (m.step().estimate_ok) last_estimate_x = x;
+// Without the carry the relocalized robot starts from no prediction (another
+// path and the distance bound: carried_prediction_test, carryPrediction()).
+// Either way this robot, blind 3 s on a textured path, reaches its goal.
+TEST(NavigatorStates, ThePredictionIsCarriedOnlyWhenAsked) {
+  for (const bool through : {true, false}) {
+    NavigatorOptions o;
+    o.dead_reckoning.through_relocalization = through;
+    Mission m(o);
+    m.robot = {-0.1, 0.0, 0.0};
+    m.nav->setGoal(m.key(4));
+    m.run(2.0);
+    m.faults.blind = true;
+    for (int i = 0; i < 90; ++i) m.step();
+    m.faults.blind = false;
+    m.run(60.0);
+    int carried = 0;
+    for (const auto& r : m.log)
+      carried += r.event.find("prediction carried through the relocalization") != std::string::npos;
+    EXPECT_EQ(carried, through ? 1 : 0);
+    EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
   }
-  ASSERT_GT(last_estimate_x, 0.0);
-  m.faults.blind = true;
-  double max_x = last_estimate_x;
-  for (int i = 0; i < 120.0 / kDt && !m.nav->finished(); ++i) {
-    m.step();
-    max_x = std::max(max_x, m.robot.x);
-  }
-  EXPECT_EQ(m.nav->stopReason(), StopReason::kLost) << m.log.back().event;
-  // The bound: the dead-reckoning distance, then the last command held for
-  // hold_time at cruise speed before stopping (as after any estimate).
-  const double bound = o.dead_reckoning.max_distance + o.hold_time * o.control.speed + 0.02;
-  std::printf("[figures] blind for good: driven %.3f m past the last estimate (bound %.2f m)\n",
-              max_x - last_estimate_x, bound);
-  EXPECT_LE(max_x - last_estimate_x, bound);
+  // The paper's method has no dead reckoning: nothing to carry.
+  EXPECT_FALSE(NavigatorOptions::paper().dead_reckoning.through_relocalization);
 }
 
 namespace {
