@@ -6,7 +6,8 @@
 //   build/bench/vmnav_bench_navigate
 // Counters: median_ms / p90_ms over all cycles (targets: perspective <= 4 ms,
 // catadioptric <= 8 ms median), inliers per cycle, estimate_ok fraction. The goal
-// check on floor patches (run once per stop on the goal) is measured apart.
+// check on floor patches (run once per stop on the goal) is measured apart, and
+// so is the catadioptric estimate without a plane (BM_EpipolarAloneCatadioptric).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -151,6 +152,53 @@ void cycleBench(benchmark::State& state, const std::string& camera) {
   state.counters["inliers"] = static_cast<double>(inliers) / iters;
   state.counters["key_plane_known"] = a.nk.isZero() ? 0 : 1;
 }
+
+/// The catadioptric estimate without a plane (docs/design.md §2.10.17), the
+/// per-frame step added for bare rooms: the approach's correspondences, the
+/// homography refused (min_inliers above the pairs), the heading searched about
+/// a prior 2 deg and 3 cm off. Range argument: N pairs of each frame, evenly
+/// drawn (30: a bare room's count; 0: all of them).
+void BM_EpipolarAloneCatadioptric(benchmark::State& state) {
+  const RecordedApproach& a = approach("catadioptric");
+  const std::size_t keep = static_cast<std::size_t>(state.range(0));
+  NavigatorOptions options;
+  KeyStateEstimatorOptions eo = options.estimatorOptions(a.rig.camera);
+  eo.min_inliers = 100000;  // no homography: the epipolar constraint alone
+  KeyStateEstimator estimator(a.rig, eo);
+  std::vector<Correspondences> pairs;
+  std::vector<PlanarState> priors;
+  // Every tracked pair, as the navigator's source gives them (not only one
+  // plane's: those constrain the direction poorly and are refused).
+  const std::unique_ptr<CorrespondenceSource> src =
+      makeCorrespondenceSource(options.tracker, a.rig.camera, options.seed, /*all_tracked=*/true);
+  src->setTarget(TrackingTarget{0, a.key, a.key_features});
+  for (std::size_t i = 0; i < a.frames.size(); ++i) {
+    CorrespondenceResult r = src->update(a.frames[i]);
+    if (r.lost) continue;
+    Correspondences c;
+    const std::size_t stride = keep > 0 && r.pairs.size() > keep ? r.pairs.size() / keep : 1;
+    for (std::size_t j = 0; j < r.pairs.size() && (keep == 0 || c.size() < keep); j += stride) {
+      c.key_px.push_back(r.pairs.key_px[j]);
+      c.cur_px.push_back(r.pairs.cur_px[j]);
+      c.key_rays.push_back(r.pairs.key_rays[j]);
+      c.cur_rays.push_back(r.pairs.cur_rays[j]);
+    }
+    const double u = static_cast<double>(i) / (a.frames.size() - 1);
+    pairs.push_back(std::move(c));
+    priors.push_back({-1.0 + 0.9 * u, 0.05 * (1 - u) + 0.03, 0.087 * (1 - u) + 0.035});
+  }
+  std::size_t i = 0;
+  long ok = 0;
+  for (auto _ : state) {
+    const KeyStateEstimate est = estimator.estimate(pairs[i], a.dk, true, i, &priors[i]);
+    benchmark::DoNotOptimize(est);
+    ok += est.ok;
+    i = (i + 1) % pairs.size();
+  }
+  state.counters["estimate_ok"] =
+      static_cast<double>(ok) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+}
+BENCHMARK(BM_EpipolarAloneCatadioptric)->Arg(30)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_NavigateCyclePerspective640x480(benchmark::State& state) { cycleBench(state, "perspective"); }
 BENCHMARK(BM_NavigateCyclePerspective640x480)->Unit(benchmark::kMillisecond)->MinTime(3.0);

@@ -114,18 +114,28 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   // does not tell p from -p: the one nearer the reference direction (the
   // prior's, else the homography's) is kept.
   const double phi_ref = ref.norm() > 0 ? std::atan2(ref.y(), ref.x()) : std::atan2(p0.y(), p0.x());
-  double theta0 = state.theta;
-  double phi0 = bestEpipolarDirection(key_level, cur_level, theta0, phi_ref, options_.epipolar);
-  if (search_theta) {
+  double theta0 = state.theta, phi0 = 0.0;
+  if (!search_theta) {
+    phi0 = bestEpipolarDirection(key_level, cur_level, theta0, phi_ref, options_.epipolar);
+  } else {
     // No homography gave the heading: every degree within the allowed change
-    // of the prior's, each with its best direction.
+    // of the prior's, each with its best direction. The search only has to
+    // land in the refinement's basin, which uses every pair: it runs on at
+    // most 96 of them, evenly drawn (a bare room's frame has 20-40).
+    constexpr std::size_t kSearchPairs = 96;
+    std::vector<Eigen::Vector3d> key_s, cur_s;
+    const std::size_t stride = (key_level.size() + kSearchPairs - 1) / kSearchPairs;
+    for (std::size_t i = 0; i < key_level.size(); i += stride) {
+      key_s.push_back(key_level[i]);
+      cur_s.push_back(cur_level[i]);
+    }
     const double step = M_PI / 180.0;
     const int half = static_cast<int>(std::floor(options_.epipolar_max_theta_change / step));
     double best = std::numeric_limits<double>::infinity();
     for (int k = -half; k <= half; ++k) {
       double cost = 0.0;
       const double th = state.theta + k * step;
-      const double ph = bestEpipolarDirection(key_level, cur_level, th, phi_ref, options_.epipolar, &cost);
+      const double ph = bestEpipolarDirection(key_s, cur_s, th, phi_ref, options_.epipolar, &cost);
       if (cost < best) {
         best = cost;
         theta0 = th;
