@@ -197,6 +197,9 @@ void BM_EpipolarAloneCatadioptric(benchmark::State& state) {
   }
   state.counters["estimate_ok"] =
       static_cast<double>(ok) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+  double n = 0;
+  for (const Correspondences& c : pairs) n += static_cast<double>(c.size());
+  state.counters["pairs"] = n / static_cast<double>(std::max<std::size_t>(1, pairs.size()));
 }
 BENCHMARK(BM_EpipolarAloneCatadioptric)->Arg(30)->Arg(0)->Unit(benchmark::kMillisecond);
 
