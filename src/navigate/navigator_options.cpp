@@ -97,7 +97,7 @@ void setAddition(NavigatorOptions& o, Addition addition, bool on) {
     case Addition::kRegainView: o.regain.enabled = from.regain.enabled; break;
     case Addition::kStartHeading: o.start_heading.enabled = from.start_heading.enabled; break;
     case Addition::kEpipolar: o.wide_camera_epipolar = from.wide_camera_epipolar; break;
-    case Addition::kEpipolarAlone: o.wide_camera_epipolar_alone = from.wide_camera_epipolar_alone; break;
+    case Addition::kEpipolarAlone: o.wide_camera_epipolar_alone = on; break;  // opt-in: off in both presets
   }
 }
 

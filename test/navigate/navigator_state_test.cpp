@@ -497,14 +497,16 @@ TEST(NavigatorStates, EveryAdditionCanBeSwitchedOffAndOnAlone) {
   NavigatorOptions off = NavigatorOptions::vmnav();
   setAddition(off, Addition::kEpipolar, false);
   EXPECT_FALSE(off.estimatorOptions(cata.camera).refine_epipolar);
-  EXPECT_EQ(p.wide_camera_epipolar_alone, v.wide_camera_epipolar_alone);
+  // The estimate without a plane: opt-in (off in both presets), with a
+  // catadioptric camera, and only with `epipolar` too.
+  EXPECT_FALSE(v.wide_camera_epipolar_alone);
   EXPECT_FALSE(NavigatorOptions::paper().wide_camera_epipolar_alone);
-  // The estimate without a plane: with a catadioptric camera, and only with both additions.
-  EXPECT_TRUE(v.estimatorOptions(cata.camera).epipolar_without_plane);
-  EXPECT_FALSE(v.estimatorOptions(persp.camera).epipolar_without_plane);
-  EXPECT_FALSE(off.estimatorOptions(cata.camera).epipolar_without_plane);
-  NavigatorOptions alone_off = NavigatorOptions::vmnav();
-  setAddition(alone_off, Addition::kEpipolarAlone, false);
-  EXPECT_TRUE(alone_off.estimatorOptions(cata.camera).refine_epipolar);
-  EXPECT_FALSE(alone_off.estimatorOptions(cata.camera).epipolar_without_plane);
+  EXPECT_FALSE(v.estimatorOptions(cata.camera).epipolar_without_plane);
+  NavigatorOptions alone = NavigatorOptions::vmnav();
+  setAddition(alone, Addition::kEpipolarAlone, true);
+  EXPECT_TRUE(alone.estimatorOptions(cata.camera).refine_epipolar);
+  EXPECT_TRUE(alone.estimatorOptions(cata.camera).epipolar_without_plane);
+  EXPECT_FALSE(alone.estimatorOptions(persp.camera).epipolar_without_plane);
+  setAddition(alone, Addition::kEpipolar, false);
+  EXPECT_FALSE(alone.estimatorOptions(cata.camera).epipolar_without_plane);
 }

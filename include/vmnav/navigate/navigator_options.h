@@ -163,8 +163,12 @@ struct NavigatorOptions {
   /// fit no plane is estimated from the planar epipolar constraint alone, its
   /// range from the odometric prediction
   /// (KeyStateEstimatorOptions::epipolar_without_plane; docs/design.md
-  /// §2.10.17, departure `epipolar_alone`).
-  bool wide_camera_epipolar_alone = true;
+  /// §2.10.17, departure `epipolar_alone`). Off by default (`--with
+  /// epipolar_alone`): its range is the prediction's, and each such estimate
+  /// restarts the prediction, so a run of them can walk the direction round the
+  /// key image (seed-1 catadioptric trial 16: blocked 5.6 m off; README,
+  /// "Realistic interiors").
+  bool wide_camera_epipolar_alone = false;
   double hold_time = 0.4;          ///< keep the last command this long without an estimate (s)
   double lost_timeout = 1.0;       ///< no estimate this long: stop and relocalize (s)
   double relocalize_timeout = 8.0; ///< relocalization attempts this long before giving up (s)
