@@ -28,6 +28,17 @@ Eigen::Vector3d rotz(double theta, const Eigen::Vector3d& v) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
 }
 
+/// The coplanarity residual of unit rays `a`, `b` and its gradient in (theta,
+/// phi), from the cosines and sines of theta and phi.
+double residualAndJacobian(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ct, double st, double cp,
+                           double sp, Eigen::Vector2d& J) {
+  const Eigen::Vector3d rb(ct * b.x() - st * b.y(), st * b.x() + ct * b.y(), b.z());
+  const Eigen::Vector3d drb(-st * b.x() - ct * b.y(), ct * b.x() - st * b.y(), 0.0);  // d(rb)/dtheta
+  const Eigen::Vector3d n = a.cross(rb), dn = a.cross(drb);
+  J = Eigen::Vector2d(dn.x() * cp + dn.y() * sp, -n.x() * sp + n.y() * cp);
+  return n.x() * cp + n.y() * sp;
+}
+
 }  // namespace
 
 double planarEpipolarResidual(const Eigen::Vector3d& key_level, const Eigen::Vector3d& cur_level, double theta,
@@ -70,13 +81,8 @@ PlanarEpipolarResult refinePlanarEpipolar(const std::vector<Eigen::Vector3d>& ke
     Eigen::Vector2d JtWe = Eigen::Vector2d::Zero();
     const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
     for (std::size_t i : use) {
-      const Eigen::Vector3d a = key_level[i].normalized();
-      const Eigen::Vector3d b = cur_level[i].normalized();
-      const Eigen::Vector3d rb(ct * b.x() - st * b.y(), st * b.x() + ct * b.y(), b.z());
-      const Eigen::Vector3d drb(-st * b.x() - ct * b.y(), ct * b.x() - st * b.y(), 0.0);  // d(rb)/dtheta
-      const Eigen::Vector3d n = a.cross(rb), dn = a.cross(drb);
-      const double e = n.x() * cp + n.y() * sp;
-      const Eigen::Vector2d J(dn.x() * cp + dn.y() * sp, -n.x() * sp + n.y() * cp);
+      Eigen::Vector2d J;
+      const double e = residualAndJacobian(key_level[i].normalized(), cur_level[i].normalized(), ct, st, cp, sp, J);
       const double w = 1.0 / (1.0 + e * e / c2);  // Cauchy (IRLS weight)
       JtWJ += w * J * J.transpose();
       JtWe += w * J * e;
@@ -97,16 +103,11 @@ PlanarEpipolarResult refinePlanarEpipolar(const std::vector<Eigen::Vector3d>& ke
   {
     const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
     for (std::size_t i : use) {
-      const Eigen::Vector3d a = key_level[i].normalized();
-      const Eigen::Vector3d b = cur_level[i].normalized();
-      const Eigen::Vector3d rb(ct * b.x() - st * b.y(), st * b.x() + ct * b.y(), b.z());
-      const Eigen::Vector3d drb(-st * b.x() - ct * b.y(), ct * b.x() - st * b.y(), 0.0);
-      const Eigen::Vector3d n = a.cross(rb), dn = a.cross(drb);
-      const double e = n.x() * cp + n.y() * sp;
+      Eigen::Vector2d J;
+      const double e = residualAndJacobian(key_level[i].normalized(), cur_level[i].normalized(), ct, st, cp, sp, J);
       if (std::abs(e) < 3.0 * options.residual_scale) {
         ++inliers;
         sse += e * e;
-        const Eigen::Vector2d J(dn.x() * cp + dn.y() * sp, -n.x() * sp + n.y() * cp);
         JtJ += J * J.transpose();
       }
     }

@@ -148,6 +148,9 @@ bool KeyStateEstimator::refineEpipolar(const Correspondences& pairs, PlanarState
   if (!r.ok || std::abs(wrapAngle(r.theta - state.theta)) > options_.epipolar_max_theta_change ||
       std::abs(wrapAngle(r.phi - phi_ref)) > options_.epipolar_max_direction_change)
     return false;
+  // Without a homography, refused when the direction is too uncertain sideways
+  // at this range.
+  if (search_theta && !(baseline * r.phi_sigma < options_.epipolar_alone_max_lateral_sigma)) return false;
   const Eigen::Vector2d p1 = baseline * Eigen::Vector2d(std::cos(r.phi), std::sin(r.phi));
   const Eigen::Vector2d P1 = k_tc + p1 - rot(r.theta, r_tc);
   state.s = P1.x();
@@ -176,11 +179,6 @@ KeyStateEstimate KeyStateEstimator::estimateEpipolarAlone(const Correspondences&
   PlanarState state = *prior;
   PlanarEpipolarResult r;
   if (!refineEpipolar(pairs, state, prior, /*search_theta=*/true, &r)) return out;
-  // The sideways uncertainty at the prior's range (the camera centres' distance).
-  const Eigen::Vector2d r_tc(rig_.rMc[0][3], rig_.rMc[1][3]), k_tc(key_rMc_[0][3], key_rMc_[1][3]);
-  const Eigen::Vector2d ref = Eigen::Vector2d(prior->s, prior->y) +
-                              Eigen::Rotation2Dd(prior->theta) * r_tc - k_tc;
-  if (!(ref.norm() * r.phi_sigma < options_.epipolar_alone_max_lateral_sigma)) return out;
   out.ok = true;
   out.state = state;
   out.epipolar_refined = true;

@@ -69,12 +69,12 @@ struct Navigator::Impl {
   /// localizer's heading of the start key image, if measured, is kept with
   /// `odometry` (start_heading.h).
   bool localizeAndPlan(const cv::Mat& image, const Odometry& odometry, NavigationStepReport& report);
-  /// One frame of the turn onto the start key image's heading (departure
-  /// `start_heading`): in place, on the localizer's heading carried by odometry.
   /// After a relocalization: the prediction kept when the robot stopped, moved
   /// into the new target's frame when the target lies on its path, near it, and
   /// within the dead-reckoning distance (docs/design.md §2.10.4).
   void carryPrediction(const Odometry& odometry, NavigationStepReport& report);
+  /// One frame of the turn onto the start key image's heading (departure
+  /// `start_heading`): in place, on the localizer's heading carried by odometry.
   void turnStep(const Frame& frame, const Odometry& odometry, double dt, NavigationStepReport& report);
   void setTarget(int position);
   /// Tracks the target in `image` and estimates the state; true when accepted.

@@ -176,7 +176,9 @@ class KeyStateEstimator {
   /// refine_epipolar on `state` (the range from `prior` when given and
   /// `epipolar_range_from_prior`); true when the refinement was accepted.
   /// With `search_theta`, the heading is searched within
-  /// `epipolar_max_theta_change` of `state.theta` too (no homography gave it).
+  /// `epipolar_max_theta_change` of `state.theta` too (no homography gave it),
+  /// any baseline will do, and the result is refused when range × its
+  /// direction's deviation reaches `epipolar_alone_max_lateral_sigma`.
   /// `result`, when given, receives the refinement's result.
   bool refineEpipolar(const Correspondences& pairs, PlanarState& state, const PlanarState* prior,
                       bool search_theta = false, PlanarEpipolarResult* result = nullptr) const;
