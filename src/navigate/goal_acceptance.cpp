@@ -95,6 +95,9 @@ void GoalAcceptanceOptions::validate() const {
   e.require(min_floor_patches >= 1, "min_floor_patches", min_floor_patches, ">= 1");
   e.require(std::isfinite(max_floor_uncertainty) && max_floor_uncertainty > 0 && max_floor_uncertainty <= 1,
             "max_floor_uncertainty", max_floor_uncertainty, "in (0, 1]");
+  e.require(std::isfinite(max_repeat_scatter) && max_repeat_scatter > 0 && max_repeat_scatter <= 1,
+            "max_repeat_scatter", max_repeat_scatter, "in (0, 1]");
+  e.nested("repeated", repeated);
   e.require(retries >= 0, "retries", retries, ">= 0");
   e.require(std::isfinite(retreat_distance) && retreat_distance > 0 && retreat_distance <= 2, "retreat_distance",
             retreat_distance, "in (0, 2] m");
@@ -118,9 +121,14 @@ GoalAcceptance::GoalAcceptance(const CameraRig& rig, const GoalAcceptanceOptions
       registration_(registration) {
   key_rig_.rMc = key_rMc;
   options_.validate();
+  repeated_ = RepeatedEstimates(options_.repeated);
 }
 
 void GoalAcceptance::setGoal(const KeyImage* goal, const std::vector<bool>& floor_mask) {
+  // The estimates on the goal stay through a relocalization onto it: carried by
+  // odometry, they still say where the robot is (RepeatedEstimates::at() drops
+  // those taken too far away).
+  if (goal != goal_) repeated_.clear();
   goal_ = goal;
   floor_shift_ = -1.0;
   goal_floor_px_.clear();
@@ -158,13 +166,16 @@ std::string toString(CheckOutcome outcome) {
 std::string GoalVerdict::decidedBy() const {
   if (floor == CheckOutcome::kDisagrees) return "floor_check";
   if (image == CheckOutcome::kDisagrees) return "image_check";
+  if (repeat == CheckOutcome::kDisagrees) return "repeat_check";
+  if (unmeasured) return "unmeasured";
   if (!within) return "estimate";
   if (floor == CheckOutcome::kAgrees) return "floor_check";
+  if (repeat == CheckOutcome::kAgrees) return "repeat_check";
   if (floor == CheckOutcome::kDeferred) return "floor_check_deferred";
   return "estimate";
 }
 
-GoalVerdict GoalAcceptance::check(const PlanarState& state) {
+GoalVerdict GoalAcceptance::check(const PlanarState& state, const Odometry& odometry) {
   GoalVerdict v;
   floor_found_ = -1;
   floor_shift_ = -1.0;
@@ -195,9 +206,44 @@ GoalVerdict GoalAcceptance::check(const PlanarState& state) {
   }
   // Always checked: its registration corrects an estimate locked on a wrong prediction.
   v.floor = floorCheck(v);
-  v.accepted = v.within && v.image != CheckOutcome::kDisagrees && v.floor != CheckOutcome::kDisagrees;
+  // The floor check measured: it decides with the estimate. Otherwise the
+  // estimates measured again and again stand in for it (docs/design.md
+  // §2.10.18): their median replaces the single estimate, and without them the
+  // goal pose is not measured.
+  if (v.floor != CheckOutcome::kAgrees && v.floor != CheckOutcome::kDisagrees) {
+    v.repeat = repeatCheck(v, odometry);
+    if (v.repeat == CheckOutcome::kAgrees || v.repeat == CheckOutcome::kDisagrees)
+      v.within = v.repeat == CheckOutcome::kAgrees;
+    v.unmeasured = v.repeat == CheckOutcome::kDeferred;
+    v.wait = v.unmeasured && v.repeated.count < options_.repeated.min_count;
+  }
+  v.accepted = v.within && !v.unmeasured && v.image != CheckOutcome::kDisagrees &&
+               v.floor != CheckOutcome::kDisagrees && v.repeat != CheckOutcome::kDisagrees;
   last_ = v;
   return v;
+}
+
+CheckOutcome GoalAcceptance::repeatCheck(GoalVerdict& verdict, const Odometry& odometry) const {
+  if (options_.repeated.count <= 0) return CheckOutcome::kOff;
+  auto defer = [&verdict](const std::string& why) {
+    verdict.deferred += (verdict.deferred.empty() ? "" : "; ") + ("repeat check: " + why);
+    return CheckOutcome::kDeferred;
+  };
+  verdict.repeated = repeated_.at(odometry);
+  const RepeatedEstimate& r = verdict.repeated;
+  if (r.count < options_.repeated.min_count)
+    return defer(std::to_string(r.count) + " estimates of measured range within " +
+                 formatValue(options_.repeated.max_travel) + " m (fewer than " +
+                 std::to_string(options_.repeated.min_count) + ")");
+  // Scattered wider than the tolerances allow, the estimates cannot tell the
+  // goal pose from one at the tolerance: no measurement.
+  if (r.scatter_s > options_.max_repeat_scatter * options_.longitudinal_tolerance ||
+      r.scatter_y > options_.max_repeat_scatter * options_.lateral_tolerance)
+    return defer(std::to_string(r.count) + " estimates of measured range scatter +-" + formatValue(r.scatter_s) +
+                 " m in s, +-" + formatValue(r.scatter_y) + " m in y");
+  const bool within = std::abs(r.median.s) <= options_.longitudinal_tolerance &&
+                      std::abs(r.median.y) <= options_.lateral_tolerance;
+  return within ? CheckOutcome::kAgrees : CheckOutcome::kDisagrees;
 }
 
 CheckOutcome GoalAcceptance::floorCheck(GoalVerdict& verdict) {
@@ -251,7 +297,14 @@ std::string GoalAcceptance::describe(const PlanarState& state) const {
   if (!goal_floor_px_.empty() && options_.max_floor_shift > 0 && floor_found_ >= 0)
     off += ", floor patches found " + std::to_string(floor_found_) + " of " + std::to_string(goal_floor_px_.size()) +
            (floor_shift_ >= 0 ? ", moved " + formatValue(floor_shift_) + " m" : std::string());
-  if (!last_.deferred.empty()) off += "; deferred to the estimate: " + last_.deferred;
+  if (last_.repeated.count > 0)
+    off += ", " + std::to_string(last_.repeated.count) + " estimates of measured range: median s = " +
+           formatValue(last_.repeated.median.s) + " m, y = " + formatValue(last_.repeated.median.y) +
+           " m, scatter +-" + formatValue(last_.repeated.scatter_s) + " / " +
+           formatValue(last_.repeated.scatter_y) + " m";
+  if (!last_.deferred.empty())
+    off += (last_.unmeasured ? "; the goal pose is not measured: " : "; deferred to the estimate: ") +
+           last_.deferred;
   return off;
 }
 

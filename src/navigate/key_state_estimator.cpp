@@ -244,6 +244,7 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
       out.state = fm.state;
       out.inliers = fm.num_inliers;
       out.floor_plane = true;
+      out.range_measured = true;
       out.dk_used = camera_height;
       for (std::size_t i = 0; i < fm.inliers.size(); ++i)
         if (fm.inliers[i]) out.inlier_indices.push_back(i);
@@ -382,6 +383,9 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     out.floor_plane = is_floor;
     out.key_plane = used_key_plane;
     out.dk_used = sopt.dk;
+    // The floor's distance is the camera height; the taught plane's the one
+    // measured at teach time; an unknown plane's is a guess.
+    out.range_measured = !out.epipolar_refined && ((is_floor && above_floor) || (used_key_plane && dk_estimated && dk > 0));
     out.inlier_indices = in_idx;
     out.median_bearing = medianBearing(in_idx);
     if (search_on && attempt + 1 < subsets.size()) {

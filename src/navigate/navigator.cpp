@@ -316,7 +316,7 @@ void Navigator::Impl::estimateStep(const Odometry& odometry, double dt, Navigati
         phase = NavigationPhase::kFollowing;  // at the retreat pose: approach the goal again
         report.event = "backed up: approaching the goal again";
       } else {
-        onGoalStop(report.state, report.timestamp, report);
+        onGoalStop(report.timestamp, report);
         return;
       }
     }

@@ -8,26 +8,20 @@
 
 namespace vmnav {
 
-void Navigator::Impl::onGoalStop(const PlanarState& state, double time, NavigationStepReport& report) {
-  // Without an in-place turn the decision is taken now. Otherwise it waits for
-  // the turn, even when this estimate is outside the tolerances: before the turn
-  // the heading error rotates and shifts the view, so the goal check on the
-  // floor, which measures the translation without the estimate (and corrects an
-  // estimate locked off the truth), can only run after it.
-  if (options.align.tolerance <= 0) {
-    PlanarState checked = state;
-    if (!goalAccepted(checked, report)) {
-      retryOrMiss(checked, report);
-      return;
-    }
-  }
+void Navigator::Impl::onGoalStop(double time, NavigationStepReport& report) {
+  // The decision waits for the in-place turn (alignStep() takes it at once
+  // without one), even when this estimate is outside the tolerances: before the
+  // turn the heading error rotates and shifts the view, so the goal check on
+  // the floor, which measures the translation without the estimate (and
+  // corrects an estimate locked off the truth), can only run after it.
   phase = NavigationPhase::kAligning;
   align_start = time;
+  repeat_wait_start = -1.0;
   alignStep(true, time, report);
 }
 
 bool Navigator::Impl::goalAccepted(PlanarState& state, NavigationStepReport& report) {
-  const GoalVerdict verdict = goal_check.check(state);
+  const GoalVerdict verdict = goal_check.check(state, odometry_now);
   appendDecision(report, verdict.decidedBy());
   if (verdict.registered) {
     // The estimates were locked on a wrong prediction (the guided floor points
@@ -45,8 +39,12 @@ bool Navigator::Impl::goalAccepted(PlanarState& state, NavigationStepReport& rep
 }
 
 std::string Navigator::Impl::reachedEvent(const std::string& what) const {
-  const std::string& deferred = goal_check.lastVerdict().deferred;
-  return deferred.empty() ? what : what + " (deferred to the estimate: " + deferred + ")";
+  const GoalVerdict& v = goal_check.lastVerdict();
+  if (v.repeat == CheckOutcome::kAgrees)
+    return what + " (decided by " + std::to_string(v.repeated.count) +
+           " estimates of measured range: median s = " + formatValue(v.repeated.median.s) +
+           " m, y = " + formatValue(v.repeated.median.y) + " m; " + v.deferred + ")";
+  return v.deferred.empty() ? what : what + " (deferred to the estimate: " + v.deferred + ")";
 }
 
 PlanarState Navigator::Impl::carriedGoalEstimate() const {
@@ -93,6 +91,9 @@ void Navigator::Impl::regainStep(const Frame& frame, const Odometry& odometry, d
     const std::string how = regain.describe();
     regain.stop();
     regained = true;
+    // A new approach: the repeat check starts again (the estimates before the
+    // manoeuvre stay for a decision the relocalization limit defers, above).
+    goal_check.clearEstimates();
     phase = NavigationPhase::kFollowing;
     law->reset();
     updatePrediction(true, odometry, frame.timestamp, report.state);
@@ -134,6 +135,7 @@ bool Navigator::Impl::deferToGoalEstimate(const cv::Mat& image, const std::strin
   phase = NavigationPhase::kAligning;
   report.phase = phase;
   align_start = report.timestamp;
+  repeat_wait_start = -1.0;
   law->reset();
   report.command = {0.0, 0.0};
   last_command = report.command;
@@ -158,6 +160,20 @@ void Navigator::Impl::alignStep(bool measured, double time, NavigationStepReport
     // The camera is not on the rotation axis: the turn moved it a little.
     PlanarState checked = measured ? report.state : carried;
     if (!goalAccepted(checked, report)) {
+      // Too few estimates of measured range yet to decide on (docs/design.md
+      // §2.10.18): hold still for them, as long as a visual estimate may be
+      // missing (lost_timeout).
+      if (measured && goal_check.lastVerdict().wait) {
+        if (repeat_wait_start < 0) repeat_wait_start = time;
+        if (time - repeat_wait_start <= options.lost_timeout) {
+          report.command = {0.0, 0.0};
+          last_command = report.command;
+          appendEvent(report, "on the goal: " + std::to_string(goal_check.lastVerdict().repeated.count) +
+                                  " estimates of measured range, waiting for " +
+                                  std::to_string(options.goal.repeated.min_count));
+          return;
+        }
+      }
       if (on_carried) {
         stopWith(StopReason::kGoalMissed, report,
                  "the last estimate on the goal is refused by the goal checks (" + goal_check.describe(checked) + ")");
@@ -202,10 +218,12 @@ void Navigator::Impl::alignStep(bool measured, double time, NavigationStepReport
 
 void Navigator::Impl::retryOrMiss(const PlanarState& state, NavigationStepReport& report) {
   const std::string off = goal_check.describe(state);
+  repeat_wait_start = -1.0;
   if (!goal_check.canRetry()) {
     stopWith(StopReason::kGoalMissed, report,
-             "stopped on the goal key image outside the goal tolerances after " +
-                 std::to_string(goal_check.attempts()) + " retries (" + off + ")");
+             std::string(goal_check.lastVerdict().unmeasured ? "stopped on the goal key image without measuring the goal pose"
+                                                             : "stopped on the goal key image outside the goal tolerances") +
+                 " after " + std::to_string(goal_check.attempts()) + " retries (" + off + ")");
     return;
   }
   goal_check.startRetry();

@@ -99,8 +99,8 @@ struct Navigator::Impl {
   /// The last estimate on the goal key image carried by odometry to now
   /// (meaningful when has_goal_estimate).
   PlanarState carriedGoalEstimate() const;
-  /// Stopped on the goal with the estimate `state`.
-  void onGoalStop(const PlanarState& state, double time, NavigationStepReport& report);
+  /// Stopped on the goal at `time` (s), with this frame's estimate in `report.state`.
+  void onGoalStop(double time, NavigationStepReport& report);
   /// One frame of the in-place turn.
   void alignStep(bool measured, double time, NavigationStepReport& report);
   /// GoalAcceptance::check() on `state`, applying a floor registration to the
@@ -147,6 +147,7 @@ struct Navigator::Impl {
   double last_estimate_time = -1.0;  // (s) last frame steered on an estimate (or a prediction)
   double lost_since = -1.0;          // (s) start of the current (re)localization
   double align_start = 0.0;          // (s) start of the in-place turn
+  double repeat_wait_start = -1.0;   // (s) since when the goal decision waits for estimates; -1: not waiting
   double turn_start = 0.0;           // (s) start of the turn onto the start key image's heading
   VelocityCommand last_command;
   double target_convergence = 0.0;   // L of the route law on the target (m)

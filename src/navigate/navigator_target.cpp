@@ -81,6 +81,12 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
       estimator.estimate(corr.pairs, key.dk, key.dk_estimated, static_cast<std::uint64_t>(report.frame_index),
                          prediction ? &prior_now : nullptr, key.nk);
   if (!est.ok) return false;
+  // The repeat check's estimates (docs/design.md §2.10.18): every estimate of
+  // measured range on the goal, whatever the gates say of it (the gates'
+  // reference may be the wrong one), while approaching or turning on it.
+  if (final_target && est.range_measured &&
+      (phase == NavigationPhase::kFollowing || phase == NavigationPhase::kAligning))
+    goal_check.observeEstimate(est.state, odometry);
   report.plane = est.floor_plane       ? "floor"
                  : est.key_plane        ? "key"
                  : est.epipolar_alone   ? "epipolar_alone"

@@ -8,6 +8,7 @@ vmnav_add_test(NAME start_heading_test SOURCES start_heading_test.cpp LABELS uni
 vmnav_add_test(NAME rejected_estimates_test SOURCES rejected_estimates_test.cpp LABELS unit)
 vmnav_add_test(NAME dead_reckoning_test SOURCES dead_reckoning_test.cpp LABELS unit)
 vmnav_add_test(NAME carried_prediction_test SOURCES carried_prediction_test.cpp LABELS unit)
+vmnav_add_test(NAME repeated_estimates_test SOURCES repeated_estimates_test.cpp LABELS unit)
 vmnav_add_test(NAME estimate_gate_test SOURCES estimate_gate_test.cpp LABELS unit)
 vmnav_add_test(NAME blocked_detector_test SOURCES blocked_detector_test.cpp LABELS unit)
 vmnav_add_test(NAME route_follower_test SOURCES route_follower_test.cpp LABELS unit)

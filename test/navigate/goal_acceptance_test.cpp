@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
@@ -95,6 +96,14 @@ Correspondences offFloorPairs(int n, float shift_px) {
   return c;
 }
 
+/// The repeat check's estimates: `n` estimates of measured range at `state`,
+/// within +-1 mm of it (a steady robot), all at the same odometry.
+void repeatEstimate(GoalAcceptance& goal, const PlanarState& state, int n = 15) {
+  goal.clearEstimates();
+  for (int i = 0; i < n; ++i)
+    goal.observeEstimate({state.s + 0.001 * ((i % 3) - 1), state.y - 0.001 * ((i % 3) - 1), state.theta}, {});
+}
+
 }  // namespace
 
 TEST(GoalAcceptance, TolerancesImageShiftAndRetries) {
@@ -105,9 +114,21 @@ TEST(GoalAcceptance, TolerancesImageShiftAndRetries) {
   goal.setGoal(&key);
   const cv::Mat view(480, 640, CV_8UC1, cv::Scalar(128));
   goal.observe(offFloorPairs(10, 2.0f), view);
+  // No floor check (no floor features) and no estimate of measured range yet:
+  // the goal pose is not measured, more estimates may come.
+  const GoalVerdict none = goal.check({0.01, -0.015, 0.0});
+  EXPECT_FALSE(none.accepted);
+  EXPECT_TRUE(none.unmeasured);
+  EXPECT_TRUE(none.wait);
+  EXPECT_EQ(none.decidedBy(), "unmeasured");
+  EXPECT_NE(goal.describe({}).find("the goal pose is not measured"), std::string::npos) << goal.describe({});
+  repeatEstimate(goal, {0.01, -0.015, 0.0});
   EXPECT_TRUE(goal.check({0.01, -0.015, 0.0}).accepted);
+  repeatEstimate(goal, {0.03, 0.0, 0.0});
   EXPECT_FALSE(goal.check({0.03, 0.0, 0.0}).accepted);
+  repeatEstimate(goal, {0.0, -0.021, 0.0});
   EXPECT_FALSE(goal.check({0.0, -0.021, 0.0}).accepted);
+  repeatEstimate(goal, {0.0, 0.0, 0.0});
   goal.observe(offFloorPairs(10, 25.0f), view);  // the view disagrees with the goal key image
   EXPECT_FALSE(goal.check({0.0, 0.0, 0.0}).accepted);
   EXPECT_NE(goal.describe({0.0, 0.0, 0.0}).find("image shift off the floor 25 px"), std::string::npos)
@@ -120,6 +141,7 @@ TEST(GoalAcceptance, TolerancesImageShiftAndRetries) {
   EXPECT_NE(goal.describe({0.0, 0.0, 0.0}).find("deferred to the estimate"), std::string::npos);
   EXPECT_TRUE(goal.canRetry());
   goal.startRetry();
+  EXPECT_TRUE(goal.check({0.0, 0.0, 0.0}).wait);  // a new approach: its own estimates
   goal.startRetry();
   EXPECT_FALSE(goal.canRetry());
   EXPECT_EQ(goal.attempts(), 2);
@@ -259,25 +281,40 @@ TEST(GoalAcceptance, AFloorCheckThatCannotMeasureDefersToTheEstimate) {
     GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, registration);
     goal.setGoal(&plain);
     goal.observe(Correspondences{}, plain.image);
+    repeatEstimate(goal, {0.004, -0.003, 0.0});
     GoalVerdict v = goal.check({0.004, -0.003, 0.0});
     EXPECT_TRUE(v.accepted);
     EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
-    EXPECT_EQ(v.decidedBy(), "floor_check_deferred");
+    EXPECT_EQ(v.repeat, CheckOutcome::kAgrees);
+    EXPECT_EQ(v.decidedBy(), "repeat_check");
     EXPECT_NE(v.deferred.find("floor features"), std::string::npos) << v.deferred;
-    // Deferring is not accepting: the estimate still decides.
+    // Deferring is not accepting: the estimates still decide.
+    repeatEstimate(goal, {0.03, 0.0, 0.0});
     v = goal.check({0.03, 0.0, 0.0});
     EXPECT_FALSE(v.accepted);
-    EXPECT_EQ(v.decidedBy(), "estimate");
+    EXPECT_EQ(v.decidedBy(), "repeat_check");
+    // The repeat check off: the single estimate decides, as before it.
+    GoalAcceptanceOptions single;
+    single.repeated.count = 0;
+    GoalAcceptance one(rig, single, 0.09, registration);
+    one.setGoal(&plain);
+    one.observe(Correspondences{}, plain.image);
+    v = one.check({0.004, -0.003, 0.0});
+    EXPECT_TRUE(v.accepted);
+    EXPECT_EQ(v.repeat, CheckOutcome::kOff);
+    EXPECT_EQ(v.decidedBy(), "floor_check_deferred");
+    EXPECT_EQ(one.check({0.03, 0.0, 0.0}).decidedBy(), "estimate");
   }
   GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, registration);
   goal.setGoal(&key);
+  repeatEstimate(goal, {0.004, -0.003, 0.0});
   {
     SCOPED_TRACE("the view's floor is grain-free (washed out): too few patches found");
     goal.observe(Correspondences{}, floorView(rig, {}, floorTexture(1.0, 99)));
     const GoalVerdict v = goal.check({0.004, -0.003, 0.0});
     EXPECT_TRUE(v.accepted) << goal.describe({});
     EXPECT_EQ(v.floor, CheckOutcome::kDeferred);
-    EXPECT_EQ(v.decidedBy(), "floor_check_deferred");
+    EXPECT_EQ(v.decidedBy(), "repeat_check");
     EXPECT_NE(v.deferred.find("floor patches found"), std::string::npos) << v.deferred;
     EXPECT_FALSE(v.registered);
   }
@@ -331,6 +368,7 @@ TEST(GoalAcceptance, AFloorCheckThatCannotMeasureDefersToTheEstimate) {
     o.max_floor_shift = 0.01;
     GoalAcceptance strict(rig, o, 0.09, registration);
     strict.setGoal(&key);
+    repeatEstimate(strict, {0.004, -0.003, 0.0});
     strict.observe(Correspondences{}, warped);
     goal.observe(Correspondences{}, warped);
     const GoalVerdict loose = goal.check({0.004, -0.003, 0.0});
@@ -365,4 +403,71 @@ TEST(GoalAcceptance, FewerThanHalfOfThePatchesFoundStillMeasure) {
   EXPECT_LT(2 * found, of);
   EXPECT_TRUE(v.accepted);
   EXPECT_EQ(v.floor, CheckOutcome::kAgrees) << v.deferred;
+}
+
+TEST(GoalAcceptance, TheRepeatCheckStandsInForTheFloorCheckOnly) {
+  const CameraRig rig = loadCameraRig("perspective");
+  const FloorMotionOptions registration = KeyStateEstimatorOptions{}.floor;
+  {
+    SCOPED_TRACE("no floor to check: estimates that scatter more than the tolerances allow measure nothing");
+    const KeyImage plain = floorKey(rig, floorTexture(1.0));
+    GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, registration);
+    goal.setGoal(&plain);
+    goal.observe(Correspondences{}, plain.image);
+    // The lab's goal of seed 2 (docs/design.md §2.10.18): estimates of the
+    // taught plane scattered by 2 cm about a pose 6 cm off, one of them on
+    // the goal.
+    std::mt19937 rng(11);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    for (int i = 0; i < 15; ++i) goal.observeEstimate({noise(rng), 0.04 + noise(rng), 0.0}, {});
+    const GoalVerdict v = goal.check({0.004, 0.007, 0.0});
+    std::printf("[figures] scattered estimates: %s\n", goal.describe({0.004, 0.007, 0.0}).c_str());
+    EXPECT_FALSE(v.accepted);
+    EXPECT_TRUE(v.unmeasured);
+    EXPECT_FALSE(v.wait);  // there were enough: more of the same would not help
+    EXPECT_EQ(v.repeat, CheckOutcome::kDeferred);
+    EXPECT_EQ(v.decidedBy(), "unmeasured");
+    EXPECT_NE(v.deferred.find("scatter"), std::string::npos) << v.deferred;
+    // A looser tolerance on the scatter lets the median decide: 4 cm off, vetoed.
+    GoalAcceptanceOptions loose;
+    loose.max_repeat_scatter = 1.0;
+    loose.lateral_tolerance = loose.longitudinal_tolerance = 0.04;
+    GoalAcceptance wide(rig, loose, 0.09, registration);
+    wide.setGoal(&plain);
+    wide.observe(Correspondences{}, plain.image);
+    for (int i = 0; i < 15; ++i) wide.observeEstimate({0.001 * (i % 5), 0.05 + 0.001 * (i % 3), 0.0}, {});
+    EXPECT_EQ(wide.check({0.004, 0.007, 0.0}).decidedBy(), "repeat_check");
+    EXPECT_FALSE(wide.lastVerdict().accepted);
+  }
+  {
+    SCOPED_TRACE("the floor check measures: it decides, the repeat check is not consulted");
+    const KeyImage key = floorKey(rig, floorTexture(30.0));
+    GoalAcceptance goal(rig, GoalAcceptanceOptions{}, 0.09, registration);
+    goal.setGoal(&key);
+    goal.observe(Correspondences{}, key.image);
+    repeatEstimate(goal, {0.03, 0.0, 0.0});  // estimates off, of a wrong scale say
+    const GoalVerdict v = goal.check({0.005, 0.0, 0.0});
+    EXPECT_TRUE(v.accepted) << goal.describe({});
+    EXPECT_EQ(v.floor, CheckOutcome::kAgrees);
+    EXPECT_EQ(v.repeat, CheckOutcome::kOff);
+    EXPECT_EQ(v.decidedBy(), "floor_check");
+    // The estimates are forgotten with another goal, kept with the same one.
+    goal.setGoal(&key);
+    EXPECT_EQ(goal.check({0.005, 0.0, 0.0}).floor, CheckOutcome::kAgrees);
+    const KeyImage other = floorKey(rig, floorTexture(1.0));
+    goal.setGoal(&other);
+    goal.observe(Correspondences{}, other.image);
+    EXPECT_TRUE(goal.check({0.005, 0.0, 0.0}).wait);
+  }
+  GoalAcceptanceOptions bad;
+  bad.max_repeat_scatter = 0.0;
+  bad.repeated.min_count = 0;
+  try {
+    GoalAcceptance(rig, bad, 0.09, registration);
+    ADD_FAILURE() << "bad options accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("max_repeat_scatter = 0"), std::string::npos) << what;
+    EXPECT_NE(what.find("repeated: repeated estimates options: min_count = 0"), std::string::npos) << what;
+  }
 }

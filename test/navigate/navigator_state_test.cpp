@@ -294,10 +294,12 @@ TEST(NavigatorStates, ARegainThatFailsIsBoundedAndTheLimitDefersToTheLastEstimat
   const std::string all = decisions(m);
   EXPECT_NE(all.find("regain_view"), std::string::npos) << all;
   // On the goal by its last estimate: the relocalization limit defers to it, the
-  // floor check cannot measure on a view of noise, the estimate decides.
+  // floor check cannot measure on a view of noise, the estimates of measured
+  // range taken before the estimates vanished, carried by odometry, decide.
   EXPECT_NE(all.find("relocalization_limit_deferred"), std::string::npos) << all;
   EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalReached) << m.log.back().event;
-  EXPECT_NE(m.log.back().decided_by.find("floor_check_deferred"), std::string::npos) << m.log.back().decided_by;
+  EXPECT_NE(m.log.back().decided_by.find("repeat_check"), std::string::npos) << m.log.back().decided_by;
+  EXPECT_NE(m.log.back().event.find("estimates of measured range"), std::string::npos) << m.log.back().event;
   EXPECT_LT(m.errorTo(4), 0.02);
 }
 

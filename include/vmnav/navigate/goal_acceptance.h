@@ -15,6 +15,13 @@
 /// measure (too few patches or pairs, patches that do not move as one floor,
 /// a registration too uncertain for the tolerance it tests) and then defers to
 /// the estimate; only a check that measured and disagrees vetoes the goal.
+///
+/// The estimate decides only when measured again and again (docs/design.md
+/// §2.10.18): where the floor check cannot measure, the last estimates of
+/// measured range on the goal (repeated_estimates.h) stand in for it; their
+/// median decides when their scatter is well under the tolerances, and when
+/// they cannot measure either, the goal pose is not measured and the goal is
+/// not declared.
 
 #include <string>
 #include <vector>
@@ -24,6 +31,8 @@
 #include "vmnav/camera/camera_rig.h"
 #include "vmnav/geometry/floor_motion.h"
 #include "vmnav/memory/key_image.h"
+#include "vmnav/navigate/repeated_estimates.h"
+#include "vmnav/robot/drive.h"
 #include "vmnav/tracking/correspondences.h"
 #include "vmnav/tracking/patch_search.h"
 
@@ -117,6 +126,18 @@ struct GoalAcceptanceOptions {
   /// pose from one at the tolerance ((0, 1]).
   double max_floor_uncertainty = 0.5;
   PatchSearchOptions patches;  ///< the search of the floor check
+  /// Where the floor check does not measure (deferred or off), the goal is
+  /// decided by the repeat check: the last estimates of measured range on the
+  /// goal (KeyStateEstimate::range_measured, whatever the gates said of them),
+  /// carried by odometry to the decision (RepeatedEstimates). `repeated.count`
+  /// 0: off, the single estimate decides as before.
+  RepeatedEstimatesOptions repeated;
+  /// The repeat check measures only when the estimates' scatter
+  /// (RepeatedEstimate::scatter_s, scatter_y) is at most this fraction of the
+  /// longitudinal and lateral tolerances; their median then decides. Wider, one
+  /// estimate cannot tell the goal pose from one at the tolerance, nor can
+  /// their median be trusted to ((0, 1]).
+  double max_repeat_scatter = 0.5;
   /// Outside the tolerances, back up `retreat_distance` along the straight line
   /// through the goal pose and approach again, at most this many times; then
   /// the goal is missed.
@@ -135,6 +156,17 @@ struct GoalVerdict {
   bool within = false;    ///< the estimate is within the tolerances
   CheckOutcome image = CheckOutcome::kOff;  ///< the image check
   CheckOutcome floor = CheckOutcome::kOff;  ///< the floor check
+  /// The repeat check: kOff when off or when the floor check measured (it
+  /// stands in for the floor check only).
+  CheckOutcome repeat = CheckOutcome::kOff;
+  /// The estimates the repeat check used (count 0: none).
+  RepeatedEstimate repeated;
+  /// The goal pose is not measured: the floor check and the repeat check both
+  /// could not (not accepted, not vetoed either).
+  bool unmeasured = false;
+  /// Of `unmeasured`: the repeat check had fewer estimates than it needs; more
+  /// frames may bring them.
+  bool wait = false;
   /// Why the checks that could not measure deferred ("" when none did).
   std::string deferred;
   /// The floor check measured and disagreed and registered the floor:
@@ -143,10 +175,13 @@ struct GoalVerdict {
   bool registered = false;
   PlanarState registration;  ///< see `registered`
   /// Which check decided, as log.csv's decided_by names it: a veto names the
-  /// check that vetoed ("floor_check", then "image_check", then "estimate":
-  /// outside the tolerances); an acceptance "floor_check" when the floor check
-  /// measured and agreed, "floor_check_deferred" when it could not measure and
-  /// the estimate decided, "estimate" when the checks are off.
+  /// check that vetoed ("floor_check", then "image_check", then "repeat_check",
+  /// then "estimate": outside the tolerances); "unmeasured" when no check could
+  /// measure the goal pose; an acceptance "floor_check" when the floor check
+  /// measured and agreed, "repeat_check" when the repeat check did in its
+  /// place, "floor_check_deferred" when the floor check could not measure and
+  /// the estimate decided (the repeat check off), "estimate" when the checks
+  /// are off.
   std::string decidedBy() const;
 };
 
@@ -165,20 +200,30 @@ class GoalAcceptance {
   /// The goal key image (null: the target is not the goal; nothing is checked).
   /// Finds its floor features when the floor check is on, from `floor_mask`
   /// (floorFeatureMask() of `goal` for this rig) when the caller has it, else
-  /// computed here.
+  /// computed here. The repeat check's estimates are forgotten when the goal
+  /// changes.
   void setGoal(const KeyImage* goal, const std::vector<bool>& floor_mask = {});
   /// This frame's view and correspondences with the goal key image.
   void observe(const Correspondences& pairs, const cv::Mat& view);
-  /// The verdict on `state`, the estimate once stopped (and aligned) on the goal.
-  GoalVerdict check(const PlanarState& state);
+  /// An estimate of measured range on the goal key image (the robot in the key
+  /// robot frame, m, m, rad) at `odometry`, for the repeat check.
+  void observeEstimate(const PlanarState& state, const Odometry& odometry) { repeated_.add(state, odometry); }
+  /// Forgets the estimates of the repeat check (a new approach).
+  void clearEstimates() { repeated_.clear(); }
+  /// The verdict on `state`, the estimate once stopped (and aligned) on the
+  /// goal, at `odometry` (where the repeat check carries its estimates).
+  GoalVerdict check(const PlanarState& state, const Odometry& odometry = {});
   /// A new approach is left (retries).
   bool canRetry() const { return attempts_ < options_.retries; }
-  /// Counts a new approach.
-  void startRetry() { ++attempts_; }
+  /// Counts a new approach; forgets the estimates of the last one.
+  void startRetry() {
+    ++attempts_;
+    repeated_.clear();
+  }
   /// New approaches started (count).
   int attempts() const { return attempts_; }
   /// The figures of the last check for messages: s, y, the image shift, the
-  /// floor patches, and why a check deferred.
+  /// floor patches, the repeated estimates, and why a check deferred.
   std::string describe(const PlanarState& state) const;
   /// The verdict of the last check().
   const GoalVerdict& lastVerdict() const { return last_; }
@@ -189,6 +234,9 @@ class GoalAcceptance {
   /// The floor check of the last view; registers the floor when it measured
   /// and disagrees; the reason in `verdict.deferred` when it cannot measure.
   CheckOutcome floorCheck(GoalVerdict& verdict);
+  /// The repeat check at `odometry`; the reason in `verdict.deferred` when it
+  /// cannot measure.
+  CheckOutcome repeatCheck(GoalVerdict& verdict, const Odometry& odometry) const;
   CameraRig rig_;
   CameraRig key_rig_;  // rig_ with the key camera's rMc
   GoalAcceptanceOptions options_;
@@ -201,6 +249,7 @@ class GoalAcceptance {
   int off_floor_pairs_ = 0;
   double floor_shift_ = -1.0;  // median (m) of the last floor check, -1: none
   int floor_found_ = -1;       // patches found by the last floor check, -1: not checked
+  RepeatedEstimates repeated_;
   GoalVerdict last_;
   int attempts_ = 0;
 };

@@ -127,6 +127,11 @@ struct KeyStateEstimate {
   /// KeyStateEstimatorOptions::epipolar_without_plane).
   bool epipolar_alone = false;
   bool key_plane = false;         ///< the key image's taught plane (normal fixed) was used
+  /// The homography's plane distance was known, so the state's range is
+  /// measured: the floor (the camera height) or the taught plane with its
+  /// estimated distance. False for an unknown plane (its distance a guess) and
+  /// for the epipolar estimates (their range the prior's).
+  bool range_measured = false;
   std::vector<std::size_t> inlier_indices;  ///< into the correspondences
 };
 
