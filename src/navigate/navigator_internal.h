@@ -155,6 +155,7 @@ struct Navigator::Impl {
   bool guide_floor = false;
   double median_bearing = 0.0;       // (rad) of this frame's estimate
   bool bearing_ok = false;
+  bool restarts_prediction = true;   // this frame's estimate restarts the prediction (not one without a plane)
   Odometry odometry_now;             // this frame's odometry
   // The last estimate on the goal key image (or its floor registration), with
   // the odometry of its frame; forgotten when a target other than the goal is set.

@@ -121,6 +121,9 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
   }
   median_bearing = est.median_bearing;
   bearing_ok = true;
+  // An estimate without a plane takes its range from the prediction and its
+  // direction near it: it steers, but does not restart it (docs/design.md §2.10.17).
+  restarts_prediction = !est.epipolar_alone;
   report.state = est.state;
   report.estimate_ok = true;
   report.floor_plane = est.floor_plane;
@@ -128,8 +131,13 @@ bool Navigator::Impl::measure(const cv::Mat& image, const Odometry& odometry, Na
 }
 
 void Navigator::Impl::updatePrediction(bool ok, const Odometry& odometry, double time, const PlanarState& state) {
-  if (ok) {
+  if (ok && !restarts_prediction && reckoning.valid()) {
+    reckoning.propagate(odometry);
+    reckoning.observed(time);
+  } else if (ok) {
     reckoning.measured(state, odometry, time);
+  }
+  if (ok) {
     carried.clear();
     if (finalTarget()) {
       has_goal_estimate = true;

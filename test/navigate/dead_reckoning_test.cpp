@@ -103,6 +103,24 @@ TEST(DeadReckoning, ExpiresAfterMaxAgeAndRestartKeepsTheOdometry) {
   EXPECT_FALSE(dr.expire(20.0, 1.0));  // nothing left to drop
 }
 
+TEST(DeadReckoning, AnEstimateThatTookItsRangeFromThePredictionKeepsItsStateAndTravel) {
+  // docs/design.md §2.10.17: an estimate without a plane keeps the prediction
+  // alive (its age) but neither its state nor the distance driven restart.
+  DeadReckoning dr;
+  dr.measured({-1.0, 0.0, 0.0}, odo(0, 0, 0), 1.0);
+  for (int i = 1; i <= 20; ++i) {
+    dr.propagate(odo(0.05 * i, 0, 0));
+    dr.observed(1.0 + 0.5 * i);  // an estimate every frame, half a second apart
+  }
+  EXPECT_NEAR(dr.predicted().s, 0.0, 1e-12);  // the wheels' 1 m, nothing else
+  EXPECT_NEAR(dr.predicted().y, 0.0, 1e-12);
+  EXPECT_NEAR(dr.travel(), 1.0, 1e-12);
+  EXPECT_FALSE(dr.canSteer());  // 1 m since the last estimate that measured the state
+  EXPECT_EQ(dr.estimateTime(), 11.0);
+  EXPECT_FALSE(dr.expire(11.9, 1.0));  // young: observed at 11 s
+  EXPECT_TRUE(dr.expire(12.1, 1.0));
+}
+
 TEST(DeadReckoning, RejectsBadOptions) {
   DeadReckoningOptions o;
   o.max_distance = -1.0;

@@ -39,6 +39,11 @@ class DeadReckoning {
   /// A frame without a visual estimate: moves the prediction (if any) by the
   /// odometric motion since the previous call.
   void propagate(const Odometry& odometry);
+  /// A visual estimate at `time` (s) that does not restart the prediction (one
+  /// that took its range from it, docs/design.md §2.10.17), after propagate():
+  /// the prediction's age counts from `time` (expire()); its state and the
+  /// distance driven since the last estimate that restarted it are kept.
+  void observed(double time) { time_ = time; }
   /// Replaces the predicted state by `state` (a registration measured otherwise),
   /// counting the distance driven from zero again; the odometry and time of the
   /// last estimate are kept.
