@@ -303,6 +303,54 @@ TEST(NavigatorStates, ARegainThatFailsIsBoundedAndTheLimitDefersToTheLastEstimat
   EXPECT_LT(m.errorTo(4), 0.02);
 }
 
+namespace {
+
+/// A mission to the goal from 0.4 m before it, whose view near the goal is one
+/// the floor check cannot measure on (noise) and whose estimates there scatter
+/// by up to `scatter` m from frame to frame.
+void scatteredGoal(Mission& m, double scatter) {
+  const double goal_x = kSpacing * 4;
+  m.robot = {goal_x - 0.4, 0.0, 0.0};
+  m.nav->setGoal(m.key(4));
+  auto near = [goal_x](const PlanarPose& p) { return std::hypot(p.x - goal_x, p.y) < 0.2; };
+  m.view = [&m, near](const PlanarPose& p) {
+    const int nearest = std::clamp(static_cast<int>(std::lround(p.x / kSpacing)), 0, kKeys - 1);
+    return near(p) ? m.noise : m.images.at(m.key(nearest));
+  };
+  m.faults.scatter_at = near;
+  m.faults.scatter = scatter;
+  m.run(200.0);
+}
+
+}  // namespace
+
+TEST(NavigatorStates, EstimatesThatScatterOnTheGoalDeclareNoGoal) {
+  // docs/design.md §2.10.18: the floor check cannot measure, the estimates on
+  // the goal scatter by up to 3 cm: one of them within the 2 cm tolerances
+  // proves nothing, the goal pose is not measured, no goal is declared.
+  Mission m(NavigatorOptions{});
+  scatteredGoal(m, 0.03);
+  ASSERT_TRUE(m.nav->finished());
+  EXPECT_EQ(m.nav->stopReason(), StopReason::kGoalMissed) << m.log.back().event;
+  EXPECT_NE(m.log.back().event.find("without measuring the goal pose"), std::string::npos) << m.log.back().event;
+  EXPECT_NE(decisions(m).find("unmeasured"), std::string::npos) << decisions(m);
+  EXPECT_TRUE(m.sawPhase(NavigationPhase::kRetreating));  // it approached again first
+  // Scattered by 2 mm, the same estimates measure the goal pose: their median decides.
+  Mission steady(NavigatorOptions{});
+  scatteredGoal(steady, 0.002);
+  EXPECT_EQ(steady.nav->stopReason(), StopReason::kGoalReached) << steady.log.back().event;
+  EXPECT_NE(steady.log.back().decided_by.find("repeat_check"), std::string::npos) << steady.log.back().decided_by;
+  EXPECT_LT(steady.errorTo(4), 0.02);
+  // Without the repeat check, one of the scattered estimates declares the goal.
+  NavigatorOptions single;
+  single.goal.repeated.count = 0;
+  Mission once(single);
+  scatteredGoal(once, 0.03);
+  EXPECT_EQ(once.nav->stopReason(), StopReason::kGoalReached) << once.log.back().event;
+  std::printf("[figures] scattered by 3 cm, the single estimate decides: %.2f cm from the goal\n",
+              100 * once.errorTo(4));
+}
+
 TEST(NavigatorStates, TheRelocalizationLimitDecidesWhenTheLastEstimateIsOffTheGoal) {
   NavigatorOptions o;
   o.dead_reckoning.max_distance = 0.05;  // stops short on the prediction

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <map>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,6 +53,11 @@ struct SourceFaults {
   bool fail = false;   ///< update() throws (a tracker's failure)
   bool blind = false;  ///< the source sees nothing
   std::function<bool(const PlanarPose&)> blind_at;  ///< it sees nothing from these robot poses
+  /// From these robot poses each frame is seen from the robot moved by a random
+  /// offset of up to `scatter` m in x and y (seeded): every frame's pairs are
+  /// consistent, the estimates scatter from frame to frame.
+  std::function<bool(const PlanarPose&)> scatter_at;
+  double scatter = 0.05;  ///< (m)
 };
 
 /// Pairs between the target key image and the robot's true view (lost under 8).
@@ -69,7 +75,13 @@ class SyntheticSource : public CorrespondenceSource {
       return r;
     }
     const vpHomogeneousMatrix kMw = (poseOf(scene_.key_pose.at(key_)) * rig_.rMc).inverse();
-    const vpHomogeneousMatrix cMw = (poseOf(robot_) * rig_.rMc).inverse();
+    PlanarPose seen_from = robot_;
+    if (faults_.scatter_at && faults_.scatter_at(robot_)) {
+      std::uniform_real_distribution<double> offset(-faults_.scatter, faults_.scatter);
+      seen_from.x += offset(rng_);
+      seen_from.y += offset(rng_);
+    }
+    const vpHomogeneousMatrix cMw = (poseOf(seen_from) * rig_.rMc).inverse();
     for (const Eigen::Vector3d& X : scene_.points) {
       const Eigen::Vector3d Xk = transform(kMw, X), Xc = transform(cMw, X);
       const auto pk = rig_.camera.project(Xk), pc = rig_.camera.project(Xc);
@@ -89,6 +101,7 @@ class SyntheticSource : public CorrespondenceSource {
   const PlanarPose& robot_;
   const SourceFaults& faults_;
   int key_ = -1;
+  std::mt19937 rng_{7};
 };
 
 /// Adds to `memory` (its rig set to `rig`) the path "P0" of `keys` key images
