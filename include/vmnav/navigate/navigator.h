@@ -85,9 +85,10 @@ struct NavigationStepReport {
   std::string event;                   ///< e.g. "localized at 3", "lost", "replanned"
   /// Which check decided each of this frame's decisions on an estimate or on
   /// the goal, in order, "; "-separated (docs/design.md §2.10.3, §2.10.6: measure
-  /// or defer): "gate", "gate_override", "gate_deferred", "estimate",
-  /// "image_check", "floor_check", "floor_check_deferred", "regain_view",
-  /// "relocalization_limit", "relocalization_limit_deferred"; empty when none.
+  /// or defer; §2.10.18): "gate", "gate_override", "gate_deferred", "estimate",
+  /// "image_check", "floor_check", "floor_check_deferred", "repeat_check",
+  /// "unmeasured", "regain_view", "relocalization_limit",
+  /// "relocalization_limit_deferred"; empty when none.
   std::string decided_by;
   std::vector<cv::Point2f> cur_points; ///< inlier points in the current image (for video)
   std::vector<cv::Point2f> key_points; ///< their matches in the key image
