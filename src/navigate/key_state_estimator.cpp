@@ -385,7 +385,8 @@ KeyStateEstimate KeyStateEstimator::estimate(const Correspondences& pairs, doubl
     out.dk_used = sopt.dk;
     // The floor's distance is the camera height; the taught plane's the one
     // measured at teach time; an unknown plane's is a guess.
-    out.range_measured = !out.epipolar_refined && ((is_floor && above_floor) || (used_key_plane && dk_estimated && dk > 0));
+    out.range_measured =
+        !out.epipolar_refined && ((is_floor && above_floor) || (used_key_plane && dk_estimated && dk > 0));
     out.inlier_indices = in_idx;
     out.median_bearing = medianBearing(in_idx);
     if (search_on && attempt + 1 < subsets.size()) {

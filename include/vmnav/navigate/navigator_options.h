@@ -163,10 +163,10 @@ struct NavigatorOptions {
   /// fit no plane is estimated from the planar epipolar constraint alone, its
   /// range from the odometric prediction
   /// (KeyStateEstimatorOptions::epipolar_without_plane; docs/design.md
-  /// §2.10.17, departure `epipolar_alone`). Off by default (`--with
-  /// epipolar_alone`): its range is the prediction's, and each such estimate
-  /// restarts the prediction, so a run of them can walk the direction round the
-  /// key image (seed-1 catadioptric trial 16: blocked 5.6 m off; README,
+  /// §2.10.17, departure `epipolar_alone`). Such an estimate steers but does
+  /// not restart the prediction. Off by default (`--with epipolar_alone`): its
+  /// range is the prediction's, and on the default world's catadioptric trial
+  /// 13 of seed 2 a range 0.4 m short took the robot past its goal (README,
   /// "Realistic interiors").
   bool wide_camera_epipolar_alone = false;
   double hold_time = 0.4;          ///< keep the last command this long without an estimate (s)
